@@ -444,7 +444,7 @@ inline void add_w4(std::vector<bench_case>& r, double alpha, const char* variant
   struct state {
     std::unique_ptr<splinekit::hermite_spline<double>> s;
     std::unique_ptr<splinekit::batch_evaluator<double>> ev;
-    std::vector<double> u, out;
+    std::vector<double> out;
   };
   auto st = std::make_shared<state>();
   bench_case c;
@@ -455,27 +455,24 @@ inline void add_w4(std::vector<bench_case>& r, double alpha, const char* variant
   c.m = w4_m;
   c.note =
       "catmull_rom (end_rule::tangent with Boost's wrap-around neighbours) + "
-      "batch_evaluator; parameters generated inside the timed loop like the peers";
+      "batch_evaluator::eval_grid; parameters generated inside the timed loop like the peers";
   if (threads > 1) c.note += ", threads=" + std::to_string(threads);
   c.setup = [st, alpha] {
     st->s = std::make_unique<splinekit::hermite_spline<double>>(w4_curve(alpha));
     st->ev = std::make_unique<splinekit::batch_evaluator<double>>(st->s->pieces());
-    st->u.assign(w4_m, 0.0);
     st->out.assign(3 * w4_m, 0.0);
   };
   c.run = [st, threads] {
-    // the peers compute u_i = max * (i / (M-1)) in their timed loop: so do we
+    // the peers compute u_i = max * (i / (M-1)) in their timed loop: so does eval_grid (the
+    // same values bit for bit, block by block, without a parameter array)
     const double hi = st->ev->domain().hi;
-    for (std::size_t i = 0; i < w4_m; ++i)
-      st->u[i] = hi * (static_cast<double>(i) / static_cast<double>(w4_m - 1));
-    (*st->ev)(st->u, st->out, {.threads = threads});
+    st->ev->eval_grid({0.0, hi}, w4_m, st->out, {.threads = threads});
   };
   c.check = [st] { return sums(st->out); };
   c.teardown = [st] {
     st->ev.reset();
     st->s.reset();
     st->out = {};
-    st->u = {};
   };
   r.push_back(std::move(c));
 }

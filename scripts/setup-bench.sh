@@ -2,6 +2,8 @@
 # Installs the peer libraries the benchmarks compare against (Debian 12), only what is
 # missing (idempotent). Run as root (or with sudo available). See docs/benchmarks.md.
 set -euo pipefail
+# the library's own build needs first (compiler, cmake, CLI11, json, ...)
+"$(dirname "$0")/setup.sh"
 packages=(
   libeigen3-dev libgsl-dev libboost-dev libalglib-dev libglm-dev
   libbenchmark-dev python3-numpy python3-scipy

@@ -5,6 +5,7 @@
 // sorted parameters, uniform knots and random parameters, and optional threads.
 
 #include <algorithm>
+#include <array>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -24,14 +25,32 @@
 
 namespace splinekit {
 
+/// How a batch writes its results (the values are the same either way).
+enum class batch_stores {
+  automatic,  ///< streaming for outputs of at least batch_stream_bytes, cached below
+  cached,     ///< plain stores: the results stay in the caches (best when read back soon)
+  /// Non-temporal stores on the paths where they were measured to pay (x86-64, float and
+  /// double, 1..4 dimensions): unsorted blocks, and sorted runs of cubic 3-D pieces in
+  /// AVX-512 builds; the other paths keep plain stores.
+  streaming,
+};
+
+/// The output size from which batch_stores::automatic streams: well above a core's L2 (1–2
+/// MB), so the results leave the caches before they are read anyway, and streaming stores
+/// save the read of every output line before its write (W1, 24 MB of output: 4.0 -> 1.7 ns
+/// per point on the 2026-12-17 benchmark machine; docs/benchmarks.md).
+inline constexpr std::size_t batch_stream_bytes = std::size_t{4} << 20;
+
 /// How a batch is evaluated.
 ///
 /// `policy`: what a parameter outside the domain does (as in single evaluation; NaN always
 /// throws). `threads`: how many threads share a large batch (1 = the caller's thread only,
-/// the default; batches below ~16k points per thread stay on one thread).
+/// the default; batches below ~16k points per thread stay on one thread). `stores`: how the
+/// results reach memory (above).
 struct batch_options {
   boundary policy = boundary::error;
   unsigned threads = 1;
+  batch_stores stores = batch_stores::automatic;
 };
 
 /// A reusable evaluator of one curve (or one of its derivatives) at many parameters.
@@ -162,12 +181,49 @@ class batch_evaluator {
                                       " parameters in ", dim_, " dimensions need ",
                                       u.size() * dim_));
     if (u.empty()) return;
+    const bool stream = stream_output(u.size(), o);
     detail::parallel_chunks(u.size(), o.threads, [&](std::size_t b, std::size_t e) {
       if (rational_) {
         eval_rational(u.data(), b, e, out.data(), o.policy);
       } else {
-        detail::eval_table(table_, u.data(), b, e, out.data(), dom_, o.policy);
+        detail::eval_table(table_, u.data(), b, e, out.data(), dom_, o.policy, stream);
         if (fallback_count_ != 0) redo_fallback(u.data(), b, e, out.data(), o.policy);
+      }
+    });
+  }
+
+  /// Evaluates at m equally spaced parameters over `range` into out[i * dim() + c], without a
+  /// parameter array: u_i = lo + (hi - lo) * (i / (m - 1)) for i < m - 1 (one division, one
+  /// multiplication, one addition, in that order; for lo = 0 this is the benchmark workloads'
+  /// hi * (i / (m - 1)) bit for bit) and u_{m-1} = hi exactly; m = 1 gives u_0 = lo. The
+  /// values are those of operator() at the same parameters, bit for bit; the parameters are
+  /// generated block by block, so there is no 8 m-byte array to write and read back.
+  /// @throws invalid_input  lo or hi not finite, lo > hi, hi - lo overflows, or out too small
+  /// @throws out_of_domain  policy error and the range leaves the domain
+  void eval_grid(interval<Real> range, std::size_t m, std::span<Real> out,
+                 batch_options o = {}) const {
+    const Real lo = range.lo, hi = range.hi;
+    if (!detail::is_finite(lo) || !detail::is_finite(hi) || !(lo <= hi) ||
+        !detail::is_finite(Real(hi - lo)))
+      throw invalid_input(detail::cat("eval_grid: the range [", lo, ", ", hi,
+                                      "] must be finite, with lo <= hi and hi - lo finite"));
+    if (out.size() / dim_ < m)
+      throw invalid_input(detail::cat("out has ", out.size(), " values; ", m, " parameters in ",
+                                      dim_, " dimensions need ", m * dim_));
+    if (o.policy == boundary::error && !(dom_.contains(lo) && dom_.contains(hi)))
+      throw out_of_domain(detail::cat("eval_grid: the range [", lo, ", ", hi,
+                                      "] is outside the domain [", dom_.lo, ", ", dom_.hi, "]"));
+    if (m == 0) return;
+    const bool stream = stream_output(m, o);
+    const Real width = hi - lo;
+    const Real last = static_cast<Real>(m - 1);
+    detail::parallel_chunks(m, o.threads, [&](std::size_t b, std::size_t e) {
+      std::array<Real, detail::batch_block> u;
+      for (std::size_t i0 = b; i0 < e; i0 += detail::batch_block) {
+        const std::size_t n = std::min(detail::batch_block, e - i0);
+        for (std::size_t j = 0; j < n; ++j) u[j] = lo + width * (static_cast<Real>(i0 + j) / last);
+        if (i0 + n == m) u[n - 1] = hi;  // also m = 1: 0 / 0 is replaced by hi = lo
+        eval_range(u.data(), n, out.data() + i0 * dim_, o.policy, stream);
       }
     });
   }
@@ -177,6 +233,22 @@ class batch_evaluator {
   static constexpr std::size_t max_taylor_degree = 10;
 
  private:
+  // Whether a batch of m points writes with streaming stores (batch_stores).
+  [[nodiscard]] bool stream_output(std::size_t m, const batch_options& o) const noexcept {
+    return o.stores == batch_stores::streaming ||
+           (o.stores == batch_stores::automatic && m * dim_ * sizeof(Real) >= batch_stream_bytes);
+  }
+
+  // n parameters u[0, n) (already generated, e.g. by eval_grid) into out.
+  void eval_range(const Real* u, std::size_t n, Real* out, boundary policy, bool stream) const {
+    if (rational_) {
+      eval_rational(u, 0, n, out, policy);
+    } else {
+      detail::eval_table(table_, u, 0, n, out, dom_, policy, stream);
+      if (fallback_count_ != 0) redo_fallback(u, 0, n, out, policy);
+    }
+  }
+
   static std::size_t check_order(int m) {
     if (m < 0) throw invalid_input(detail::cat("derivative order = ", m, " must be >= 0"));
     return static_cast<std::size_t>(m);

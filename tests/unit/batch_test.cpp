@@ -18,6 +18,8 @@
 #include <splinekit/rational.hpp>
 #include <vector>
 
+#include "random_values.hpp"
+
 namespace {
 
 using splinekit::batch_evaluator;
@@ -25,14 +27,7 @@ using splinekit::batch_options;
 using splinekit::boundary;
 using ::testing::HasSubstr;
 
-template <class Real>
-std::vector<Real> random_values(std::size_t n, unsigned seed, Real lo, Real hi) {
-  std::mt19937_64 g(seed);
-  std::uniform_real_distribution<Real> d(lo, hi);
-  std::vector<Real> v(n);
-  for (auto& x : v) x = d(g);
-  return v;
-}
+using splinekit_test::random_values;
 
 // Parameters that hit every breakpoint, both its nextafter neighbours, the domain ends, and
 // random points; returned sorted and shuffled.

@@ -33,10 +33,15 @@
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 #if defined(__linux__)
 #include <sys/mman.h>
+#endif
+#if defined(__SSE2__) || defined(_M_X64)
+#include <immintrin.h>
+#define SPLINEKIT_HAVE_STREAM_STORES 1
 #endif
 #if defined(_MSC_VER)
 #include <malloc.h>
@@ -219,6 +224,62 @@ inline void eval_run(const segment_table<Real>& t, std::size_t k, const Real* u,
   }
 }
 
+#if defined(__AVX512F__)
+/// eval_run for cubic pieces in 3 dimensions, written with non-temporal stores: 8 points at a
+/// time, their x, y and z Horner sums (the same operations as horner<4, 3>, written with
+/// the vector type's operators so that the build contracts them exactly as it contracts the
+/// scalar code) interleaved into three whole 64-byte lines. Points before the first aligned
+/// line and after the last one use plain stores. The caller fences (stream_fence).
+inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, const double* u,
+                             std::size_t n, double* out) {
+  constexpr std::uintptr_t ahead_bytes = 2048 * sizeof(double);  // one batch_block
+  const double* a = t.a + k * 12;
+  const double xk = t.x[k];
+  std::size_t i = 0;
+  if (reinterpret_cast<std::uintptr_t>(out) % 8 == 0)
+    while (i < n && reinterpret_cast<std::uintptr_t>(out + 3 * i) % 64 != 0) ++i;
+  else
+    i = n;
+  const std::size_t head = std::min(i, n);
+  for (std::size_t q = 0; q < head; ++q) horner<4, 3>(a, u[q] - xk, out + 3 * q, 4, 3);
+  if (head < n) {
+    __m512d c[12];
+    for (std::size_t j = 0; j < 12; ++j) c[j] = _mm512_set1_pd(a[j]);
+    const __m512d x0 = _mm512_set1_pd(xk);
+    const __m512i i0 = _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10);
+    const __m512i z0 = _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0);
+    const __m512i i1 = _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5);
+    const __m512i z1 = _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0);
+    const __m512i i2 = _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0);
+    const __m512i z2 = _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7);
+    for (; i + 8 <= n; i += 8) {
+      // The next block's parameters (an integer address: it may lie past the array, where
+      // a prefetch is harmless): W1 sorted from a cold cache 2.1 -> 1.6 ns per point.
+      _mm_prefetch(
+          reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(u + i) + ahead_bytes),
+          _MM_HINT_T0);
+      const __m512d sv = _mm512_loadu_pd(u + i) - x0;
+      __m512d v[3];
+      for (std::size_t cc = 0; cc < 3; ++cc) {
+        __m512d w = c[9 + cc];
+        w = w * sv + c[6 + cc];
+        w = w * sv + c[3 + cc];
+        w = w * sv + c[cc];
+        v[cc] = w;
+      }
+      double* o = out + 3 * i;
+      _mm512_stream_pd(
+          o, _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i0, v[1]), 0x24, z0, v[2]));
+      _mm512_stream_pd(o + 8, _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i1, v[1]),
+                                                         0x49, z1, v[2]));
+      _mm512_stream_pd(o + 16, _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i2, v[1]),
+                                                          0x92, z2, v[2]));
+    }
+  }
+  for (; i < n; ++i) horner<4, 3>(a, u[i] - xk, out + 3 * i, 4, 3);
+}
+#endif
+
 /// Sorted parameters that cross a segment every few points: walk the segments point by
 /// point (the walk's branch is taken once per segment; memory is read in order), the same
 /// segment as locate and the same Horner sequence.
@@ -239,7 +300,8 @@ inline void eval_sorted_walk(const segment_table<Real>& t, const Real* u, std::s
   }
 }
 
-template <std::size_t O, std::size_t D, std::floating_point Real>
+/// NT: runs of cubic 3-D pieces are written with non-temporal stores (eval_run_stream3).
+template <std::size_t O, std::size_t D, bool NT = false, std::floating_point Real>
 inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t m, Real* out) {
   const std::size_t d = D ? D : t.dim;
   std::size_t k = t.locate(u[0]);
@@ -260,7 +322,12 @@ inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t
       const std::size_t hi = std::min(lo + step, m);
       e = static_cast<std::size_t>(std::lower_bound(u + lo + 1, u + hi, end) - u);
     }
-    eval_run<O, D>(t, k, u + j, e - j, out + j * d);
+#if defined(__AVX512F__)
+    if constexpr (NT && O == 4 && D == 3 && std::is_same_v<Real, double>)
+      eval_run_stream3(t, k, u + j, e - j, out + j * d);
+    else
+#endif
+      eval_run<O, D>(t, k, u + j, e - j, out + j * d);
     if (e == m) return;
     j = e;
     k = (k + 2 >= t.segments || u[j] < t.x[k + 2]) ? k + 1 : t.locate(u[j]);
@@ -418,11 +485,22 @@ inline constexpr std::size_t batch_block = 2048;
 template <std::floating_point Real>
 const Real* check_block(const Real* u, std::size_t m, interval<Real> dom, boundary policy,
                         Real* tmp, std::size_t offset, bool& sorted) {
-  unsigned outside = 0, down = 0;
-  for (std::size_t i = 0; i < m; ++i)
-    outside |= static_cast<unsigned>(!(u[i] >= dom.lo)) | static_cast<unsigned>(!(u[i] <= dom.hi));
-  for (std::size_t i = 1; i < m; ++i) down |= static_cast<unsigned>(u[i] < u[i - 1]);
+  // First one compare per value: !(u[i] >= u[i-1]) is also true next to a NaN, so a block
+  // that passes is non-decreasing and NaN-free (u[0] included when m > 1), and lies in the
+  // domain exactly when its ends do. Other blocks check every value. 64-bit flags, the width
+  // of a double's compare mask, so the loops vectorize without packing masks.
+  std::uint64_t down = 0;
+  for (std::size_t i = 1; i < m; ++i) down |= static_cast<std::uint64_t>(!(u[i] >= u[i - 1]));
   sorted = down == 0;
+  std::uint64_t outside = 0;
+  if (sorted) {
+    outside = static_cast<std::uint64_t>(!(u[0] >= dom.lo)) |
+              static_cast<std::uint64_t>(!(u[m - 1] <= dom.hi));
+  } else {
+    for (std::size_t i = 0; i < m; ++i)
+      outside |= static_cast<std::uint64_t>(!(u[i] >= dom.lo)) |
+                 static_cast<std::uint64_t>(!(u[i] <= dom.hi));
+  }
   if (outside == 0) return u;
   bool clamp = false;
   for (std::size_t i = 0; i < m; ++i) {
@@ -473,55 +551,161 @@ void parallel_chunks(std::size_t n, unsigned threads, F&& f) {
     if (e) std::rethrow_exception(e);
 }
 
+// ---------------------------------------------------------------- streaming stores
+/// True when this build can write results with non-temporal (streaming) stores: x86-64
+/// (SSE2 is part of the base ISA), for float and double.
+template <std::floating_point Real>
+[[nodiscard]] constexpr bool can_stream() noexcept {
+#if defined(SPLINEKIT_HAVE_STREAM_STORES)
+  return std::is_same_v<Real, double> || std::is_same_v<Real, float>;
+#else
+  return false;
+#endif
+}
+
+/// Copies src[0, n) to dst with non-temporal stores for the aligned middle (whole 64-byte
+/// lines where the build has AVX-512, else 32 or 16 bytes), plain stores for the ends: the
+/// destination's lines are written without being read first (no read-for-ownership) and do
+/// not displace the caches. The caller issues stream_fence() before the results are used
+/// by another thread. Only called when can_stream<Real>().
+template <std::floating_point Real>
+inline void stream_copy(Real* dst, const Real* src, std::size_t n) {
+#if defined(SPLINEKIT_HAVE_STREAM_STORES)
+  if constexpr (can_stream<Real>()) {
+    constexpr std::size_t per = 64 / sizeof(Real);  // values per line
+    std::size_t i = 0;
+    if (reinterpret_cast<std::uintptr_t>(dst) % sizeof(Real) == 0) {
+      while (i < n && reinterpret_cast<std::uintptr_t>(dst + i) % 64 != 0) {
+        dst[i] = src[i];
+        ++i;
+      }
+      for (; i + per <= n; i += per) {
+        Real* q = dst + i;
+        const Real* p = src + i;
+        if constexpr (std::is_same_v<Real, double>) {
+#if defined(__AVX512F__)
+          _mm512_stream_pd(q, _mm512_loadu_pd(p));
+#elif defined(__AVX__)
+          _mm256_stream_pd(q, _mm256_loadu_pd(p));
+          _mm256_stream_pd(q + 4, _mm256_loadu_pd(p + 4));
+#else
+          for (std::size_t k = 0; k < per; k += 2) _mm_stream_pd(q + k, _mm_loadu_pd(p + k));
+#endif
+        } else {
+#if defined(__AVX512F__)
+          _mm512_stream_ps(q, _mm512_loadu_ps(p));
+#elif defined(__AVX__)
+          _mm256_stream_ps(q, _mm256_loadu_ps(p));
+          _mm256_stream_ps(q + 8, _mm256_loadu_ps(p + 8));
+#else
+          for (std::size_t k = 0; k < per; k += 4) _mm_stream_ps(q + k, _mm_loadu_ps(p + k));
+#endif
+        }
+      }
+    }
+    for (; i < n; ++i) dst[i] = src[i];
+    return;
+  }
+#endif
+  std::copy(src, src + n, dst);
+}
+
+/// Orders the streaming stores before what follows (they are weakly ordered).
+inline void stream_fence() noexcept {
+#if defined(SPLINEKIT_HAVE_STREAM_STORES)
+  _mm_sfence();
+#endif
+}
+
+/// Points per staged piece when streaming: a whole block (at most 4 values per point on the
+/// streaming path: 64 KB of double, L2-resident), so that the random kernels' prefetches
+/// run ahead across the whole block as they do without staging.
+inline constexpr std::size_t stream_piece = batch_block;
+
+/// One checked block's kernels: sorted walk, record-based random access, or plain random.
+template <std::size_t O, std::size_t D, std::floating_point Real>
+inline void eval_block(const segment_table<Real>& t, const Real* ub, std::size_t m, bool sorted,
+                       Real* out) {
+  if (sorted)
+    eval_sorted<O, D>(t, ub, m, out);
+  else if constexpr (O == 4 && D != 0)
+    t.rec ? eval_random_records<D>(t, ub, m, out) : eval_random<O, D>(t, ub, m, out);
+  else
+    eval_random<O, D>(t, ub, m, out);
+}
+
 /// Values of the table at u[begin, end) into out (dim values per point), checked per block.
+/// `stream`: non-temporal stores where they were measured to pay (D in 1..4 where
+/// can_stream<Real>(); otherwise ignored): sorted runs of cubic 3-D pieces directly from the
+/// registers (AVX-512 builds), random blocks through a staging buffer. The values are the
+/// same either way; only how they reach memory differs.
 template <std::size_t O, std::size_t D, std::floating_point Real>
 void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t begin,
-                      std::size_t end, Real* out, interval<Real> dom, boundary policy) {
+                      std::size_t end, Real* out, interval<Real> dom, boundary policy,
+                      bool stream = false) {
   const std::size_t d = D ? D : t.dim;
   std::array<Real, batch_block> tmp;
+  constexpr bool streamable = D != 0 && D <= 4 && can_stream<Real>();
+  std::array<Real, streamable ? stream_piece * D : 1> stage;
   for (std::size_t i = begin; i < end; i += batch_block) {
     const std::size_t m = std::min(batch_block, end - i);
     bool sorted = false;
     const Real* ub = check_block(u + i, m, dom, policy, tmp.data(), i, sorted);
-    if (sorted)
-      eval_sorted<O, D>(t, ub, m, out + i * d);
-    else if constexpr (O == 4 && D != 0)
-      t.rec ? eval_random_records<D>(t, ub, m, out + i * d)
-            : eval_random<O, D>(t, ub, m, out + i * d);
-    else
-      eval_random<O, D>(t, ub, m, out + i * d);
+    if constexpr (streamable) {
+#if defined(__AVX512F__)
+      if constexpr (O == 4 && D == 3 && std::is_same_v<Real, double>) {
+        if (stream && sorted) {  // long runs write their lines directly (short ones: plain)
+          eval_sorted<O, D, true>(t, ub, m, out + i * d);
+          continue;
+        }
+      }
+#endif
+      // Sorted blocks otherwise keep plain stores: staging them measured slower (W3 eval-sorted,
+      // dim 1, short runs: 2.9 -> 3.3 ns per point); random blocks gain (W3u 12.4 -> 11.5).
+      if (stream && !sorted) {
+        for (std::size_t j = 0; j < m; j += stream_piece) {
+          const std::size_t n = std::min(stream_piece, m - j);
+          eval_block<O, D>(t, ub + j, n, sorted, stage.data());
+          stream_copy(out + (i + j) * D, stage.data(), n * D);
+        }
+        continue;
+      }
+    }
+    eval_block<O, D>(t, ub, m, sorted, out + i * d);
   }
+  if constexpr (streamable)
+    if (stream) stream_fence();
 }
 
 /// Dispatch to the kernels specialised for order 4 (cubic) and dim 1..4, else generic.
 template <std::floating_point Real>
 void eval_table(const segment_table<Real>& t, const Real* u, std::size_t begin, std::size_t end,
-                Real* out, interval<Real> dom, boundary policy) {
+                Real* out, interval<Real> dom, boundary policy, bool stream = false) {
   if (t.order == 4) {
     switch (t.dim) {
       case 1:
-        return eval_table_range<4, 1>(t, u, begin, end, out, dom, policy);
+        return eval_table_range<4, 1>(t, u, begin, end, out, dom, policy, stream);
       case 2:
-        return eval_table_range<4, 2>(t, u, begin, end, out, dom, policy);
+        return eval_table_range<4, 2>(t, u, begin, end, out, dom, policy, stream);
       case 3:
-        return eval_table_range<4, 3>(t, u, begin, end, out, dom, policy);
+        return eval_table_range<4, 3>(t, u, begin, end, out, dom, policy, stream);
       case 4:
-        return eval_table_range<4, 4>(t, u, begin, end, out, dom, policy);
+        return eval_table_range<4, 4>(t, u, begin, end, out, dom, policy, stream);
       default:
         break;
     }
   }
   switch (t.dim) {
     case 1:
-      return eval_table_range<0, 1>(t, u, begin, end, out, dom, policy);
+      return eval_table_range<0, 1>(t, u, begin, end, out, dom, policy, stream);
     case 2:
-      return eval_table_range<0, 2>(t, u, begin, end, out, dom, policy);
+      return eval_table_range<0, 2>(t, u, begin, end, out, dom, policy, stream);
     case 3:
-      return eval_table_range<0, 3>(t, u, begin, end, out, dom, policy);
+      return eval_table_range<0, 3>(t, u, begin, end, out, dom, policy, stream);
     case 4:
-      return eval_table_range<0, 4>(t, u, begin, end, out, dom, policy);
+      return eval_table_range<0, 4>(t, u, begin, end, out, dom, policy, stream);
     default:
-      return eval_table_range<0, 0>(t, u, begin, end, out, dom, policy);
+      return eval_table_range<0, 0>(t, u, begin, end, out, dom, policy, stream);
   }
 }
 
