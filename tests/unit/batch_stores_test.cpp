@@ -89,8 +89,10 @@ TYPED_TEST(stores_typed, EveryPathGivesTheSameBitsWhateverTheStores) {
       for (bool uniform : {true, false}) {
         const unsigned seed = static_cast<unsigned>(dim * 10 + order + (uniform ? 100 : 0));
         // few segments: long sorted runs (the 3-D direct kernel, heads and tails of every
-        // run); many: short runs (the point-by-point walk) and record tables when random
-        for (std::size_t segments : {std::size_t{7}, std::size_t{9000}}) {
+        // run); 500: a few points per segment (the 1-D 8-point walk, its groups that span
+        // more than 4 segments, the last segment); many: short runs and record tables
+        for (std::size_t segments : {std::size_t{7}, std::size_t{500}, std::size_t{1500},
+                                     std::size_t{3000}, std::size_t{9000}}) {
           const auto p = random_ppoly<Real>(segments, order, dim, uniform, seed);
           const auto dom = p.domain();
           for (std::size_t m : {std::size_t{1}, std::size_t{13}, std::size_t{2048 + 37},

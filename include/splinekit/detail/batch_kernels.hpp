@@ -280,15 +280,98 @@ inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, cons
 }
 #endif
 
+#if defined(__AVX512F__)
+/// eval_sorted_walk for cubic pieces in 1 dimension, 8 points at a time without a branch per
+/// segment: k is the segment of the previous group's last point (a lower bound for every
+/// lane), and when the group's last point lies before x_{k+4} each lane's segment is
+/// k + #{r in 1..3 : u >= x_{k+r}} (sorted and below x_{k+4}: exactly locate's answer). The
+/// lanes take their segment's x_k and coefficients by masked broadcasts, then the same
+/// Horner sequence as horner<4, 1> (vector operators: the build contracts them as it
+/// contracts the scalar code). Groups that cross more segments, and the tail, walk point by
+/// point. W3 eval-sorted (10 points per segment): 2.8 -> 1.3 ns per point.
+/// NT: whole aligned lines are written with non-temporal stores (the points before the first
+/// aligned line walk one by one); the caller fences.
+template <bool NT>
+inline std::size_t eval_walk8_cubic1(const segment_table<double>& t, const double* u, std::size_t m,
+                                     double* out, std::size_t k) {
+  const std::size_t last = t.segments - 1;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  constexpr std::uintptr_t ahead_bytes = 2048 * sizeof(double);  // one batch_block
+  const double* x = t.x;
+  const double* a = t.a;
+  auto xb = [&](std::size_t j) { return j <= last ? x[j] : inf; };  // interior breakpoint j
+  std::size_t i = 0;
+  if constexpr (NT) {
+    if (reinterpret_cast<std::uintptr_t>(out) % 8 != 0)
+      return eval_walk8_cubic1<false>(t, u, m, out, k);
+    for (; i < m && reinterpret_cast<std::uintptr_t>(out + i) % 64 != 0; ++i) {
+      while (!(u[i] < xb(k + 1))) ++k;
+      horner<4, 1>(a + k * 4, u[i] - x[k], out + i, 4, 1);
+    }
+  }
+  for (; i + 8 <= m; i += 8) {
+    if (!(u[i + 7] < xb(k + 4))) {  // the group spans more than 4 segments: one by one
+      for (std::size_t q = i; q < i + 8; ++q) {
+        while (!(u[q] < xb(k + 1))) ++k;
+        horner<4, 1>(a + k * 4, u[q] - x[k], out + q, 4, 1);
+      }
+      continue;
+    }
+    _mm_prefetch(
+        reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(u + i) + ahead_bytes),
+        _MM_HINT_T0);  // the next block's parameters, as in eval_run_stream3
+    const __m512d v = _mm512_loadu_pd(u + i);
+    const double* r0 = a + k * 4;
+    __m512d xk = _mm512_set1_pd(x[k]);
+    __m512d c0 = _mm512_set1_pd(r0[0]), c1 = _mm512_set1_pd(r0[1]);
+    __m512d c2 = _mm512_set1_pd(r0[2]), c3 = _mm512_set1_pd(r0[3]);
+    std::size_t step = 0;
+    for (std::size_t r = 1; r <= 3; ++r) {
+      const double xr = xb(k + r);
+      const __mmask8 in = _mm512_cmp_pd_mask(v, _mm512_set1_pd(xr), _CMP_GE_OQ);
+      if (in == 0) break;  // sorted: no lane reaches the later segments either
+      const double* rr = a + (k + r) * 4;
+      xk = _mm512_mask_mov_pd(xk, in, _mm512_set1_pd(xr));
+      c0 = _mm512_mask_mov_pd(c0, in, _mm512_set1_pd(rr[0]));
+      c1 = _mm512_mask_mov_pd(c1, in, _mm512_set1_pd(rr[1]));
+      c2 = _mm512_mask_mov_pd(c2, in, _mm512_set1_pd(rr[2]));
+      c3 = _mm512_mask_mov_pd(c3, in, _mm512_set1_pd(rr[3]));
+      step = r;  // sorted: lane 7, the largest, is in every non-empty mask
+    }
+    const __m512d sv = v - xk;
+    __m512d w = c3;
+    w = w * sv + c2;
+    w = w * sv + c1;
+    w = w * sv + c0;
+    if constexpr (NT)
+      _mm512_stream_pd(out + i, w);
+    else
+      _mm512_storeu_pd(out + i, w);
+    k += step;
+  }
+  for (; i < m; ++i) {  // at most 7 points: after an aligned head, m need not be a multiple of 8
+    while (!(u[i] < xb(k + 1))) ++k;
+    horner<4, 1>(a + k * 4, u[i] - x[k], out + i, 4, 1);
+  }
+  return k;
+}
+#endif
+
 /// Sorted parameters that cross a segment every few points: walk the segments point by
 /// point (the walk's branch is taken once per segment; memory is read in order), the same
 /// segment as locate and the same Horner sequence.
-template <std::size_t O, std::size_t D, std::floating_point Real>
+template <std::size_t O, std::size_t D, bool NT = false, std::floating_point Real>
 inline void eval_sorted_walk(const segment_table<Real>& t, const Real* u, std::size_t m, Real* out,
                              std::size_t k) {
   const std::size_t o = O ? O : t.order;
   const std::size_t d = D ? D : t.dim;
   const std::size_t last = t.segments - 1;
+#if defined(__AVX512F__)
+  if constexpr (O == 4 && D == 1 && std::is_same_v<Real, double>) {
+    eval_walk8_cubic1<NT>(t, u, m, out, k);
+    return;
+  }
+#endif
   Real next = k < last ? t.x[k + 1] : std::numeric_limits<Real>::infinity();
   for (std::size_t i = 0; i < m; ++i) {
     const Real v = u[i];
@@ -306,7 +389,7 @@ inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t
   const std::size_t d = D ? D : t.dim;
   std::size_t k = t.locate(u[0]);
   // Fewer than ~16 points per segment: runs are too short to pay for their search.
-  if (m < 16 * (t.locate(u[m - 1]) - k + 1)) return eval_sorted_walk<O, D>(t, u, m, out, k);
+  if (m < 16 * (t.locate(u[m - 1]) - k + 1)) return eval_sorted_walk<O, D, NT>(t, u, m, out, k);
   std::size_t j = 0;
   for (;;) {
     const Real end =
@@ -464,7 +547,9 @@ inline void eval_random_records(const segment_table<Real>& t, const Real* u, std
     if (i + near < m) {
       if (t.uniform) {
         const std::size_t b = t.bucket(u[i + near]);
-        __builtin_prefetch(rec + (b < last ? b : last) * w);
+        // into L2 (locality 2): W3u eval-random 12.9/20.9/21.3/13.6/21.9 -> 12.2/17.8/11.8/
+        // 12.4/16.6 ns per point, alternating runs on a loaded machine (load 4-5)
+        __builtin_prefetch(rec + (b < last ? b : last) * w, 0, 2);
       } else {
         if (i + far < m) __builtin_prefetch(t.below + t.bucket(u[i + far]));
         __builtin_prefetch(rec + t.below[t.bucket(u[i + near])] * w);
@@ -653,8 +738,10 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
     const Real* ub = check_block(u + i, m, dom, policy, tmp.data(), i, sorted);
     if constexpr (streamable) {
 #if defined(__AVX512F__)
-      if constexpr (O == 4 && D == 3 && std::is_same_v<Real, double>) {
-        if (stream && sorted) {  // long runs write their lines directly (short ones: plain)
+      if constexpr (O == 4 && (D == 1 || D == 3) && std::is_same_v<Real, double>) {
+        // sorted blocks write their lines directly: long 3-D runs (eval_run_stream3) and
+        // 1-D walks (eval_walk8_cubic1); other run shapes keep plain stores
+        if (stream && sorted) {
           eval_sorted<O, D, true>(t, ub, m, out + i * d);
           continue;
         }
