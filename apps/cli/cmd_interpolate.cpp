@@ -12,6 +12,7 @@
 #include <splinekit/interpolate.hpp>
 #include <splinekit/kochanek_bartels.hpp>
 #include <splinekit/monotone.hpp>
+#include <string_view>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -241,15 +242,23 @@ void run(const interpolate_options& o) {
       // make_interp_spline choice (not-a-knot for odd degrees).
       io.placement = o.function ? knot_placement::scipy : knot_placement::averaging;
     }
-    if (o.function) {
-      result = interpolate<double>(std::span<const double>(keys), p, dim, io);
-    } else {
-      const std::string k = o.parameterization.empty() ? "chord" : o.parameterization;
-      meta["parameterization"] = k;
-      const auto kind =
-          k == "uniform" ? parameterization::uniform
-                         : (k == "chord" ? parameterization::chord : parameterization::centripetal);
-      result = interpolate_curve<double>(p, dim, kind, io);
+    const std::string k = o.parameterization.empty() ? "chord" : o.parameterization;
+    try {
+      if (o.function) {
+        result = interpolate<double>(std::span<const double>(keys), p, dim, io);
+      } else {
+        meta["parameterization"] = k;
+        const auto kind = k == "uniform" ? parameterization::uniform
+                                         : (k == "chord" ? parameterization::chord
+                                                         : parameterization::centripetal);
+        result = interpolate_curve<double>(p, dim, kind, io);
+      }
+    } catch (const invalid_input& e) {
+      // the library names the knots' count or domain; say which option gave them (errors
+      // about the data or the conditions pass unchanged)
+      if (o.knots.empty() || std::string_view(e.what()).find("knot") == std::string_view::npos)
+        throw;
+      throw invalid_input(fmt::format("--knots: {}", e.what()));
     }
   }
   write_output(o.output, dump_json(document_json(result, meta)));

@@ -43,6 +43,11 @@
 #include <immintrin.h>
 #define SPLINEKIT_HAVE_STREAM_STORES 1
 #endif
+// The AVX-512 kernels write their arithmetic with the vector types' operators (GCC and
+// Clang), so that the build contracts multiply-adds there exactly as in the scalar code.
+#if defined(__AVX512F__) && (defined(__GNUC__) || defined(__clang__))
+#define SPLINEKIT_AVX512_KERNELS 1
+#endif
 #if defined(_MSC_VER)
 #include <malloc.h>
 #endif
@@ -224,7 +229,7 @@ inline void eval_run(const segment_table<Real>& t, std::size_t k, const Real* u,
   }
 }
 
-#if defined(__AVX512F__)
+#if defined(SPLINEKIT_AVX512_KERNELS)
 /// eval_run for cubic pieces in 3 dimensions, written with non-temporal stores: 8 points at a
 /// time, their x, y and z Horner sums (the same operations as horner<4, 3>, written with
 /// the vector type's operators so that the build contracts them exactly as it contracts the
@@ -280,7 +285,7 @@ inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, cons
 }
 #endif
 
-#if defined(__AVX512F__)
+#if defined(SPLINEKIT_AVX512_KERNELS)
 /// eval_sorted_walk for cubic pieces in 1 dimension, 8 points at a time without a branch per
 /// segment: k is the segment of the previous group's last point (a lower bound for every
 /// lane), and when the group's last point lies before x_{k+4} each lane's segment is
@@ -366,7 +371,7 @@ inline void eval_sorted_walk(const segment_table<Real>& t, const Real* u, std::s
   const std::size_t o = O ? O : t.order;
   const std::size_t d = D ? D : t.dim;
   const std::size_t last = t.segments - 1;
-#if defined(__AVX512F__)
+#if defined(SPLINEKIT_AVX512_KERNELS)
   if constexpr (O == 4 && D == 1 && std::is_same_v<Real, double>) {
     eval_walk8_cubic1<NT>(t, u, m, out, k);
     return;
@@ -405,7 +410,7 @@ inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t
       const std::size_t hi = std::min(lo + step, m);
       e = static_cast<std::size_t>(std::lower_bound(u + lo + 1, u + hi, end) - u);
     }
-#if defined(__AVX512F__)
+#if defined(SPLINEKIT_AVX512_KERNELS)
     if constexpr (NT && O == 4 && D == 3 && std::is_same_v<Real, double>)
       eval_run_stream3(t, k, u + j, e - j, out + j * d);
     else
@@ -737,7 +742,7 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
     bool sorted = false;
     const Real* ub = check_block(u + i, m, dom, policy, tmp.data(), i, sorted);
     if constexpr (streamable) {
-#if defined(__AVX512F__)
+#if defined(SPLINEKIT_AVX512_KERNELS)
       if constexpr (O == 4 && (D == 1 || D == 3) && std::is_same_v<Real, double>) {
         // sorted blocks write their lines directly: long 3-D runs (eval_run_stream3) and
         // 1-D walks (eval_walk8_cubic1); other run shapes keep plain stores
