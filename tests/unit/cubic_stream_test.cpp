@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "cubic_test_data.hpp"
+
 namespace {
 
 using splinekit::cubic_end;
@@ -101,42 +103,13 @@ std::vector<double> plain_coefficients(const std::vector<double>& x, const std::
   return coef;
 }
 
-// Deterministic pseudo-random data (splitmix64), non-uniform abscissas.
-struct data {
-  std::vector<double> x, y;
-};
-data make_data(std::size_t points, std::size_t cols, std::uint64_t seed) {
-  std::uint64_t st = seed;
-  auto next = [&] {
-    std::uint64_t z = (st += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
-  data d;
-  d.x.resize(points);
-  d.x[0] = -1.0;
-  for (std::size_t i = 1; i < points; ++i) d.x[i] = d.x[i - 1] + 0.1 + next();
-  d.y.resize(points * cols);
-  for (double& v : d.y) v = 4.0 * next() - 2.0;
-  return d;
-}
-
-std::vector<cubic_end<double>> ends(std::size_t cols) {
-  std::vector<double> v(cols), w(cols);
-  for (std::size_t c = 0; c < cols; ++c) {
-    v[c] = 0.75 - static_cast<double>(c);
-    w[c] = -1.5 + 0.25 * static_cast<double>(c);
-  }
-  return {cubic_end<double>::not_a_knot(), cubic_end<double>::natural(),
-          cubic_end<double>::first_derivative(v), cubic_end<double>::first_derivative(),
-          cubic_end<double>::second_derivative(w)};
-}
+using cubic_test::ends;
+using cubic_test::make_data;
 
 TEST(CubicStream, BitIdenticalToPlainAssemblyForEveryEndConditionAndShape) {
   for (std::size_t cols : {1U, 2U, 3U, 4U, 7U, 20U})
     for (std::size_t points : {2U, 3U, 4U, 5U, 17U, 200U}) {
-      const data d = make_data(points, cols, 1000 * cols + points);
+      const auto d = make_data(points, cols, 1000 * cols + points);
       for (const auto& lo : ends(cols))
         for (const auto& hi : ends(cols)) {
           const auto p = splinekit::cubic_spline(d.x, d.y, cols, lo, hi);
@@ -155,7 +128,7 @@ TEST(CubicStream, BitIdenticalToPlainAssemblyForEveryEndConditionAndShape) {
 TEST(CubicStream, CurveWithMovedParametersMatchesExplicitParameters) {
   // cubic_spline_curve moves its parameter vector into the result: same breakpoints and
   // coefficients as passing the same parameters explicitly.
-  const data d = make_data(50, 3, 7);
+  const auto d = make_data(50, 3, 7);
   const auto c =
       splinekit::cubic_spline_curve(d.y, 3, splinekit::cubic_parameterization::uniform,
                                     cubic_end<double>::natural(), cubic_end<double>::natural());

@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: MIT
+// The lane construction of long cubic splines (cubic_spline.hpp, detail::cubic_spline_lanes):
+// Thomas' chains split across 8 lanes, each started early from a guess and verified bit for
+// bit, against the serial sweep (the same function with the lanes switched off, itself
+// compared with the plain assembly in cubic_stream_test.cpp). Knobs shrink the warmups and
+// blocks so that every recomputation path runs: a lane's forward chain, a lane's back
+// substitution, a whole block at the end, and chains of such repairs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <span>
+#include <splinekit/cubic_spline.hpp>
+#include <splinekit/error.hpp>
+#include <string>
+#include <vector>
+
+#include "cubic_test_data.hpp"
+
+namespace {
+
+using splinekit::cubic_end;
+namespace detail = splinekit::detail;
+
+// Sets the lane knobs for a scope.
+struct knobs {
+  detail::cubic_lane_tuning saved = detail::cubic_lane_knobs;
+  explicit knobs(const detail::cubic_lane_tuning& t) { detail::cubic_lane_knobs = t; }
+  knobs(const knobs&) = delete;
+  knobs& operator=(const knobs&) = delete;
+  ~knobs() { detail::cubic_lane_knobs = saved; }
+};
+detail::cubic_lane_tuning serial() {
+  detail::cubic_lane_tuning t;
+  t.min_points = std::numeric_limits<std::size_t>::max();
+  return t;
+}
+detail::cubic_lane_tuning tuned(std::size_t rows, std::size_t warm, std::size_t back) {
+  detail::cubic_lane_tuning t;
+  t.lane_rows = rows;
+  t.warmup = warm;
+  t.back_warmup = back;
+  t.min_points = 0;
+  return t;
+}
+
+using cubic_test::data;
+using cubic_test::ends;
+using cubic_test::make_data;
+
+template <class Real>
+void expect_same(const splinekit::ppoly<Real>& got, const splinekit::ppoly<Real>& want,
+                 const std::string& what) {
+  const auto g = got.coefficients();
+  const auto w = want.coefficients();
+  ASSERT_EQ(g.size(), w.size()) << what;
+  for (std::size_t i = 0; i < w.size(); ++i)
+    ASSERT_EQ(g[i], w[i]) << what << ": coefficient " << i << " (segment " << i / 4 / got.dim()
+                          << ")";
+  ASSERT_EQ(std::vector<Real>(got.breakpoints().begin(), got.breakpoints().end()),
+            std::vector<Real>(want.breakpoints().begin(), want.breakpoints().end()))
+      << what;
+}
+
+template <class Real>
+splinekit::ppoly<Real> build(const data<Real>& d, std::size_t cols, const cubic_end<Real>& lo,
+                             const cubic_end<Real>& hi, const detail::cubic_lane_tuning& t) {
+  const knobs k(t);
+  return splinekit::cubic_spline(d.x, d.y, cols, lo, hi);
+}
+
+TEST(CubicLanes, DefaultKnobsBitIdenticalToSerialSweep) {
+  for (std::size_t cols : {1U, 2U, 3U, 4U})
+    for (std::size_t points : {4096U, 4200U, 9000U, 40000U, 100001U}) {
+      const auto d = make_data<double>(points, cols, 31 * points + cols);
+      const auto all = ends(cols);
+      for (const auto& lo : all)
+        for (const auto& hi : all) {
+          if (points > 50000 && (lo.kind != hi.kind || &lo != &all[1])) continue;  // natural
+          const auto want = build(d, cols, lo, hi, serial());
+          const auto got = build(d, cols, lo, hi, detail::cubic_lane_tuning{});
+          expect_same(got, want,
+                      "cols " + std::to_string(cols) + " points " + std::to_string(points) +
+                          " ends " + std::to_string(static_cast<int>(lo.kind)) + "/" +
+                          std::to_string(static_cast<int>(hi.kind)));
+        }
+    }
+}
+
+TEST(CubicLanes, ForcedRecomputationsStayBitIdentical) {
+  // Warmups of 0 or 1 row never converge: every lane is recomputed, forward and back, and
+  // every block is repaired at the end (each repair changing the value the block before it
+  // is checked against). Small lanes give many blocks; odd sizes round up to 8 rows.
+  const detail::cubic_lane_tuning cases[] = {tuned(8, 0, 0),  tuned(8, 1, 1),  tuned(5, 0, 3),
+                                             tuned(16, 2, 0), tuned(16, 0, 9), tuned(32, 48, 0),
+                                             tuned(32, 0, 48)};
+  for (std::size_t cols : {1U, 2U, 3U})
+    for (std::size_t points : {300U, 1001U, 5000U}) {
+      const auto d = make_data<double>(points, cols, 7 * points + cols);
+      const auto all = ends(cols);
+      for (const auto& lo : all)
+        for (const auto& hi : {all[0], all[1], all[4]}) {
+          const auto want = build(d, cols, lo, hi, serial());
+          for (const auto& t : cases)
+            expect_same(build(d, cols, lo, hi, t), want,
+                        "cols " + std::to_string(cols) + " points " + std::to_string(points) +
+                            " rows " + std::to_string(t.lane_rows) + " warmup " +
+                            std::to_string(t.warmup) + "/" + std::to_string(t.back_warmup));
+        }
+    }
+}
+
+TEST(CubicLanes, WildStepsAndFloat) {
+  // Steps over 12 binades (slower contraction, more recomputations), and float.
+  for (std::size_t cols : {1U, 3U}) {
+    const auto d = make_data<double>(60000, cols, 99 + cols, true);
+    const auto nat = cubic_end<double>::natural();
+    const auto want = build(d, cols, nat, nat, serial());
+    expect_same(build(d, cols, nat, nat, detail::cubic_lane_tuning{}), want, "wild");
+    expect_same(build(d, cols, nat, nat, tuned(8, 4, 4)), want, "wild, short warmups");
+    const auto f = make_data<float>(30000, cols, 5 + cols);
+    const auto fn = cubic_end<float>::natural();
+    const auto fw = build(f, cols, fn, fn, serial());
+    expect_same(build(f, cols, fn, fn, detail::cubic_lane_tuning{}), fw, "float");
+    expect_same(build(f, cols, fn, fn, tuned(8, 0, 0)), fw, "float, no warmups");
+  }
+}
+
+TEST(CubicLanes, CurvesMoveTheirParameters) {
+  // cubic_spline_curve hands its parameter vector over (no breakpoint copy).
+  const auto d = make_data<double>(20000, 3, 11);
+  const auto nat = cubic_end<double>::natural();
+  for (const auto& t : {detail::cubic_lane_tuning{}, tuned(8, 0, 0)}) {
+    splinekit::ppoly<double> want = [&] {
+      const knobs k(serial());
+      return splinekit::cubic_spline_curve(d.y, 3, splinekit::cubic_parameterization::centripetal,
+                                           nat, nat);
+    }();
+    const knobs k(t);
+    expect_same(splinekit::cubic_spline_curve(
+                    d.y, 3, splinekit::cubic_parameterization::centripetal, nat, nat),
+                want, "curve");
+  }
+}
+
+// The error (type and message) of f, or "" when it returns.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    (void)f();
+  } catch (const splinekit::invalid_input& e) {
+    return std::string("invalid_input: ") + e.what();
+  } catch (const splinekit::numerical_error& e) {
+    return std::string("numerical_error: ") + e.what();
+  }
+  return "";
+}
+
+TEST(CubicLanes, ErrorsAreTheSerialSweepsErrors) {
+  const auto base = make_data<double>(20000, 2, 3);
+  const auto nat = cubic_end<double>::natural();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<data<double>> bad;
+  for (std::size_t at : {1U, 4097U, 9000U, 19990U, 19999U}) {
+    auto d = base;
+    d.y[2 * at + 1] = nan;  // a NaN ordinate
+    bad.push_back(d);
+    d = base;
+    d.y[2 * at] = inf;
+    bad.push_back(d);
+    d = base;
+    d.x[at] = d.x[at - 1];  // x not increasing
+    bad.push_back(d);
+    d = base;
+    d.x[at] = nan;
+    bad.push_back(d);
+  }
+  {
+    // Steps that overflow: finite, increasing x whose pivot is infinite (numerical_error).
+    auto d = base;
+    for (std::size_t i = 0; i < d.x.size(); ++i)
+      d.x[i] = -1.7e308 + static_cast<double>(i) * (1.7e308 / 10000.0);
+    d.x[10000] = 1.0e308;
+    d.x[10001] = 1.5e308;
+    for (std::size_t i = 10002; i < d.x.size(); ++i) d.x[i] = std::nextafter(d.x[i - 1], inf);
+    bad.push_back(d);
+  }
+  for (std::size_t b = 0; b < bad.size(); ++b)
+    for (const auto& t : {detail::cubic_lane_tuning{}, tuned(8, 0, 0)}) {
+      const auto& d = bad[b];
+      const std::string want = [&] {
+        const knobs k(serial());
+        return error_of([&] { return splinekit::cubic_spline(d.x, d.y, 2, nat, nat); });
+      }();
+      ASSERT_NE(want, "") << "case " << b;
+      const knobs k(t);
+      EXPECT_EQ(error_of([&] { return splinekit::cubic_spline(d.x, d.y, 2, nat, nat); }), want)
+          << "case " << b;
+    }
+}
+
+}  // namespace
