@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <variant>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -39,6 +40,10 @@ void run(const plot_cmd_options& o) {
                     "write an .svg file instead",
                     o.output));
   const document doc = load_document(o.spline);
+  if (o.basis && std::holds_alternative<ppoly<double>>(doc.shape))
+    throw usage_error(
+        "--basis: a piecewise-polynomial document has no basis functions to draw; convert it "
+        "first (splinekit convert SPLINE.json --to bspline)");
   plot_options po;
   po.title = o.title.empty()
                  ? fmt::format("{} of degree {}", form_name(doc.shape), curve_degree(doc.shape))
