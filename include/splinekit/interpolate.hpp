@@ -3,12 +3,14 @@
 // Global B-spline interpolation of any degree: through data y(x) or through points of a curve
 // (uniform, chord-length or centripetal parameters), with knots by averaging (The NURBS Book,
 // eq. 9.8), SciPy's make_interp_spline defaults, or given; optional end derivatives. Solved
-// by a banded LU in O(n). Returns bspline<Real>.
+// by a banded LU in O(n) (tridiagonal elimination for SciPy's cubic knots). Returns
+// bspline<Real>.
 
 #include <algorithm>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <splinekit/basis.hpp>
 #include <splinekit/bspline.hpp>
@@ -66,6 +68,58 @@ struct interpolation_options {
   std::vector<end_derivative<Real>> start{}, end{};
 };
 
+namespace detail {
+
+/// chord or centripetal parameters in [0, 1] in three passes that vectorize: the chord
+/// lengths sqrt(sum of squared differences) a block at a time, each block's running sum, then
+/// the division by the total. Unscaled squares are exact enough only where no square
+/// overflows and the largest is far from underflow (a sum of squares in [min / eps^2, max]):
+/// false (u unspecified) when a chord's square falls outside that range, or is not a number,
+/// which covers non-finite and equal consecutive points, or when two parameters coincide
+/// after the division: curve_parameters then takes the careful path, which throws its error.
+template <std::floating_point Real, std::size_t Dim = 0>
+[[nodiscard]] bool chord_parameters(std::span<const Real> points, std::size_t dim,
+                                    parameterization kind, std::vector<Real>& u) {
+  const std::size_t d = Dim != 0 ? Dim : dim;
+  const std::size_t n = points.size() / d;
+  constexpr Real eps = std::numeric_limits<Real>::epsilon();
+  const Real lo = std::numeric_limits<Real>::min() / (eps * eps),
+             hi = std::numeric_limits<Real>::max();
+  const bool chord = kind == parameterization::chord;
+  u.resize(n);
+  Real* v = u.data();
+  const Real* p = points.data();
+  v[0] = Real(0);
+  Real sum(0);
+  unsigned bad = 0;
+  constexpr std::size_t block = 256;
+  for (std::size_t i0 = 1; i0 < n; i0 += block) {
+    const std::size_t i1 = std::min(n, i0 + block);
+    for (std::size_t i = i0; i < i1; ++i) {
+      Real s(0);
+      for (std::size_t c = 0; c < d; ++c) {
+        const Real e = p[i * d + c] - p[(i - 1) * d + c];
+        s += e * e;
+      }
+      bad |= static_cast<unsigned>(!(s >= lo && s <= hi));
+      const Real l = std::sqrt(s);
+      v[i] = chord ? l : std::sqrt(l);
+    }
+    for (std::size_t i = i0; i < i1; ++i) {
+      sum += v[i];
+      v[i] = sum;
+    }
+  }
+  if (bad != 0) return false;
+  const Real total = v[n - 1];
+  for (std::size_t i = 1; i + 1 < n; ++i) v[i] /= total;
+  v[n - 1] = Real(1);
+  for (std::size_t i = 1; i < n; ++i) bad |= static_cast<unsigned>(!(v[i] > v[i - 1]));
+  return bad == 0;
+}
+
+}  // namespace detail
+
 /// Parameters in [0, 1] for curve points (flat, dim values each).
 /// @throws invalid_input  fewer than 2 points, non-finite values, two consecutive equal points
 ///         for chord or centripetal (named by index), chord/centripetal with an exact Real.
@@ -78,6 +132,16 @@ template <scalar Real>
         detail::cat("points has ", points.size(), " values, not a multiple of dim = ", dim));
   const std::size_t n = points.size() / dim;
   if (n < 2) throw invalid_input(detail::cat("interpolation needs at least 2 points, got ", n));
+  if constexpr (std::floating_point<Real>) {
+    if (kind != parameterization::uniform) {
+      std::vector<Real> u;
+      const bool done = dim == 3   ? detail::chord_parameters<Real, 3>(points, dim, kind, u)
+                        : dim == 2 ? detail::chord_parameters<Real, 2>(points, dim, kind, u)
+                        : dim == 1 ? detail::chord_parameters<Real, 1>(points, dim, kind, u)
+                                   : detail::chord_parameters<Real>(points, dim, kind, u);
+      if (done) return u;
+    }
+  }
   detail::require_finite_points(points, dim, "points");
   std::vector<Real> u(n, Real(0));
   if (kind == parameterization::uniform) {
@@ -176,7 +240,7 @@ template <scalar Real>
                     " of them (as SciPy), got ", r, "; use knot_placement::averaging"));
   } else if (p % 2 == 1) {  // not-a-knot: drop (p - 1) / 2 interior data points at each end
     const std::size_t m = (p - 1) / 2;
-    for (std::size_t i = m + 1; i + m + 1 < n; ++i) t.push_back(x[i]);
+    if (n > 2 * m + 2) t.insert(t.end(), x.begin() + (m + 1), x.end() - (m + 1));
   } else {  // midpoints, p / 2 dropped at each end
     const std::size_t m = p / 2;
     for (std::size_t j = m; j + 1 + m < n; ++j) t.push_back((x[j] + x[j + 1]) / Real(2));
@@ -220,10 +284,33 @@ template <scalar Real>
   if constexpr (std::floating_point<Real>) {
     if (solver == interpolation_solver::any && degree == 3 && ns + ne == 0) {
       std::vector<Real> cp;
+      if (is_not_a_knot_cubic(knots, x)) {
+        const bool done = dim == 3   ? interpolate_cubic_not_a_knot<Real, 3>(knots, x, y, dim, cp)
+                          : dim == 2 ? interpolate_cubic_not_a_knot<Real, 2>(knots, x, y, dim, cp)
+                          : dim == 1 ? interpolate_cubic_not_a_knot<Real, 1>(knots, x, y, dim, cp)
+                                     : interpolate_cubic_not_a_knot<Real>(knots, x, y, dim, cp);
+        if (done) return bspline<Real>(std::move(knots), std::move(cp), dim);
+      }
       const bool done = dim == 3   ? interpolate_cubic_values<Real, 3>(knots, x, y, dim, cp)
                         : dim == 2 ? interpolate_cubic_values<Real, 2>(knots, x, y, dim, cp)
                         : dim == 1 ? interpolate_cubic_values<Real, 1>(knots, x, y, dim, cp)
                                    : interpolate_cubic_values<Real>(knots, x, y, dim, cp);
+      if (done) return bspline<Real>(std::move(knots), std::move(cp), dim);
+    }
+    if (solver == interpolation_solver::any && degree == 3 && ns == 1 && ne == 1 &&
+        is_augmented_cubic(knots, x)) {
+      std::vector<Real> cp;
+      const auto& s0 = options.start[0];
+      const auto& s1 = options.end[0];
+      const std::span<const Real> v0(s0.value), v1(s1.value);
+      const bool done =
+          dim == 3
+              ? interpolate_cubic_ends<Real, 3>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp)
+          : dim == 2
+              ? interpolate_cubic_ends<Real, 2>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp)
+          : dim == 1
+              ? interpolate_cubic_ends<Real, 1>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp)
+              : interpolate_cubic_ends<Real>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp);
       if (done) return bspline<Real>(std::move(knots), std::move(cp), dim);
     }
   } else {
@@ -278,6 +365,10 @@ template <scalar Real>
 ///
 /// Collocation rows (values, then derivative rows at the ends) are solved by Gaussian
 /// elimination with partial pivoting inside the band; build O(n p^2 dim) time, O(n p) memory.
+/// Cubic splines whose interior knots are the data sites (knot_placement::scipy without end
+/// derivatives, or with one derivative of order 1 or 2 at each end) have a totally positive,
+/// tridiagonal system after its end rows, solved without pivoting (stable for such matrices)
+/// in O(n dim) time and n extra values; the result agrees with the pivoting solve to rounding.
 /// Exact for exact Real. With knot_placement::scipy the result equals SciPy 1.10's
 /// make_interp_spline(x, y, k=degree, bc_type=...) (see docs/interpolation_and_fitting.md).
 /// @param x  finite, strictly increasing (the message says duplicate or unsorted, and where)

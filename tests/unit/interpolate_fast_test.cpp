@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The cubic fast path of interpolate() (detail/interpolate_cubic.hpp) against the generic
-// banded path: same control points, same span lookup, same errors.
+// The cubic fast paths of interpolate() (detail/interpolate_cubic.hpp) against the generic
+// banded path: the pivoting window path gives the same control points, span lookup and errors;
+// the not-a-knot path (tridiagonal, no pivoting, from both ends) the same control points to
+// rounding.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@
 #include <span>
 #include <splinekit/interpolate.hpp>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -53,6 +56,64 @@ void expect_same(std::span<const T> fast, std::span<const T> generic) {
     EXPECT_NEAR(fast[i], generic[i], tol) << "i = " << i;
 }
 
+// The tridiagonal paths (not-a-knot, and one derivative at each end) solve the same system
+// as the generic path by another elimination (no pivoting, no row scaling, from both ends,
+// basis values at the knots in closed form), so the two agree to rounding, not bit for bit.
+// Both are backward stable for these matrices, but their forward errors scale with the
+// condition number, which random 1-D chord parameters make large (steps of 1e-7 next to 1e-2:
+// both paths then err by 1e-4 in float). So the claim tested is accuracy, against the same
+// system solved by the generic path in a wider type (double for float, long double for
+// double): the fast result's error is at most 4 times the generic one's plus 16 eps of the
+// largest control point. Observed in these tests: with 2-D to 4-D points both errors stay
+// below 5 eps; in the 1-D cases whose generic error exceeds 16 eps (up to 500 eps) the fast
+// error is 0.06 to 3 times the generic one. Independently of the conditioning, the result
+// must interpolate the data to a few eps (backward error, expect_interpolates).
+template <class T>
+using wider = std::conditional_t<std::is_same_v<T, float>, double, long double>;
+
+template <class T>
+void expect_as_accurate(std::span<const T> fast, std::span<const T> generic, std::span<const T> u,
+                        std::span<const T> pts, std::size_t dim,
+                        const splinekit::interpolation_options<T>& o) {
+  using W = wider<T>;
+  ASSERT_EQ(fast.size(), generic.size());
+  const std::vector<W> uw(u.begin(), u.end()), pw(pts.begin(), pts.end());
+  splinekit::interpolation_options<W> ow;
+  ow.degree = o.degree;
+  ow.placement = o.placement;
+  ow.knots.assign(o.knots.begin(), o.knots.end());
+  for (const auto& e : o.start) ow.start.push_back({e.order, {e.value.begin(), e.value.end()}});
+  for (const auto& e : o.end) ow.end.push_back({e.order, {e.value.begin(), e.value.end()}});
+  const auto ref =
+      splinekit::detail::interpolate_checked<W>(uw, pw, dim, ow, interpolation_solver::generic);
+  const auto r = ref.control_points();
+  ASSERT_EQ(r.size(), fast.size());
+  W scale(0), ef(0), eg(0);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    scale = std::max(scale, std::abs(r[i]));
+    ef = std::max(ef, std::abs(W(fast[i]) - r[i]));
+    eg = std::max(eg, std::abs(W(generic[i]) - r[i]));
+  }
+  EXPECT_LE(ef, 4 * eg + 16 * W(std::numeric_limits<T>::epsilon()) * scale)
+      << "generic error " << eg << ", scale " << scale;
+}
+
+// |s(u_i) - p_i| <= 16 eps max|c|: the solve's residual plus de Boor's rounding.
+template <class T>
+void expect_interpolates(const splinekit::bspline<T>& s, std::span<const T> u,
+                         std::span<const T> pts) {
+  const std::size_t dim = s.dim();
+  T scale(0);
+  for (const T v : s.control_points()) scale = std::max(scale, std::abs(v));
+  const T tol = 16 * std::numeric_limits<T>::epsilon() * scale;
+  std::vector<T> out(dim);
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    s.eval(u[i], out);
+    for (std::size_t c = 0; c < dim; ++c)
+      EXPECT_NEAR(out[c], pts[i * dim + c], tol) << "i = " << i << " c = " << c;
+  }
+}
+
 TYPED_TEST(interpolate_fast_test, equals_the_generic_path) {
   using T = TypeParam;
   for (const std::size_t dim : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}})
@@ -76,9 +137,161 @@ TYPED_TEST(interpolate_fast_test, equals_the_generic_path) {
                                                                    interpolation_solver::generic);
           expect_same<T>(cp, g.control_points());
           const auto s = splinekit::interpolate_curve<T>(pts, dim, kind, o);
-          expect_same<T>(s.control_points(), g.control_points());
+          // Not-a-knot knots (SciPy's, and the averaged ones of uniform parameters wherever the
+          // average of three equally spaced values rounds to the middle one) take the
+          // tridiagonal path from 8 points on; smaller systems take this one.
+          if (n >= 8 && splinekit::detail::is_not_a_knot_cubic<T>(knots, u)) {
+            expect_as_accurate<T>(s.control_points(), g.control_points(), u, pts, dim, o);
+            expect_interpolates<T>(s, u, pts);
+          } else {
+            expect_same<T>(s.control_points(), g.control_points());
+          }
           EXPECT_EQ(s.knots(), g.knots());
         }
+}
+
+TYPED_TEST(interpolate_fast_test, not_a_knot_path_applies_to_scipy_knots) {
+  using T = TypeParam;
+  for (const std::size_t dim : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}})
+    for (const std::size_t n : {std::size_t{6}, std::size_t{7}, std::size_t{8}, std::size_t{9},
+                                std::size_t{10}, std::size_t{11}, std::size_t{64}, std::size_t{65},
+                                std::size_t{130}, std::size_t{131}, std::size_t{2000}}) {
+      SCOPED_TRACE(::testing::Message() << "dim " << dim << " n " << n);
+      const auto pts = random_points<T>(n, dim, static_cast<unsigned>(n * 11 + dim));
+      const auto u = splinekit::curve_parameters<T>(pts, dim, splinekit::parameterization::chord);
+      const auto scipy = splinekit::interpolation_knots<T>(u, 3, knot_placement::scipy);
+      const auto avg = splinekit::interpolation_knots<T>(u, 3, knot_placement::averaging);
+      EXPECT_EQ(splinekit::detail::is_not_a_knot_cubic<T>(scipy, u), n >= 6);
+      EXPECT_FALSE(splinekit::detail::is_not_a_knot_cubic<T>(avg, u));
+      std::vector<T> cp;
+      const bool done = splinekit::detail::interpolate_cubic_not_a_knot<T>(scipy, u, pts, dim, cp);
+      EXPECT_EQ(done, n >= 8);  // smaller systems are left to the pivoting window path
+      if (!done) continue;
+      splinekit::interpolation_options<T> o;
+      o.placement = knot_placement::scipy;
+      const auto g =
+          splinekit::detail::interpolate_checked<T>(u, pts, dim, o, interpolation_solver::generic);
+      expect_as_accurate<T>(cp, g.control_points(), u, pts, dim, o);
+      // Exact ends: the first and last control points are the first and last points.
+      for (std::size_t c = 0; c < dim; ++c) {
+        EXPECT_EQ(cp[c], pts[c]);
+        EXPECT_EQ(cp[(n - 1) * dim + c], pts[(n - 1) * dim + c]);
+      }
+      expect_interpolates<T>(splinekit::bspline<T>(scipy, cp, dim), u, pts);
+    }
+}
+
+TYPED_TEST(interpolate_fast_test, end_derivative_path_equals_the_generic_path) {
+  // One derivative condition of order 1 or 2 at each end (SciPy's 'clamped' and 'natural'),
+  // every datum a knot: a tridiagonal system solved like the not-a-knot one (tolerances as
+  // there), and the end conditions hold.
+  using T = TypeParam;
+  for (const std::size_t dim : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}})
+    for (const std::size_t n : {std::size_t{6}, std::size_t{7}, std::size_t{8}, std::size_t{65},
+                                std::size_t{66}, std::size_t{2000}})
+      for (const int o0 : {1, 2})
+        for (const int o1 : {1, 2}) {
+          SCOPED_TRACE(::testing::Message()
+                       << "dim " << dim << " n " << n << " orders " << o0 << " " << o1);
+          const auto pts = random_points<T>(n, dim, static_cast<unsigned>(n * 13 + dim));
+          const auto u =
+              splinekit::curve_parameters<T>(pts, dim, splinekit::parameterization::chord);
+          splinekit::interpolation_options<T> o;
+          o.placement = knot_placement::scipy;
+          std::vector<T> v0(dim), v1(dim);
+          for (std::size_t c = 0; c < dim; ++c) {
+            v0[c] = T(0.5) - T(c);
+            v1[c] = T(c) * T(0.25);
+          }
+          o.start = {{o0, v0}};
+          o.end = {{o1, v1}};
+          const auto knots = splinekit::interpolation_knots<T>(u, 3, knot_placement::scipy, 1, 1);
+          ASSERT_TRUE(splinekit::detail::is_augmented_cubic<T>(knots, u));
+          std::vector<T> cp;
+          ASSERT_TRUE(
+              splinekit::detail::interpolate_cubic_ends<T>(knots, u, pts, dim, o0, v0, o1, v1, cp));
+          const auto g = splinekit::detail::interpolate_checked<T>(u, pts, dim, o,
+                                                                   interpolation_solver::generic);
+          expect_as_accurate<T>(cp, g.control_points(), u, pts, dim, o);
+          const auto s =
+              splinekit::interpolate_curve<T>(pts, dim, splinekit::parameterization::chord, o);
+          expect_as_accurate<T>(s.control_points(), g.control_points(), u, pts, dim, o);
+          EXPECT_EQ(s.knots(), g.knots());
+          expect_interpolates<T>(s, u, pts);
+          // The end conditions, relative to the size of that derivative of the generic result.
+          std::vector<T> ds(3 * dim), dg(3 * dim);
+          for (const T at : {T(0), T(1)}) {
+            const int ord = at == T(0) ? o0 : o1;
+            const auto& want = at == T(0) ? v0 : v1;
+            s.derivatives(at, 2, ds);
+            g.derivatives(at, 2, dg);
+            for (std::size_t c = 0; c < dim; ++c) {
+              const std::size_t k = static_cast<std::size_t>(ord) * dim + c;
+              T scale(1);
+              for (std::size_t j = 0; j < dim; ++j)
+                scale = std::max(scale, std::abs(dg[static_cast<std::size_t>(ord) * dim + j]));
+              // The derivative sums control points times 1/h^ord: rounding grows like the sum.
+              T big(0);
+              for (const T q : g.control_points()) big = std::max(big, std::abs(q));
+              const T h = u[1] - u[0] < u[n - 1] - u[n - 2] ? u[1] - u[0] : u[n - 1] - u[n - 2];
+              T amp = big / (ord == 1 ? h : h * h);
+              EXPECT_NEAR(ds[k], want[c],
+                          256 * std::numeric_limits<T>::epsilon() * std::max(scale, amp));
+            }
+          }
+        }
+}
+
+TEST(interpolate_fast, other_end_conditions_take_the_generic_path) {
+  // Two conditions at one end: no tridiagonal structure; the fast path must not claim it.
+  const auto pts = random_points<double>(50, 2, 5);
+  const auto u = splinekit::curve_parameters<double>(pts, 2, splinekit::parameterization::chord);
+  splinekit::interpolation_options<double> o;
+  o.placement = knot_placement::averaging;
+  o.start = {{1, {0.0, 1.0}}, {2, {0.0, 0.0}}};
+  const auto s =
+      splinekit::interpolate_curve<double>(pts, 2, splinekit::parameterization::chord, o);
+  const auto g =
+      splinekit::detail::interpolate_checked<double>(u, pts, 2, o, interpolation_solver::generic);
+  expect_same<double>(s.control_points(), g.control_points());
+  // Order 3 at the ends: left to the generic path as well.
+  o.placement = knot_placement::scipy;
+  o.start = {{3, {0.0, 1.0}}};
+  o.end = {{3, {1.0, 0.0}}};
+  std::vector<double> cp;
+  const auto k = splinekit::interpolation_knots<double>(u, 3, knot_placement::scipy, 1, 1);
+  EXPECT_FALSE(splinekit::detail::interpolate_cubic_ends<double>(k, u, pts, 2, 3, o.start[0].value,
+                                                                 3, o.end[0].value, cp));
+}
+
+TEST(interpolate_fast, not_a_knot_reproduces_cubics) {
+  // A cubic polynomial is its own not-a-knot interpolant, on any knots.
+  const std::size_t n = 50;
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = static_cast<double>(i) / static_cast<double>(n - 1);
+    x[i] = v * v;  // uneven spacing
+    y[i] = 1 - 2 * x[i] + 3 * x[i] * x[i] * x[i];
+  }
+  const auto s = splinekit::interpolate<double>(x, y, 1, {.placement = knot_placement::scipy});
+  for (double v = 0; v <= 1; v += 1.0 / 256)
+    EXPECT_NEAR(s(v)[0], 1 - 2 * v + 3 * v * v * v, 1e-14) << "v = " << v;
+}
+
+TEST(interpolate_fast, not_a_knot_on_an_uneven_mesh) {
+  // Steps from 1e-9 to 1 side by side: the collocation matrix is totally positive whatever
+  // the mesh, so the elimination without pivoting still interpolates to rounding.
+  std::vector<double> x{0}, y;
+  for (std::size_t i = 1; i < 40; ++i)
+    x.push_back(x.back() + (i % 7 == 3 ? 1.0 : 1e-9 * static_cast<double>(i)));
+  for (std::size_t i = 0; i < x.size(); ++i) y.push_back(std::sin(3.0 * static_cast<double>(i)));
+  splinekit::interpolation_options<double> o;
+  o.placement = knot_placement::scipy;
+  const auto s = splinekit::interpolate<double>(x, y, 1, o);
+  const auto g =
+      splinekit::detail::interpolate_checked<double>(x, y, 1, o, interpolation_solver::generic);
+  expect_interpolates<double>(s, x, y);
+  expect_interpolates<double>(g, x, y);
 }
 
 TYPED_TEST(interpolate_fast_test, span_walk_equals_find_span) {

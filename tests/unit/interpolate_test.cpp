@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <splinekit/interpolate.hpp>
 #include <splinekit/rational.hpp>
 #include <vector>
@@ -128,4 +129,90 @@ TEST(interpolate, errors) {
   }
   EXPECT_THROW((void)splinekit::interpolate<double>(x, std::vector<double>{0, 1, 0}, 1),
                splinekit::invalid_input);
+}
+
+namespace {
+// Chord (or centripetal) parameters by the scaled formula |d| = m sqrt(sum (d_c / m)^2),
+// m = max |d_c|, which neither overflows nor underflows.
+std::vector<double> scaled_parameters(const std::vector<double>& p, std::size_t dim,
+                                      bool centripetal) {
+  const std::size_t n = p.size() / dim;
+  std::vector<double> u(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) {
+    double m = 0, s = 0;
+    for (std::size_t c = 0; c < dim; ++c)
+      m = std::max(m, std::abs(p[i * dim + c] - p[(i - 1) * dim + c]));
+    for (std::size_t c = 0; c < dim; ++c) {
+      const double r = (p[i * dim + c] - p[(i - 1) * dim + c]) / m;
+      s += r * r;
+    }
+    const double d = m * std::sqrt(s);
+    u[i] = u[i - 1] + (centripetal ? std::sqrt(d) : d);
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) u[i] /= u[n - 1];
+  u[n - 1] = 1;
+  return u;
+}
+}  // namespace
+
+TEST(interpolate, chord_parameters_agree_with_the_scaled_formula_at_any_scale) {
+  // The fast path squares differences directly; far from overflow and underflow it agrees
+  // with the scaled formula to rounding, and near them (1e300, 1e-300) curve_parameters takes
+  // the scaled path. Every result is finite, strictly increasing, from 0 to 1.
+  std::vector<double> base;
+  for (int i = 0; i < 600; ++i) base.push_back(std::sin(0.7 * i) + 0.01 * i);
+  for (const std::size_t dim : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{5}})
+    for (const double scale : {1.0, 1e150, 1e300, 1e-150, 1e-300, 1e-310})
+      for (const bool centripetal : {false, true}) {
+        SCOPED_TRACE(::testing::Message() << "dim " << dim << " scale " << scale);
+        std::vector<double> p(base.begin(), base.begin() + static_cast<long>(dim * 100));
+        for (double& v : p) v *= scale;
+        const auto u = splinekit::curve_parameters<double>(
+            p, dim,
+            centripetal ? splinekit::parameterization::centripetal
+                        : splinekit::parameterization::chord);
+        const auto r = scaled_parameters(p, dim, centripetal);
+        ASSERT_EQ(u.size(), r.size());
+        EXPECT_EQ(u.front(), 0.0);
+        EXPECT_EQ(u.back(), 1.0);
+        for (std::size_t i = 0; i < u.size(); ++i) {
+          EXPECT_NEAR(u[i], r[i], 8 * std::numeric_limits<double>::epsilon()) << "i = " << i;
+          if (i > 0) {
+            EXPECT_GT(u[i], u[i - 1]) << "i = " << i;
+          }
+        }
+      }
+}
+
+TEST(interpolate, chord_parameters_name_bad_points) {
+  const auto chord = splinekit::parameterization::chord;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double bad : {inf, -inf, nan}) {
+    std::vector<double> p{0, 0, 1, 1, 2, 0, 3, 1, 4, 0};
+    p[7] = bad;
+    try {
+      (void)splinekit::curve_parameters<double>(p, 2, chord);
+      FAIL();
+    } catch (const splinekit::invalid_input& e) {
+      EXPECT_THAT(e.what(), HasSubstr("points[3][1] = "));
+      EXPECT_THAT(e.what(), HasSubstr("is not finite"));
+    }
+  }
+  try {  // equal consecutive points in the middle of a long 3-D sequence
+    std::vector<double> p;
+    for (int i = 0; i < 300; ++i) p.insert(p.end(), {double(i), std::sin(double(i)), 0.0});
+    p[3 * 200] = p[3 * 199];
+    p[3 * 200 + 1] = p[3 * 199 + 1];
+    (void)splinekit::interpolate_curve<double>(p, 3, chord,
+                                               {.placement = splinekit::knot_placement::scipy});
+    FAIL();
+  } catch (const splinekit::invalid_input& e) {
+    EXPECT_THAT(e.what(), HasSubstr("points[199] and points[200] are equal"));
+  }
+  {  // far-apart points: the squares overflow, the scaled lengths do not
+    const std::vector<double> p{0, 0, 1e200, 0, 1e200, 1e200};
+    const auto u = splinekit::curve_parameters<double>(p, 2, chord);
+    EXPECT_EQ(u, (std::vector<double>{0, 0.5, 1}));
+  }
 }
