@@ -2,11 +2,13 @@
 // The lane construction of long cubic splines (cubic_spline.hpp, detail::cubic_spline_lanes):
 // Thomas' chains split across 8 lanes, each started early from a guess and verified bit for
 // bit, against the serial sweep (the same function with the lanes switched off, itself
-// compared with the plain assembly in cubic_stream_test.cpp). Knobs shrink the warmups and
-// blocks so that every recomputation path runs: a lane's forward chain, a lane's back
-// substitution, a whole block at the end, and chains of such repairs.
+// compared with the plain assembly in cubic_stream_test.cpp; in FMA builds, where the two
+// may be contracted differently, against another lane configuration). Knobs shrink the
+// warmups and blocks so that every recomputation path runs: a lane's forward chain, a lane's
+// back substitution, a whole block at the end, and chains of such repairs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -48,6 +50,36 @@ using cubic_test::data;
 using cubic_test::ends;
 using cubic_test::make_data;
 
+// True when the build contracts multiply-adds (FMA): the serial sweep and the lanes are then
+// different code that the compiler may contract differently, so that their last bits may
+// differ; every lane configuration still agrees with every other, bit for bit.
+#ifdef __FP_FAST_FMA
+constexpr bool fused = true;
+#else
+constexpr bool fused = false;
+#endif
+// Whether cubic_spline takes the lanes for `points` points and `cols` columns under t.
+bool uses_lanes(std::size_t points, std::size_t cols, const detail::cubic_lane_tuning& t) {
+#ifdef SPLINEKIT_CUBIC_LANES
+  const std::size_t k = (std::max<std::size_t>(t.lane_rows, 1) + 7) / 8 * 8;
+  return cols >= 1 && cols <= 3 && points >= t.min_points &&
+         points - 1 > 1 + std::min(t.back_warmup, k) + 8 * k;
+#else
+  (void)points;
+  (void)cols;
+  (void)t;
+  return false;
+#endif
+}
+// What a build under t must equal bit for bit: the serial sweep, or (FMA builds, when t takes
+// the lanes) another lane configuration (forward chains converged, back substitution not:
+// lanes and blocks recomputed).
+detail::cubic_lane_tuning reference(std::size_t points, std::size_t cols,
+                                    const detail::cubic_lane_tuning& t) {
+  if (fused && uses_lanes(points, cols, t)) return tuned(8, 64, 8);
+  return serial();
+}
+
 template <class Real>
 void expect_same(const splinekit::ppoly<Real>& got, const splinekit::ppoly<Real>& want,
                  const std::string& what) {
@@ -77,8 +109,9 @@ TEST(CubicLanes, DefaultKnobsBitIdenticalToSerialSweep) {
       for (const auto& lo : all)
         for (const auto& hi : all) {
           if (points > 50000 && (lo.kind != hi.kind || &lo != &all[1])) continue;  // natural
-          const auto want = build(d, cols, lo, hi, serial());
-          const auto got = build(d, cols, lo, hi, detail::cubic_lane_tuning{});
+          const detail::cubic_lane_tuning t{};
+          const auto want = build(d, cols, lo, hi, reference(points, cols, t));
+          const auto got = build(d, cols, lo, hi, t);
           expect_same(got, want,
                       "cols " + std::to_string(cols) + " points " + std::to_string(points) +
                           " ends " + std::to_string(static_cast<int>(lo.kind)) + "/" +
@@ -100,7 +133,7 @@ TEST(CubicLanes, ForcedRecomputationsStayBitIdentical) {
       const auto all = ends(cols);
       for (const auto& lo : all)
         for (const auto& hi : {all[0], all[1], all[4]}) {
-          const auto want = build(d, cols, lo, hi, serial());
+          const auto want = build(d, cols, lo, hi, reference(points, cols, cases[0]));
           for (const auto& t : cases)
             expect_same(build(d, cols, lo, hi, t), want,
                         "cols " + std::to_string(cols) + " points " + std::to_string(points) +
@@ -115,12 +148,12 @@ TEST(CubicLanes, WildStepsAndFloat) {
   for (std::size_t cols : {1U, 3U}) {
     const auto d = make_data<double>(60000, cols, 99 + cols, true);
     const auto nat = cubic_end<double>::natural();
-    const auto want = build(d, cols, nat, nat, serial());
+    const auto want = build(d, cols, nat, nat, reference(60000, cols, tuned(8, 4, 4)));
     expect_same(build(d, cols, nat, nat, detail::cubic_lane_tuning{}), want, "wild");
     expect_same(build(d, cols, nat, nat, tuned(8, 4, 4)), want, "wild, short warmups");
     const auto f = make_data<float>(30000, cols, 5 + cols);
     const auto fn = cubic_end<float>::natural();
-    const auto fw = build(f, cols, fn, fn, serial());
+    const auto fw = build(f, cols, fn, fn, reference(30000, cols, tuned(8, 0, 0)));
     expect_same(build(f, cols, fn, fn, detail::cubic_lane_tuning{}), fw, "float");
     expect_same(build(f, cols, fn, fn, tuned(8, 0, 0)), fw, "float, no warmups");
   }
@@ -132,7 +165,7 @@ TEST(CubicLanes, CurvesMoveTheirParameters) {
   const auto nat = cubic_end<double>::natural();
   for (const auto& t : {detail::cubic_lane_tuning{}, tuned(8, 0, 0)}) {
     splinekit::ppoly<double> want = [&] {
-      const knobs k(serial());
+      const knobs k(reference(20000, 3, t));
       return splinekit::cubic_spline_curve(d.y, 3, splinekit::cubic_parameterization::centripetal,
                                            nat, nat);
     }();
