@@ -291,6 +291,12 @@ template <scalar Real>
                                      : interpolate_cubic_not_a_knot<Real>(knots, x, y, dim, cp);
         if (done) return bspline<Real>(std::move(knots), std::move(cp), dim);
       }
+      // Any other cubic knots: banded elimination without pivoting (totally positive).
+      const bool banded = dim == 3   ? interpolate_cubic_banded<Real, 3>(knots, x, y, cp)
+                          : dim == 2 ? interpolate_cubic_banded<Real, 2>(knots, x, y, cp)
+                          : dim == 1 ? interpolate_cubic_banded<Real, 1>(knots, x, y, cp)
+                                     : false;
+      if (banded) return bspline<Real>(std::move(knots), std::move(cp), dim);
       const bool done = dim == 3   ? interpolate_cubic_values<Real, 3>(knots, x, y, dim, cp)
                         : dim == 2 ? interpolate_cubic_values<Real, 2>(knots, x, y, dim, cp)
                         : dim == 1 ? interpolate_cubic_values<Real, 1>(knots, x, y, dim, cp)
@@ -368,7 +374,9 @@ template <scalar Real>
 /// Cubic splines whose interior knots are the data sites (knot_placement::scipy without end
 /// derivatives, or with one derivative of order 1 or 2 at each end) have a totally positive,
 /// tridiagonal system after its end rows, solved without pivoting (stable for such matrices)
-/// in O(n dim) time and n extra values; the result agrees with the pivoting solve to rounding.
+/// in O(n dim) time and n extra values; other cubic ones without end derivatives in 1 to 3
+/// dimensions a totally positive banded one, also solved without pivoting. The results agree
+/// with the pivoting solve's to rounding (both backward stable).
 /// Exact for exact Real. With knot_placement::scipy the result equals SciPy 1.10's
 /// make_interp_spline(x, y, k=degree, bc_type=...) (see docs/interpolation_and_fitting.md).
 /// @param x  finite, strictly increasing (the message says duplicate or unsorted, and where)

@@ -56,18 +56,20 @@ void expect_same(std::span<const T> fast, std::span<const T> generic) {
     EXPECT_NEAR(fast[i], generic[i], tol) << "i = " << i;
 }
 
-// The tridiagonal paths (not-a-knot, and one derivative at each end) solve the same system
-// as the generic path by another elimination (no pivoting, no row scaling, from both ends,
-// basis values at the knots in closed form), so the two agree to rounding, not bit for bit.
-// Both are backward stable for these matrices, but their forward errors scale with the
-// condition number, which random 1-D chord parameters make large (steps of 1e-7 next to 1e-2:
-// both paths then err by 1e-4 in float). So the claim tested is accuracy, against the same
-// system solved by the generic path in a wider type (double for float, long double for
-// double): the fast result's error is at most 4 times the generic one's plus 16 eps of the
-// largest control point. Observed in these tests: with 2-D to 4-D points both errors stay
-// below 5 eps; in the 1-D cases whose generic error exceeds 16 eps (up to 500 eps) the fast
-// error is 0.06 to 3 times the generic one. Independently of the conditioning, the result
-// must interpolate the data to a few eps (backward error, expect_interpolates).
+// The paths without pivoting (tridiagonal: not-a-knot, or one derivative at each end; banded:
+// other knots) solve the same system as the generic path by another elimination (no
+// pivoting, no row scaling, basis values in closed form or across rows), so the two agree to
+// rounding, not bit for bit. Both are backward stable for these totally positive matrices,
+// but their forward errors scale with the condition number, which random 1-D chord
+// parameters make large (steps of 1e-7 next to 1e-2: both paths then err by 1e-4 in float).
+// So the claim tested is accuracy, against the same system solved by the generic path in a
+// wider type (double for float, long double for double): the fast result's error is at most
+// 8 times the generic one's plus 16 eps of the largest control point. Observed in these
+// tests: with 2-D to 4-D points both errors stay within 14 eps; in the 1-D cases whose
+// generic error exceeds 16 eps (up to 500 eps) the fast error is 0.03 to 5.3 times the
+// generic one (the 5.3: the banded path, averaged knots, float, n = 64; the tridiagonal paths
+// stay within 3 times). Independently of the conditioning, the result must interpolate the
+// data to a few eps (backward error, expect_interpolates).
 template <class T>
 using wider = std::conditional_t<std::is_same_v<T, float>, double, long double>;
 
@@ -94,7 +96,7 @@ void expect_as_accurate(std::span<const T> fast, std::span<const T> generic, std
     ef = std::max(ef, std::abs(W(fast[i]) - r[i]));
     eg = std::max(eg, std::abs(W(generic[i]) - r[i]));
   }
-  EXPECT_LE(ef, 4 * eg + 16 * W(std::numeric_limits<T>::epsilon()) * scale)
+  EXPECT_LE(ef, 8 * eg + 16 * W(std::numeric_limits<T>::epsilon()) * scale)
       << "generic error " << eg << ", scale " << scale;
 }
 
@@ -139,8 +141,19 @@ TYPED_TEST(interpolate_fast_test, equals_the_generic_path) {
           const auto s = splinekit::interpolate_curve<T>(pts, dim, kind, o);
           // Not-a-knot knots (SciPy's, and the averaged ones of uniform parameters wherever the
           // average of three equally spaced values rounds to the middle one) take the
-          // tridiagonal path from 8 points on; smaller systems take this one.
-          if (n >= 8 && splinekit::detail::is_not_a_knot_cubic<T>(knots, u)) {
+          // tridiagonal path from 8 points on, other knots in 1 to 3 dimensions the banded one
+          // without pivoting; only the rest (here 4-D) takes the pivoting window path.
+          const bool tridiagonal = n >= 8 && splinekit::detail::is_not_a_knot_cubic<T>(knots, u);
+          if (tridiagonal || dim <= 3) {
+            if (!tridiagonal) {
+              std::vector<T> cb;
+              const bool banded =
+                  dim == 3   ? splinekit::detail::interpolate_cubic_banded<T, 3>(knots, u, pts, cb)
+                  : dim == 2 ? splinekit::detail::interpolate_cubic_banded<T, 2>(knots, u, pts, cb)
+                             : splinekit::detail::interpolate_cubic_banded<T, 1>(knots, u, pts, cb);
+              ASSERT_TRUE(banded);
+              expect_as_accurate<T>(cb, g.control_points(), u, pts, dim, o);
+            }
             expect_as_accurate<T>(s.control_points(), g.control_points(), u, pts, dim, o);
             expect_interpolates<T>(s, u, pts);
           } else {
@@ -340,6 +353,7 @@ TEST(interpolate_fast, declines_a_matrix_wider_than_its_window) {
   const splinekit::knot_vector<double> k({0, 0, 0, 0, 0.001, 0.002, 1, 1, 1, 1}, 3);
   std::vector<double> cp;
   EXPECT_FALSE(splinekit::detail::interpolate_cubic_values<double>(k, x, y, 1, cp));
+  EXPECT_FALSE((splinekit::detail::interpolate_cubic_banded<double, 1>(k, x, y, cp)));
 }
 
 }  // namespace

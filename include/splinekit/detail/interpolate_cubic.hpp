@@ -6,6 +6,8 @@
 //   back substitution on a compact U. It performs the floating-point operations of the
 //   generic path (basis_derivatives + banded_lu_solve) in the same order, so the control
 //   points agree bit for bit wherever the compiler contracts both alike (tested).
+// * interpolate_cubic_banded (values only, any knots, 1 to 3 dimensions): the same system by
+//   banded elimination without pivoting (totally positive), agreeing to rounding.
 // * interpolate_cubic_not_a_knot (values only) and interpolate_cubic_ends (one derivative of
 //   order 1 or 2 at each end), for knots at the data sites (SciPy's choices): the system is
 //   tridiagonal after its end rows, totally positive, and solved without pivoting from both
@@ -255,6 +257,96 @@ template <std::floating_point Real, std::size_t Dim = 0>
       s -= r[2] * b[2 * d + c];
       s -= r[3] * b[3 * d + c];
       b[c] = s / r[0];
+    }
+  }
+  return true;
+}
+
+/// Control points of the cubic B-spline on any knots through (x[i], y[i]) (values only,
+/// knots.count() == x.size(), Dim > 0), written to `cp`, by banded Gaussian elimination
+/// without pivoting or row scaling. A B-spline collocation matrix at increasing sites is
+/// totally positive (de Boor, "A Practical Guide to Splines", ch. XIII), so this is stable
+/// (de Boor and Pinkus, Numer. Math. 27, 1977) and keeps the band: L within the rows' three
+/// subdiagonals, U within three superdiagonals. Returns false (cp unspecified), leaving the
+/// answer to interpolate_cubic_values, when a row's first column is not in i - 3 .. i or a
+/// pivot is not above pivot_tolerance(6) (rows have entries in [0, 1] summing to 1, so that
+/// is above tol times the row's scale). The result agrees with the pivoting paths' to
+/// rounding. Basis values 64 rows at a time (cubic_basis across rows vectorizes); U keeps 3
+/// values per row, the right-hand sides are eliminated in cp itself.
+template <std::floating_point Real, std::size_t Dim>
+[[nodiscard]] bool interpolate_cubic_banded(const knot_vector<Real>& knots, std::span<const Real> x,
+                                            std::span<const Real> y, std::vector<Real>& cp) {
+  static_assert(Dim != 0);
+  constexpr std::size_t d = Dim;
+  const std::size_t n = x.size();
+  if (knots.degree() != 3 || knots.count() != n || n < 4) return false;
+  const Real* t = knots.values().data();
+  const Real tol = pivot_tolerance<Real>(6);
+  cp.resize(n * d);
+  scratch_buffer<std::array<Real, 3>> u(n);  // U's superdiagonals (unit diagonal)
+  // The previous three rows of U and their right-hand sides; rows before 0 are zero.
+  std::array<std::array<Real, 3>, 3> us{};
+  std::array<std::array<Real, d>, 3> gs{};
+  span_walker<Real> walk(knots);
+  constexpr std::size_t block = 64;
+  std::array<std::size_t, block> first{};
+  std::array<std::array<Real, block>, 6> kn{};
+  // Each row's basis values between three zeros on each side, so that the window row is
+  // read at an offset (a variable-index store would keep it out of registers).
+  std::array<std::array<Real, 10>, block> bv{};
+  bool ok = true;
+  for (std::size_t b0 = 0; b0 < n; b0 += block) {
+    const std::size_t m = std::min(block, n - b0);
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::size_t i = b0 + q, sp = walk.next(x[i]);
+      ok = ok && sp + 3 >= i + 3 && sp <= i + 3;  // first column sp - 3 in i - 3 .. i
+      first[q] = sp + 3 - i - 3;                  // window position of the first entry, 0..3
+      for (std::size_t j = 0; j < 6; ++j) kn[j][q] = t[sp + j - 2];
+    }
+    if (!ok) return false;
+    for (std::size_t q = 0; q < m; ++q) {
+      std::array<Real, 4> v;
+      const std::array<Real, 6> kq{kn[0][q], kn[1][q], kn[2][q], kn[3][q], kn[4][q], kn[5][q]};
+      cubic_basis(kq.data(), 2, x[b0 + q], v.data());
+      for (std::size_t j = 0; j < 4; ++j) bv[q][3 + j] = v[j];
+    }
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::size_t i = b0 + q;
+      // Row i on columns i - 3 .. i + 3.
+      std::array<Real, 7> r;
+      const Real* src = bv[q].data() + 3 - first[q];
+      for (std::size_t k = 0; k < 7; ++k) r[k] = src[k];
+      std::array<Real, d> g;
+      for (std::size_t c = 0; c < d; ++c) g[c] = y[i * d + c];
+      for (std::size_t j = 0; j < 3; ++j) {  // columns i - 3 + j with U's rows i - 3 + j
+        const Real f = r[j];
+        for (std::size_t k = 0; k < 3; ++k) r[j + 1 + k] -= f * us[j][k];
+        for (std::size_t c = 0; c < d; ++c) g[c] -= f * gs[j][c];
+      }
+      const Real piv = r[3];
+      ok = ok && piv > tol;
+      const Real inv = Real(1) / piv;
+      us[0] = us[1];
+      us[1] = us[2];
+      us[2] = {r[4] * inv, r[5] * inv, r[6] * inv};
+      gs[0] = gs[1];
+      gs[1] = gs[2];
+      for (std::size_t c = 0; c < d; ++c) gs[2][c] = g[c] * inv;
+      u[i] = us[2];
+      for (std::size_t c = 0; c < d; ++c) cp[i * d + c] = gs[2][c];
+    }
+    if (!ok) return false;
+  }
+  // Back substitution; rows past the last are zero. The term of c_{i+1}, the chain, last.
+  std::array<std::array<Real, d>, 3> cs{};  // c_{i+1}, c_{i+2}, c_{i+3}
+  for (std::size_t i = n; i-- > 0;) {
+    const std::array<Real, 3> w = u[i];
+    for (std::size_t c = 0; c < d; ++c) {
+      const Real v = cp[i * d + c] - w[2] * cs[2][c] - w[1] * cs[1][c] - w[0] * cs[0][c];
+      cs[2][c] = cs[1][c];
+      cs[1][c] = cs[0][c];
+      cs[0][c] = v;
+      cp[i * d + c] = v;
     }
   }
   return true;
