@@ -495,9 +495,10 @@ inline void add_w5(std::vector<bench_case>& r, std::size_t n, const char* varian
   c.build = true;
   c.reps = n > 10000 ? 5 : 7;
   c.note = v == "chord-notaknot"
-               ? "interpolate_curve(chord, knot_placement::scipy): banded collocation solve"
+               ? "interpolate_curve(chord, knot_placement::scipy): tridiagonal collocation solve "
+                 "from both ends, no pivoting"
            : v == "chord-knotavg-clamped"
-               ? "interpolate_curve(chord, knot_placement::averaging)"
+               ? "interpolate_curve(chord, knot_placement::averaging): banded, no pivoting"
                : "interpolate_curve(uniform, scipy knots, natural ends: 2nd derivative 0)";
   c.setup = [st, n] { st->pts = w5_points(n); };
   c.run = [st, v] {
