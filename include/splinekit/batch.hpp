@@ -59,7 +59,8 @@ struct batch_options {
 /// s = u - x_k (the ppoly layout) and a segment locator over the domain, so each point
 /// costs O(1) to locate plus one Horner step per coefficient. Blocks of non-decreasing
 /// parameters walk the segments instead (no search at all). Kernels are specialised for
-/// cubic pieces in 1..4 dimensions; other orders and dimensions use a generic loop.
+/// cubic pieces in 1..4 dimensions and quadratic ones in 3 (derivatives of cubic curves);
+/// other orders and dimensions use a generic loop.
 ///
 /// Guarantees:
 /// - ppoly: bit-for-bit the values of ppoly::eval (same Horner sequence, same coefficient

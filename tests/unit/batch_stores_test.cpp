@@ -85,7 +85,7 @@ TYPED_TEST(stores_typed, EveryPathGivesTheSameBitsWhateverTheStores) {
   using Real = TypeParam;
   for (std::size_t dim :
        {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}, std::size_t{5}})
-    for (std::size_t order : {std::size_t{2}, std::size_t{4}})
+    for (std::size_t order : {std::size_t{2}, std::size_t{3}, std::size_t{4}})
       for (bool uniform : {true, false}) {
         const unsigned seed = static_cast<unsigned>(dim * 10 + order + (uniform ? 100 : 0));
         // few segments: long sorted runs (the 3-D direct kernel, heads and tails of every

@@ -230,15 +230,18 @@ inline void eval_run(const segment_table<Real>& t, std::size_t k, const Real* u,
 }
 
 #if defined(SPLINEKIT_AVX512_KERNELS)
-/// eval_run for cubic pieces in 3 dimensions, written with non-temporal stores: 8 points at a
-/// time, their x, y and z Horner sums (the same operations as horner<4, 3>, written with
+/// eval_run for quadratic (O = 3) or cubic (O = 4) pieces in 3 dimensions, written with
+/// non-temporal stores: 8 points at a time, their x, y and z Horner sums (the same operations
+/// as horner<O, 3>, written with
 /// the vector type's operators so that the build contracts them exactly as it contracts the
 /// scalar code) interleaved into three whole 64-byte lines. Points before the first aligned
 /// line and after the last one use plain stores. The caller fences (stream_fence).
+template <std::size_t O>
 inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, const double* u,
                              std::size_t n, double* out) {
+  static_assert(O == 3 || O == 4);
   constexpr std::uintptr_t ahead_bytes = 2048 * sizeof(double);  // one batch_block
-  const double* a = t.a + k * 12;
+  const double* a = t.a + k * O * 3;
   const double xk = t.x[k];
   std::size_t i = 0;
   if (reinterpret_cast<std::uintptr_t>(out) % 8 == 0)
@@ -246,10 +249,10 @@ inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, cons
   else
     i = n;
   const std::size_t head = std::min(i, n);
-  for (std::size_t q = 0; q < head; ++q) horner<4, 3>(a, u[q] - xk, out + 3 * q, 4, 3);
+  for (std::size_t q = 0; q < head; ++q) horner<O, 3>(a, u[q] - xk, out + 3 * q, O, 3);
   if (head < n) {
-    __m512d c[12];
-    for (std::size_t j = 0; j < 12; ++j) c[j] = _mm512_set1_pd(a[j]);
+    __m512d c[O * 3];
+    for (std::size_t j = 0; j < O * 3; ++j) c[j] = _mm512_set1_pd(a[j]);
     const __m512d x0 = _mm512_set1_pd(xk);
     const __m512i i0 = _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10);
     const __m512i z0 = _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0);
@@ -266,10 +269,8 @@ inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, cons
       const __m512d sv = _mm512_loadu_pd(u + i) - x0;
       __m512d v[3];
       for (std::size_t cc = 0; cc < 3; ++cc) {
-        __m512d w = c[9 + cc];
-        w = w * sv + c[6 + cc];
-        w = w * sv + c[3 + cc];
-        w = w * sv + c[cc];
+        __m512d w = c[(O - 1) * 3 + cc];
+        for (std::size_t j = O - 1; j-- > 0;) w = w * sv + c[j * 3 + cc];
         v[cc] = w;
       }
       double* o = out + 3 * i;
@@ -281,7 +282,7 @@ inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, cons
                                                           0x92, z2, v[2]));
     }
   }
-  for (; i < n; ++i) horner<4, 3>(a, u[i] - xk, out + 3 * i, 4, 3);
+  for (; i < n; ++i) horner<O, 3>(a, u[i] - xk, out + 3 * i, O, 3);
 }
 #endif
 
@@ -388,7 +389,8 @@ inline void eval_sorted_walk(const segment_table<Real>& t, const Real* u, std::s
   }
 }
 
-/// NT: runs of cubic 3-D pieces are written with non-temporal stores (eval_run_stream3).
+/// NT: runs of quadratic and cubic 3-D pieces are written with non-temporal stores
+/// (eval_run_stream3).
 template <std::size_t O, std::size_t D, bool NT = false, std::floating_point Real>
 inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t m, Real* out) {
   const std::size_t d = D ? D : t.dim;
@@ -411,8 +413,8 @@ inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t
       e = static_cast<std::size_t>(std::lower_bound(u + lo + 1, u + hi, end) - u);
     }
 #if defined(SPLINEKIT_AVX512_KERNELS)
-    if constexpr (NT && O == 4 && D == 3 && std::is_same_v<Real, double>)
-      eval_run_stream3(t, k, u + j, e - j, out + j * d);
+    if constexpr (NT && (O == 3 || O == 4) && D == 3 && std::is_same_v<Real, double>)
+      eval_run_stream3<O>(t, k, u + j, e - j, out + j * d);
     else
 #endif
       eval_run<O, D>(t, k, u + j, e - j, out + j * d);
@@ -743,7 +745,8 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
     const Real* ub = check_block(u + i, m, dom, policy, tmp.data(), i, sorted);
     if constexpr (streamable) {
 #if defined(SPLINEKIT_AVX512_KERNELS)
-      if constexpr (O == 4 && (D == 1 || D == 3) && std::is_same_v<Real, double>) {
+      if constexpr (((O == 4 && (D == 1 || D == 3)) || (O == 3 && D == 3)) &&
+                    std::is_same_v<Real, double>) {
         // sorted blocks write their lines directly: long 3-D runs (eval_run_stream3) and
         // 1-D walks (eval_walk8_cubic1); other run shapes keep plain stores
         if (stream && sorted) {
@@ -769,10 +772,14 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
     if (stream) stream_fence();
 }
 
-/// Dispatch to the kernels specialised for order 4 (cubic) and dim 1..4, else generic.
+/// Dispatch to the kernels specialised for order 4 (cubic) and dim 1..4, and for order 3 in
+/// 3 dimensions (the derivative of a cubic curve), else generic.
 template <std::floating_point Real>
 void eval_table(const segment_table<Real>& t, const Real* u, std::size_t begin, std::size_t end,
                 Real* out, interval<Real> dom, boundary policy, bool stream = false) {
+  // quadratic 3-D pieces: the first derivative of a cubic curve (W2)
+  if (t.order == 3 && t.dim == 3)
+    return eval_table_range<3, 3>(t, u, begin, end, out, dom, policy, stream);
   if (t.order == 4) {
     switch (t.dim) {
       case 1:
