@@ -382,7 +382,10 @@ template <std::floating_point Real>
 inline void cubic_basis_at_knots(const Real* t, std::size_t i0, std::size_t m, Real* lo, Real* mid,
                                  Real* hi, Real* r3) noexcept {
   const Real* k0 = t + i0 + 2;
-  for (std::size_t q = 0; q <= m; ++q) r3[q] = Real(1) / (k0[q + 1] - k0[q - 2]);
+  // k0 - 2 + q, not k0[q - 2]: q - 2 would wrap around as an unsigned offset (UB, found by
+  // fuzz_construct)
+  const Real* km2 = k0 - 2;
+  for (std::size_t q = 0; q <= m; ++q) r3[q] = Real(1) / (k0[q + 1] - km2[q]);
   for (std::size_t q = 0; q < m; ++q) {
     const Real* k = k0 + q;
     const Real h0 = k[1] - k[0], hm = k[0] - k[-1], inv = Real(1) / (k[1] - k[-1]);
@@ -480,8 +483,10 @@ template <std::floating_point Real, std::size_t Dim>
     const Real piv = B[0] - A[0] * w[m - 1] - C[0] * w[m + 1];
     if (!(ok && piv > tol)) return false;
     Real* gm = g + m * d;
+    const Real* gp = g + (m - 1) * d;  // not gm[c - d]: c - d wraps around (UB; fuzz_construct)
+    const Real* gn = g + (m + 1) * d;
     for (std::size_t c = 0; c < d; ++c) {
-      gm[c] = (py[(m - yoff) * d + c] - A[0] * gm[c - d] - C[0] * gm[c + d]) / piv;
+      gm[c] = (py[(m - yoff) * d + c] - A[0] * gp[c] - C[0] * gn[c]) / piv;
       if constexpr (Dim != 0) gt[c] = gb[c] = gm[c];
     }
   }
@@ -540,10 +545,12 @@ template <std::floating_point Real, std::size_t Dim = 0>
   // Rows 2 .. n - 3: x_i = t_{i+2}.
   if (!twisted_knot_rows<Real, Dim>(t, py, 0, d, 2, n - 3, s12, s13, s21, s20, g, w, tol))
     return false;
+  Real* gl = g + (n - 2) * d;
+  const Real* gl1 = g + (n - 3) * d;  // rows n - 3 and n - 4 (not gl[c - d]: c - d wraps)
+  const Real* gl2 = g + (n - 4) * d;
   for (std::size_t c = 0; c < d; ++c) {
     g[d + c] = g[d + c] - s12 * g[2 * d + c] - s13 * g[3 * d + c];
-    Real* gl = g + (n - 2) * d;
-    gl[c] = gl[c] - s21 * gl[c - d] - s20 * gl[c - 2 * d];
+    gl[c] = gl[c] - s21 * gl1[c] - s20 * gl2[c];
   }
   return true;
 }
