@@ -184,12 +184,7 @@ class batch_evaluator {
     if (u.empty()) return;
     const bool stream = stream_output(u.size(), o);
     detail::parallel_chunks(u.size(), o.threads, [&](std::size_t b, std::size_t e) {
-      if (rational_) {
-        eval_rational(u.data(), b, e, out.data(), o.policy);
-      } else {
-        detail::eval_table(table_, u.data(), b, e, out.data(), dom_, o.policy, stream);
-        if (fallback_count_ != 0) redo_fallback(u.data(), b, e, out.data(), o.policy);
-      }
+      eval_span(u.data(), b, e, out.data(), o.policy, stream);
     });
   }
 
@@ -242,11 +237,35 @@ class batch_evaluator {
 
   // n parameters u[0, n) (already generated, e.g. by eval_grid) into out.
   void eval_range(const Real* u, std::size_t n, Real* out, boundary policy, bool stream) const {
+    eval_span(u, 0, n, out, policy, stream);
+  }
+
+  // u[begin, end) into out (indices into both; errors name them).
+  void eval_span(const Real* u, std::size_t begin, std::size_t end, Real* out, boundary policy,
+                 bool stream) const {
     if (rational_) {
-      eval_rational(u, 0, n, out, policy);
+      eval_rational(u, begin, end, out, policy);
+    } else if (fallback_count_ == table_.segments) {
+      eval_by_curve(u, begin, end, out, policy);  // above max_taylor_degree: no table at all
     } else {
-      detail::eval_table(table_, u, 0, n, out, dom_, policy, stream);
-      if (fallback_count_ != 0) redo_fallback(u, 0, n, out, policy);
+      detail::eval_table(table_, u, begin, end, out, dom_, policy, stream);
+      if (fallback_count_ != 0) redo_fallback(u, begin, end, out, policy);
+    }
+  }
+
+  // Every point by the curve itself (all spans fall back, e.g. above max_taylor_degree): the
+  // blocks are checked as the table kernels check them (same errors, same clamping), then
+  // evaluated as redo_fallback does, without first evaluating the all-zero table (K12's
+  // double work).
+  void eval_by_curve(const Real* u, std::size_t begin, std::size_t end, Real* out,
+                     boundary policy) const {
+    std::array<Real, detail::batch_block> tmp;
+    for (std::size_t i0 = begin; i0 < end; i0 += detail::batch_block) {
+      const std::size_t n = std::min(detail::batch_block, end - i0);
+      bool sorted = false;
+      const Real* ub = detail::check_block(u + i0, n, dom_, policy, tmp.data(), i0, sorted);
+      for (std::size_t j = 0; j < n; ++j)
+        fallback_point(ub[j], curve_order_, out + (i0 + j) * dim_);
     }
   }
 

@@ -258,6 +258,47 @@ TEST(stores, GridOnCurvesAndPolicies) {
   }
 }
 
+// Above max_taylor_degree every span is evaluated by the curve itself, and the all-zero
+// table is no longer evaluated first: the same values as the curve, the same checks.
+TEST(stores, HighDegreeCurvesAreEvaluatedByTheCurveWithTheSameChecks) {
+  std::vector<double> knots(13, 0.0), cps(40);
+  for (int j = 1; j <= 27; ++j) knots.push_back(double(j) / 28.0);
+  knots.resize(knots.size() + 13, 1.0);
+  for (std::size_t i = 0; i < cps.size(); ++i) cps[i] = std::cos(3.0 * double(i));
+  const splinekit::bspline<double> c(12, knots, cps, 1);
+  const batch_evaluator<double> ev(c), d1(c, 1);
+  ASSERT_EQ(ev.fallback_segments(), ev.segments());
+  auto u = random_values<double>(5000, 3, 0.0, 1.0);
+  u[0] = 0.0;
+  u[1] = 1.0;
+  std::vector<double> got(u.size()), want(1), dgot(u.size());
+  ev(u, got, {.threads = 2});
+  d1(u, dgot);
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    c.eval(u[i], want);
+    ASSERT_EQ(got[i], want[0]) << "u = " << u[i];
+    ASSERT_EQ(dgot[i], c.derivative(u[i], 1)[0]) << "u = " << u[i];
+  }
+  // clamp evaluates at the nearest end; errors name the index
+  std::vector<double> outside{-0.5, 0.25, 1.5}, o3(3);
+  ev(outside, o3, {.policy = boundary::clamp});
+  EXPECT_EQ(o3[0], c(0.0)[0]);
+  EXPECT_EQ(o3[2], c(1.0)[0]);
+  try {
+    ev(outside, o3);
+    ADD_FAILURE() << "no error";
+  } catch (const splinekit::out_of_domain& e) {
+    EXPECT_THAT(e.what(), HasSubstr("u[0] = -0.5 is outside the domain [0, 1]"));
+  }
+  outside[1] = std::numeric_limits<double>::quiet_NaN();
+  try {
+    ev(outside, o3, {.policy = boundary::extrapolate});
+    ADD_FAILURE() << "no error";
+  } catch (const splinekit::out_of_domain& e) {
+    EXPECT_THAT(e.what(), HasSubstr("u[1] = nan is not finite"));
+  }
+}
+
 TEST(stores, GridErrors) {
   const auto p = random_ppoly<double>(10, 4, 2, true, 1);  // domain [0, 5]
   const batch_evaluator<double> ev(p);
