@@ -177,10 +177,7 @@ class batch_evaluator {
 
   /// Evaluates at every u[i] into out[i * dim() + c].
   void operator()(std::span<const Real> u, std::span<Real> out, batch_options o = {}) const {
-    if (out.size() / dim_ < u.size())
-      throw invalid_input(detail::cat("out has ", out.size(), " values; ", u.size(),
-                                      " parameters in ", dim_, " dimensions need ",
-                                      u.size() * dim_));
+    check_out(u.size(), out);
     if (u.empty()) return;
     const bool stream = stream_output(u.size(), o);
     detail::parallel_chunks(u.size(), o.threads, [&](std::size_t b, std::size_t e) {
@@ -203,9 +200,7 @@ class batch_evaluator {
         !detail::is_finite(Real(hi - lo)))
       throw invalid_input(detail::cat("eval_grid: the range [", lo, ", ", hi,
                                       "] must be finite, with lo <= hi and hi - lo finite"));
-    if (out.size() / dim_ < m)
-      throw invalid_input(detail::cat("out has ", out.size(), " values; ", m, " parameters in ",
-                                      dim_, " dimensions need ", m * dim_));
+    check_out(m, out);
     if (o.policy == boundary::error && !(dom_.contains(lo) && dom_.contains(hi)))
       throw out_of_domain(detail::cat("eval_grid: the range [", lo, ", ", hi,
                                       "] is outside the domain [", dom_.lo, ", ", dom_.hi, "]"));
@@ -218,8 +213,8 @@ class batch_evaluator {
       for (std::size_t i0 = b; i0 < e; i0 += detail::batch_block) {
         const std::size_t n = std::min(detail::batch_block, e - i0);
         for (std::size_t j = 0; j < n; ++j) u[j] = lo + width * (static_cast<Real>(i0 + j) / last);
-        if (i0 + n == m) u[n - 1] = hi;  // also m = 1: 0 / 0 is replaced by hi = lo
-        eval_range(u.data(), n, out.data() + i0 * dim_, o.policy, stream);
+        if (i0 + n == m) u[n - 1] = m == 1 ? lo : hi;  // m = 1: not 0 / 0
+        eval_span(u.data(), 0, n, out.data() + i0 * dim_, o.policy, stream);
       }
     });
   }
@@ -235,9 +230,11 @@ class batch_evaluator {
            (o.stores == batch_stores::automatic && m * dim_ * sizeof(Real) >= batch_stream_bytes);
   }
 
-  // n parameters u[0, n) (already generated, e.g. by eval_grid) into out.
-  void eval_range(const Real* u, std::size_t n, Real* out, boundary policy, bool stream) const {
-    eval_span(u, 0, n, out, policy, stream);
+  // out must hold n points.
+  void check_out(std::size_t n, std::span<Real> out) const {
+    if (out.size() / dim_ < n)
+      throw invalid_input(detail::cat("out has ", out.size(), " values; ", n, " parameters in ",
+                                      dim_, " dimensions need ", n * dim_));
   }
 
   // u[begin, end) into out (indices into both; errors name them).
@@ -245,27 +242,9 @@ class batch_evaluator {
                  bool stream) const {
     if (rational_) {
       eval_rational(u, begin, end, out, policy);
-    } else if (fallback_count_ == table_.segments) {
-      eval_by_curve(u, begin, end, out, policy);  // above max_taylor_degree: no table at all
     } else {
       detail::eval_table(table_, u, begin, end, out, dom_, policy, stream);
       if (fallback_count_ != 0) redo_fallback(u, begin, end, out, policy);
-    }
-  }
-
-  // Every point by the curve itself (all spans fall back, e.g. above max_taylor_degree): the
-  // blocks are checked as the table kernels check them (same errors, same clamping), then
-  // evaluated as redo_fallback does, without first evaluating the all-zero table (K12's
-  // double work).
-  void eval_by_curve(const Real* u, std::size_t begin, std::size_t end, Real* out,
-                     boundary policy) const {
-    std::array<Real, detail::batch_block> tmp;
-    for (std::size_t i0 = begin; i0 < end; i0 += detail::batch_block) {
-      const std::size_t n = std::min(detail::batch_block, end - i0);
-      bool sorted = false;
-      const Real* ub = detail::check_block(u + i0, n, dom_, policy, tmp.data(), i0, sorted);
-      for (std::size_t j = 0; j < n; ++j)
-        fallback_point(ub[j], curve_order_, out + (i0 + j) * dim_);
     }
   }
 

@@ -220,6 +220,8 @@ TYPED_TEST(stores_typed, GridMatchesOperatorAtTheSameParameters) {
     ev.eval_grid({mid, mid}, 1, one);
     ev(std::vector<Real>{mid}, want);
     EXPECT_EQ(one, want);
+    ev.eval_grid({mid, dom.hi}, 1, one);
+    EXPECT_EQ(one, want) << "m = 1 evaluates at lo, not hi";
     std::vector<Real> none;
     EXPECT_NO_THROW(ev.eval_grid({dom.lo, dom.hi}, 0, none));
   }

@@ -229,18 +229,29 @@ inline void eval_run(const segment_table<Real>& t, std::size_t k, const Real* u,
   }
 }
 
+/// Parameters checked and evaluated together (check_block, eval_table_range).
+inline constexpr std::size_t batch_block = 2048;
+
 #if defined(SPLINEKIT_AVX512_KERNELS)
+/// Prefetches the parameter one block past p (an integer address: it may lie past the array,
+/// where a prefetch is harmless), so that the next block's check finds it in the cache: W1
+/// sorted from a cold cache 2.1 -> 1.6 ns per point.
+inline void prefetch_next_block(const double* p) noexcept {
+  _mm_prefetch(reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(p) +
+                                             batch_block * sizeof(double)),
+               _MM_HINT_T0);
+}
+
 /// eval_run for quadratic (O = 3) or cubic (O = 4) pieces in 3 dimensions, written with
 /// non-temporal stores: 8 points at a time, their x, y and z Horner sums (the same operations
-/// as horner<O, 3>, written with
-/// the vector type's operators so that the build contracts them exactly as it contracts the
-/// scalar code) interleaved into three whole 64-byte lines. Points before the first aligned
-/// line and after the last one use plain stores. The caller fences (stream_fence).
+/// as horner<O, 3>, written with the vector type's operators so that the build contracts
+/// them exactly as it contracts the scalar code) interleaved into three whole 64-byte lines. Points
+/// before the first aligned line and after the last one use plain stores. The caller fences
+/// (stream_fence).
 template <std::size_t O>
 inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, const double* u,
                              std::size_t n, double* out) {
   static_assert(O == 3 || O == 4);
-  constexpr std::uintptr_t ahead_bytes = 2048 * sizeof(double);  // one batch_block
   const double* a = t.a + k * O * 3;
   const double xk = t.x[k];
   std::size_t i = 0;
@@ -248,9 +259,8 @@ inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, cons
     while (i < n && reinterpret_cast<std::uintptr_t>(out + 3 * i) % 64 != 0) ++i;
   else
     i = n;
-  const std::size_t head = std::min(i, n);
-  for (std::size_t q = 0; q < head; ++q) horner<O, 3>(a, u[q] - xk, out + 3 * q, O, 3);
-  if (head < n) {
+  for (std::size_t q = 0; q < i; ++q) horner<O, 3>(a, u[q] - xk, out + 3 * q, O, 3);
+  if (i < n) {
     __m512d c[O * 3];
     for (std::size_t j = 0; j < O * 3; ++j) c[j] = _mm512_set1_pd(a[j]);
     const __m512d x0 = _mm512_set1_pd(xk);
@@ -261,11 +271,7 @@ inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, cons
     const __m512i i2 = _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0);
     const __m512i z2 = _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7);
     for (; i + 8 <= n; i += 8) {
-      // The next block's parameters (an integer address: it may lie past the array, where
-      // a prefetch is harmless): W1 sorted from a cold cache 2.1 -> 1.6 ns per point.
-      _mm_prefetch(
-          reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(u + i) + ahead_bytes),
-          _MM_HINT_T0);
+      prefetch_next_block(u + i);
       const __m512d sv = _mm512_loadu_pd(u + i) - x0;
       __m512d v[3];
       for (std::size_t cc = 0; cc < 3; ++cc) {
@@ -302,7 +308,6 @@ inline std::size_t eval_walk8_cubic1(const segment_table<double>& t, const doubl
                                      double* out, std::size_t k) {
   const std::size_t last = t.segments - 1;
   constexpr double inf = std::numeric_limits<double>::infinity();
-  constexpr std::uintptr_t ahead_bytes = 2048 * sizeof(double);  // one batch_block
   const double* x = t.x;
   const double* a = t.a;
   auto xb = [&](std::size_t j) { return j <= last ? x[j] : inf; };  // interior breakpoint j
@@ -323,9 +328,7 @@ inline std::size_t eval_walk8_cubic1(const segment_table<double>& t, const doubl
       }
       continue;
     }
-    _mm_prefetch(
-        reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(u + i) + ahead_bytes),
-        _MM_HINT_T0);  // the next block's parameters, as in eval_run_stream3
+    prefetch_next_block(u + i);
     const __m512d v = _mm512_loadu_pd(u + i);
     const double* r0 = a + k * 4;
     __m512d xk = _mm512_set1_pd(x[k]);
@@ -569,7 +572,6 @@ inline void eval_random_records(const segment_table<Real>& t, const Real* u, std
 }
 
 // ---------------------------------------------------------------- checks, blocks, threads
-inline constexpr std::size_t batch_block = 2048;
 
 /// Checks a block against the domain and the policy (NaN always throws). Returns the
 /// parameters to use: u itself, or a clamped copy in `tmp`. `sorted` says whether they are
@@ -709,11 +711,6 @@ inline void stream_fence() noexcept {
 #endif
 }
 
-/// Points per staged piece when streaming: a whole block (at most 4 values per point on the
-/// streaming path: 64 KB of double, L2-resident), so that the random kernels' prefetches
-/// run ahead across the whole block as they do without staging.
-inline constexpr std::size_t stream_piece = batch_block;
-
 /// One checked block's kernels: sorted walk, record-based random access, or plain random.
 template <std::size_t O, std::size_t D, std::floating_point Real>
 inline void eval_block(const segment_table<Real>& t, const Real* ub, std::size_t m, bool sorted,
@@ -738,7 +735,9 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
   const std::size_t d = D ? D : t.dim;
   std::array<Real, batch_block> tmp;
   constexpr bool streamable = D != 0 && D <= 4 && can_stream<Real>();
-  std::array<Real, streamable ? stream_piece * D : 1> stage;
+  // A whole block is staged (at most 4 values per point: 64 KB of double, L2-resident), so
+  // that the random kernels' prefetches run ahead across the block as they do unstaged.
+  std::array<Real, streamable ? batch_block * D : 1> stage;
   for (std::size_t i = begin; i < end; i += batch_block) {
     const std::size_t m = std::min(batch_block, end - i);
     bool sorted = false;
@@ -758,11 +757,8 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
       // Sorted blocks otherwise keep plain stores: staging them measured slower (W3 eval-sorted,
       // dim 1, short runs: 2.9 -> 3.3 ns per point); random blocks gain (W3u 12.4 -> 11.5).
       if (stream && !sorted) {
-        for (std::size_t j = 0; j < m; j += stream_piece) {
-          const std::size_t n = std::min(stream_piece, m - j);
-          eval_block<O, D>(t, ub + j, n, sorted, stage.data());
-          stream_copy(out + (i + j) * D, stage.data(), n * D);
-        }
+        eval_block<O, D>(t, ub, m, sorted, stage.data());
+        stream_copy(out + i * D, stage.data(), m * D);
         continue;
       }
     }
