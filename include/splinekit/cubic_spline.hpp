@@ -746,7 +746,8 @@ template <std::size_t C, scalar Real, class Validate>
                                   lbad, tail_row)) {
           if (!ok) validate();
           if (copy_x) owned_x.push_back(x[n]);
-          if (lbad != 0) return ppoly<Real>(std::move(owned_x), std::move(coef), 4, cols);
+          if (lbad != 0)
+            return checked_hermite_ppoly(std::move(owned_x), std::move(coef), cols, "cubic_spline");
           return ppoly<Real>(ppoly_trusted{}, std::move(owned_x), std::move(coef), 4, cols);
         }
         coef.clear();  // a pivot of rows 1..n-1 failed: the serial sweep reports it
@@ -827,9 +828,10 @@ template <std::size_t C, scalar Real, class Validate>
     for (std::size_t c = 0; c < cols; ++c) s[next * cols + c] = s[c];
     len = next;
   }
-  // Coefficients can overflow for valid input (a huge value over a tiny span): the checked
-  // constructor then reports the first one, as it always did.
-  if (bad != 0) return ppoly<Real>(std::move(owned_x), std::move(coef), 4, cols);
+  // Coefficients can overflow for valid input (a huge value over a tiny span): reported as
+  // numerical_error naming the first such segment.
+  if (bad != 0)
+    return checked_hermite_ppoly(std::move(owned_x), std::move(coef), cols, "cubic_spline");
   return ppoly<Real>(ppoly_trusted{}, std::move(owned_x), std::move(coef), 4, cols);
 }
 
@@ -921,8 +923,10 @@ template <scalar Real>
                                      std::span<Real>(s.data(), n * cols), cols);
   }
   for (std::size_t c = 0; c < cols; ++c) s[n * cols + c] = s[c];
-  if (owned_x.empty()) return detail::hermite_ppoly(x, y, std::span<const Real>(s), cols);
-  return detail::hermite_ppoly(std::move(owned_x), y, std::span<const Real>(s), cols);
+  if (owned_x.empty())
+    return detail::hermite_ppoly(x, y, std::span<const Real>(s), cols, "cubic_spline");
+  return detail::hermite_ppoly(std::move(owned_x), y, std::span<const Real>(s), cols,
+                               "cubic_spline");
 }
 
 }  // namespace detail

@@ -128,7 +128,7 @@ template <scalar Real>
     d[c] = detail::pchip_end_slope(h(0), h(1), m(0), m(1));
     d[n * cols + c] = detail::pchip_end_slope(h(n - 1), h(n - 2), m(n - 1), m(n - 2));
   }
-  return detail::hermite_ppoly(x, y, std::span<const Real>(d), cols);
+  return detail::hermite_ppoly(x, y, std::span<const Real>(d), cols, "pchip");
 }
 template <scalar Real>
 [[nodiscard]] ppoly<Real> pchip(const std::vector<Real>& x, const std::vector<Real>& y,
@@ -158,7 +158,7 @@ template <scalar Real>
                                 std::size_t columns = 1) {
   detail::require_function_data(x, y, columns, 2, "akima");
   const auto t = detail::akima_slopes(x, y, columns, false);
-  return detail::hermite_ppoly(x, y, std::span<const Real>(t), columns);
+  return detail::hermite_ppoly(x, y, std::span<const Real>(t), columns, "akima");
 }
 template <scalar Real>
 [[nodiscard]] ppoly<Real> akima(const std::vector<Real>& x, const std::vector<Real>& y,
@@ -181,7 +181,7 @@ template <scalar Real>
                                  std::size_t columns = 1) {
   detail::require_function_data(x, y, columns, 2, "makima");
   const auto t = detail::akima_slopes(x, y, columns, true);
-  return detail::hermite_ppoly(x, y, std::span<const Real>(t), columns);
+  return detail::hermite_ppoly(x, y, std::span<const Real>(t), columns, "makima");
 }
 template <scalar Real>
 [[nodiscard]] ppoly<Real> makima(const std::vector<Real>& x, const std::vector<Real>& y,

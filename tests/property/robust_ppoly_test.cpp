@@ -8,12 +8,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/detail/cubic_hermite.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/monotone.hpp>
 #include <splinekit/ppoly.hpp>
 #include <string>
 #include <vector>
@@ -136,13 +138,36 @@ TEST(robust_ppoly, cubic_spline_data_errors_precede_end_value_errors) {
   expect_message([&] { (void)sk::cubic_spline<double>(x2, y2, 1); }, data_check(x2, y2, 1));
 }
 
-// Valid data whose coefficients overflow (a large jump over a tiny span): the checked ppoly
-// constructor's error, naming the coefficient, as before the construction skipped it.
+// Valid data whose coefficients overflow (a large jump over a tiny span, K8): numerical_error
+// naming the segment and its width, from every Hermite-form constructor and every path of
+// the cubic spline (serial sweep, lanes, periodic), never invalid_input about a coefficient
+// the caller did not pass.
 TEST(robust_ppoly, cubic_spline_overflowing_coefficients_are_reported) {
+  using testing::HasSubstr;
   const std::vector<double> x{0, 1e-300, 1}, y{0, 1e300, 0};
   EXPECT_THAT([&] { (void)sk::natural_cubic_spline<double>(x, y); },
-              testing::ThrowsMessage<sk::invalid_input>(testing::AllOf(
-                  testing::HasSubstr("coefficients["), testing::HasSubstr("is not finite"))));
+              testing::ThrowsMessage<sk::numerical_error>(testing::AllOf(
+                  HasSubstr("cubic_spline: segment 0 from x = 0 to 1e-300 (width 1e-300)"),
+                  HasSubstr("rescale x"))));
+  EXPECT_THAT([&] { (void)sk::pchip<double>(x, y); },
+              testing::ThrowsMessage<sk::numerical_error>(HasSubstr("pchip: segment 0 ")));
+  EXPECT_THAT([&] { (void)sk::akima<double>(x, y); },
+              testing::ThrowsMessage<sk::numerical_error>(HasSubstr("akima: segment ")));
+  // periodic (cyclic solve, then the shared Hermite step)
+  const std::vector<double> xp{0, 1e-300, 1, 2}, yp{0, 1e300, 0, 0};
+  EXPECT_THAT(
+      [&] {
+        (void)sk::cubic_spline<double>(xp, yp, 1, sk::cubic_end<double>::periodic(),
+                                       sk::cubic_end<double>::periodic());
+      },
+      testing::ThrowsMessage<sk::numerical_error>(HasSubstr("cubic_spline: segment 0 ")));
+  // long input (the lanes), the tiny span deep inside
+  std::vector<double> xl(20000), yl(20000, 0.0);
+  for (std::size_t i = 0; i < xl.size(); ++i) xl[i] = static_cast<double>(i);
+  xl[12345] = std::nextafter(xl[12344], 2e4);  // a span of 1 ulp
+  yl[12345] = 1e300;
+  EXPECT_THAT([&] { (void)sk::natural_cubic_spline<double>(xl, yl); },
+              testing::ThrowsMessage<sk::numerical_error>(HasSubstr("cubic_spline: segment ")));
 }
 
 // The unchecked result is the object the checked constructor builds from the same values.

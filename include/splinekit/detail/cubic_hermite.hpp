@@ -54,13 +54,38 @@ inline void hermite_segment(const Real& h, const Real& y0, const Real& y1, const
   hermite_segment_from_slope(h, y0, Real((y1 - y0) / h), s0, s1, a, stride);
 }
 
+/// The checked ppoly of Hermite cubics (breakpoints x, `cols` columns) whose coefficients
+/// may have overflowed for valid input: a large change of value over a tiny span makes
+/// a_3 ~ dy / h^3 leave the double range although every value of the curve is representable
+/// (K8, docs/robustness.md). That is numerical_error naming the segment, not the checked
+/// constructor's invalid_input about a coefficient the caller never passed; any other
+/// failure of the checked constructor (a span wider than the largest finite value) is its own.
+template <scalar Real>
+[[nodiscard]] ppoly<Real> checked_hermite_ppoly(std::vector<Real> x, std::vector<Real> coef,
+                                                std::size_t cols, std::string_view method) {
+  const std::size_t n = x.size() - 1, seg = 4 * cols;
+  bool widths = true;
+  for (std::size_t k = 0; k < n && widths; ++k) widths = is_finite(Real(x[k + 1] - x[k]));
+  if (widths)
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t j = 0; j < seg; ++j)
+        if (!is_finite(coef[k * seg + j]))
+          throw numerical_error(cat(method, ": segment ", k, " from x = ", x[k], " to ", x[k + 1],
+                                    " (width ", Real(x[k + 1] - x[k]), ") gives ",
+                                    coef[k * seg + j], " as its coefficient of power ", j / cols,
+                                    ": the change of value over so short a span overflows the "
+                                    "piecewise-polynomial form (~ dy / width^3); rescale x"));
+  return ppoly<Real>(std::move(x), std::move(coef), 4, cols);
+}
+
 /// The piecewise cubic Hermite interpolant of (x_i, y_i) with slopes s_i (both point-major,
 /// `cols` values per point), taking the breakpoints by value (moved in, not copied, when the
 /// caller owns them). Inputs already validated. Exact for exact Real. O(n cols) time; the
 /// coefficients are appended to reserved storage (no zero-filled temporary).
 template <scalar Real>
 [[nodiscard]] ppoly<Real> hermite_ppoly(std::vector<Real> x, std::span<const Real> y,
-                                        std::span<const Real> s, std::size_t cols) {
+                                        std::span<const Real> s, std::size_t cols,
+                                        std::string_view method) {
   const std::size_t n = x.size() - 1;
   std::vector<Real> coef;
   coef.reserve(n * 4 * cols);
@@ -83,14 +108,15 @@ template <scalar Real>
       }
     }
   }
-  return ppoly<Real>(std::move(x), std::move(coef), 4, cols);
+  return checked_hermite_ppoly(std::move(x), std::move(coef), cols, method);
 }
 
 /// hermite_ppoly for breakpoints the caller keeps (copied once).
 template <scalar Real>
 [[nodiscard]] ppoly<Real> hermite_ppoly(std::span<const Real> x, std::span<const Real> y,
-                                        std::span<const Real> s, std::size_t cols) {
-  return hermite_ppoly(std::vector<Real>(x.begin(), x.end()), y, s, cols);
+                                        std::span<const Real> s, std::size_t cols,
+                                        std::string_view method) {
+  return hermite_ppoly(std::vector<Real>(x.begin(), x.end()), y, s, cols, method);
 }
 
 }  // namespace splinekit::detail
