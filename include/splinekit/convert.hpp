@@ -13,6 +13,7 @@
 #include <splinekit/bezier.hpp>
 #include <splinekit/bspline.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/storage.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
 #include <splinekit/ppoly.hpp>
@@ -120,7 +121,7 @@ template <scalar Real>
   const std::size_t ord = vals / dim, p = ord - 1;
   std::vector<Real> bx{segments[0].first.lo};
   bx.reserve(segments.size() + 1);
-  std::vector<Real> coef(segments.size() * ord * dim);
+  detail::uninit_vector<Real> coef(segments.size() * ord * dim);  // every value written below
   const auto binom = detail::binomial_row<Real>(p);
   for (std::size_t k = 0; k < segments.size(); ++k) {
     const auto& [iv, cp] = segments[k];

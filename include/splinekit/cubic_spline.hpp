@@ -17,6 +17,8 @@
 #include <span>
 #include <splinekit/detail/cubic_hermite.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/storage.hpp>
+#include <splinekit/detail/stream_store.hpp>
 #include <splinekit/detail/tridiagonal.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -105,6 +107,9 @@ struct cubic_lane_tuning {
   std::size_t warmup = 48;        ///< rows a lane's forward chain starts before its first row
   std::size_t back_warmup = 48;   ///< rows a lane's back substitution starts past its last (<= K)
   std::size_t min_points = 4096;  ///< fewer points: the serial sweep
+  /// Coefficient arrays of at least this many bytes are written with streaming stores (they
+  /// would not stay in the caches anyway); smaller ones stay in the caches for their first use.
+  std::size_t stream_bytes = std::size_t(4) << 20;
 };
 inline cubic_lane_tuning cubic_lane_knobs{};
 
@@ -146,9 +151,9 @@ template <class Real>
 /// reports it.
 template <std::size_t C, class Real, class LastRow>
 [[nodiscard]] bool cubic_spline_lanes(std::span<const Real> x, std::span<const Real> y,
-                                      const Real& ratio0, const Real* rn0, std::vector<Real>& coef,
-                                      std::vector<Real>* xcopy, bool& ok, unsigned& bad,
-                                      LastRow&& last_row) {
+                                      const Real& ratio0, const Real* rn0,
+                                      uninit_vector<Real>& coef, std::vector<Real>* xcopy, bool& ok,
+                                      unsigned& bad, LastRow&& last_row) {
   constexpr std::size_t P = 8, seg = 4 * C;
   using V = cubic_lanes_vec<Real>;
   using M = decltype(V{} > V{});
@@ -277,32 +282,51 @@ template <std::size_t C, class Real, class LastRow>
     ok = ok && good != 0;
   };
 
+  // Long coefficient arrays are written with streaming stores (no read of the lines first),
+  // and not in one burst after each block: a block's coefficients go to `pend` (in L2), and
+  // the next block's forward chains, bound by their divisions while the memory idles, stream
+  // them out a few lines a step (W3 build 9.3 -> 8.0 ms). Coefficients of the tail and of the
+  // verification's recomputations, written after everything pending, go to `coef` directly.
+  const bool stream = can_stream<Real>() && n * seg * sizeof(Real) >= kn.stream_bytes;
+  std::vector<Real> pend(stream ? PK * seg : 0);
+  std::size_t pend_base = 0, pend_at = 0, pend_end = 0;  // coef[pend_at, pend_end) still in pend
+  constexpr std::size_t per_line = 64 / sizeof(Real);
+  const std::size_t line_off = (reinterpret_cast<std::uintptr_t>(coef.data()) / sizeof(Real)) %
+                               per_line;  // coef.data() is reserved: it does not move
+  // Streams at least `values` more values (up to a line boundary of coef), or the rest.
+  auto drain = [&](std::size_t values) {
+    if (pend_at >= pend_end) return;
+    const std::size_t want = (pend_at + values + line_off + per_line - 1) / per_line * per_line;
+    const std::size_t e = std::min(pend_end, want - line_off);
+    stream_copy(coef.data() + pend_at, pend.data() + (pend_at - pend_base), e - pend_at);
+    pend_at = e;
+  };
+  const std::size_t drain_step = (PK * seg + W + K - 1) / (W + K);  // per forward step
+
   // Hermite coefficients of segments B0 .. B0 + cnt - 1 from h[u], slopes sl[c * ls + u]
-  // and s[c * ss + u] (u <= cnt), over the scratch of `coef`; with `append`, `coef` (reserved)
-  // grows 64 segments at a time first (a small fill) and the breakpoints go to `xcopy`.
+  // and s[c * ss + u] (u <= cnt), into `coef` (sized at the start, not filled), or, with
+  // `to_pend`, into `pend` for streaming; with `append`, the breakpoints go to `xcopy`.
   auto hermite = [&](std::size_t B0, std::size_t cnt, const Real* h, const Real* sl, std::size_t ls,
-                     const Real* s, std::size_t ss, bool append) {
+                     const Real* s, std::size_t ss, bool append, bool to_pend) {
     unsigned nf = 0;
     const Real* const yb = y.data() + B0 * C;
-    for (std::size_t u0 = 0; u0 < cnt; u0 += 64) {
-      const std::size_t e = std::min(cnt, u0 + 64);
-      if (append) {
-        coef.resize((B0 + e) * seg);
-        if (xcopy)
-          xcopy->insert(xcopy->end(), x.begin() + static_cast<std::ptrdiff_t>(B0 + u0),
-                        x.begin() + static_cast<std::ptrdiff_t>(B0 + e));
-      }
-      Real* const a = coef.data() + B0 * seg;
-      for (std::size_t u = u0; u < e; ++u)
-        for (std::size_t c = 0; c < C; ++c) {
-          Real* r = a + u * seg;
-          hermite_segment_from_slope(h[u], Real(yb[u * C + c]), Real(sl[c * ls + u]), s[c * ss + u],
-                                     s[c * ss + u + 1], r + c, C);
-          nf |= static_cast<unsigned>(!finite_value(r[C + c])) |
-                static_cast<unsigned>(!finite_value(r[2 * C + c])) |
-                static_cast<unsigned>(!finite_value(r[3 * C + c]));
-        }
+    if (append && xcopy)
+      xcopy->insert(xcopy->end(), x.begin() + static_cast<std::ptrdiff_t>(B0),
+                    x.begin() + static_cast<std::ptrdiff_t>(B0 + cnt));
+    if (to_pend) {
+      pend_base = pend_at = B0 * seg;
+      pend_end = (B0 + cnt) * seg;
     }
+    Real* const a = to_pend ? pend.data() : coef.data() + B0 * seg;
+    for (std::size_t u = 0; u < cnt; ++u)
+      for (std::size_t c = 0; c < C; ++c) {
+        Real* r = a + u * seg;
+        hermite_segment_from_slope(h[u], Real(yb[u * C + c]), Real(sl[c * ls + u]), s[c * ss + u],
+                                   s[c * ss + u + 1], r + c, C);
+        nf |= static_cast<unsigned>(!finite_value(r[C + c])) |
+              static_cast<unsigned>(!finite_value(r[2 * C + c])) |
+              static_cast<unsigned>(!finite_value(r[3 * C + c]));
+      }
     bad |= nf;
   };
 
@@ -336,7 +360,7 @@ template <std::size_t C, class Real, class LastRow>
   };
 
   if (xcopy) xcopy->push_back(x[0]);
-  coef.resize(seg);  // segment 0, written last
+  coef.resize(n * seg);  // no fill (uninit_vector): every value is written below
   Real tr = ratio0, tn[C];
   for (std::size_t c = 0; c < C; ++c) tn[c] = rn0[c];
 
@@ -377,8 +401,11 @@ template <std::size_t C, class Real, class LastRow>
                         ex = nb * sizeof(Real), ey = nb * C * sizeof(Real);
       std::size_t oc = 0, ow = 0, ox = 0, oy = 0;
       auto prefetch = [&] {
-        for (std::size_t k = 0; k < 4; ++k, oc += 64)
-          if (oc < ec) __builtin_prefetch(pc + oc, 1);
+        if (stream)
+          drain(drain_step);
+        else
+          for (std::size_t k = 0; k < 4; ++k, oc += 64)
+            if (oc < ec) __builtin_prefetch(pc + oc, 1);
         if (ow < ew) __builtin_prefetch(pw + ow, 1);
         if (ox < ex) __builtin_prefetch(px + ox, 0);
         for (std::size_t c = 0; c < C; ++c, oy += 64)
@@ -478,8 +505,10 @@ template <std::size_t C, class Real, class LastRow>
         sc[PK] = g[c][P - 1];
       }
     }
-    hermite(B0, PK, hN + W + 1, slN + W + 1, Lp, sN, PK + 1, true);
+    drain(PK * seg);  // the previous block's rest, before `pend` takes this one
+    hermite(B0, PK, hN + W + 1, slN + W + 1, Lp, sN, PK + 1, true, stream);
   }
+  drain(PK * seg);
 
   // The tail: rows BT .. n - 1 serially, row n (the end condition), back substitution from
   // the exact s_n.
@@ -525,7 +554,7 @@ template <std::size_t C, class Real, class LastRow>
       tS[c * tc + tl] = rn[c];
     }
     serial_back(s, tl, tR, tN, tS, tc);
-    hermite(BT, tl, tH, tSl, tc, tS, tc, true);
+    hermite(BT, tl, tH, tSl, tc, tS, tc, true, false);
   }
 
   // Verify each block's guess at its end against the true next slope, right to left; a
@@ -548,7 +577,7 @@ template <std::size_t C, class Real, class LastRow>
         sN[c * (PK + 1) + PK] = next[c];
       }
       serial_back(s, PK, tR, tN, sN, PK + 1);
-      hermite(B0, PK, hN + W + 1, slN + W + 1, Lp, sN, PK + 1, false);
+      hermite(B0, PK, hN + W + 1, slN + W + 1, Lp, sN, PK + 1, false, false);
       for (std::size_t c = 0; c < C; ++c) vq[q * C + c] = sN[c * (PK + 1)];
     }
     for (std::size_t c = 0; c < C; ++c) next[c] = vq[q * C + c];
@@ -568,8 +597,9 @@ template <std::size_t C, class Real, class LastRow>
       s01[2 * c] = s[0];
       s01[2 * c + 1] = next[c];
     }
-    hermite(0, 1, &h0, sl0, 1, s01, 2, false);
+    hermite(0, 1, &h0, sl0, 1, s01, 2, false, false);
   }
+  if (stream) stream_fence();
   return true;
 }
 #endif
@@ -609,7 +639,7 @@ template <std::size_t C, scalar Real, class Validate>
     ok &= finite_value(y1);
     return (y1 - y[k * cols + c]) / h;
   };
-  std::vector<Real> coef;
+  uninit_vector<Real> coef;
   coef.reserve(n * seg);
   const bool copy_x = owned_x.empty();
   if (copy_x) owned_x.reserve(m);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <span>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
@@ -197,7 +198,7 @@ class hermite_spline {
       }
     }
     const std::size_t segs = nk - 1;
-    std::vector<Real> coef(segs * 4 * dim);
+    detail::uninit_vector<Real> coef(segs * 4 * dim);  // every value written below
     const Real two(2), three(3);
     for (std::size_t k = 0; k < segs; ++k) {
       const Real h = x[k + 1] - x[k];

@@ -7,13 +7,17 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <span>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
 #include <splinekit/scalar.hpp>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -51,9 +55,12 @@ struct ppoly_trusted {
 template <scalar Real>
 class ppoly {
  public:
-  ppoly(std::vector<Real> breakpoints, std::vector<Real> coefficients, std::size_t order,
+  /// `coefficients`: a std::vector of Real with any allocator (the library's constructors
+  /// pass one whose growth does not zero-fill, which is moved; any other is copied once).
+  template <class Alloc = std::allocator<Real>>
+  ppoly(std::vector<Real> breakpoints, std::vector<Real, Alloc> coefficients, std::size_t order,
         std::size_t dim)
-      : x_(std::move(breakpoints)), c_(std::move(coefficients)), order_(order), dim_(dim) {
+      : x_(std::move(breakpoints)), c_(take(std::move(coefficients))), order_(order), dim_(dim) {
     if (dim_ == 0) throw invalid_input("dim = 0: a polynomial needs at least one coordinate");
     if (order_ == 0) throw invalid_input("order = 0: a polynomial needs at least one coefficient");
     if (x_.size() < 2)
@@ -84,9 +91,10 @@ class ppoly {
   /// Not API: for constructors that have already established every guarantee the checked
   /// constructor tests (dim, order >= 1; at least 2 finite, strictly increasing breakpoints;
   /// segments * order * dim finite coefficients). Nothing is checked again.
-  ppoly(detail::ppoly_trusted, std::vector<Real> breakpoints, std::vector<Real> coefficients,
-        std::size_t order, std::size_t dim) noexcept
-      : x_(std::move(breakpoints)), c_(std::move(coefficients)), order_(order), dim_(dim) {}
+  template <class Alloc = std::allocator<Real>>
+  ppoly(detail::ppoly_trusted, std::vector<Real> breakpoints, std::vector<Real, Alloc> coefficients,
+        std::size_t order, std::size_t dim)
+      : x_(std::move(breakpoints)), c_(take(std::move(coefficients))), order_(order), dim_(dim) {}
 
   [[nodiscard]] std::size_t segments() const noexcept { return x_.size() - 1; }
   [[nodiscard]] std::size_t order() const noexcept { return order_; }
@@ -149,7 +157,7 @@ class ppoly {
         std::fill(r.c_.begin(), r.c_.end(), Real(0));
         continue;
       }
-      std::vector<Real> d(r.segments() * (r.order_ - 1) * dim_);
+      storage d(r.segments() * (r.order_ - 1) * dim_);  // every value written below
       for (std::size_t k = 0; k < r.segments(); ++k)
         for (std::size_t j = 1; j < r.order_; ++j)
           for (std::size_t c = 0; c < dim_; ++c)
@@ -171,8 +179,17 @@ class ppoly {
   }
 
  private:
+  using storage = detail::uninit_vector<Real>;
+  template <class Alloc>
+  static storage take(std::vector<Real, Alloc>&& v) {
+    if constexpr (std::is_same_v<std::vector<Real, Alloc>, storage>)
+      return std::move(v);
+    else
+      return storage(std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
+  }
+
   std::vector<Real> x_;
-  std::vector<Real> c_;
+  storage c_;
   std::size_t order_;
   std::size_t dim_;
 };

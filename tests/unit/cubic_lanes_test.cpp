@@ -45,6 +45,12 @@ detail::cubic_lane_tuning tuned(std::size_t rows, std::size_t warm, std::size_t 
   t.min_points = 0;
   return t;
 }
+// t with every coefficient array written by streaming stores through the pending buffer
+// (by default only arrays of 4 MiB and more are).
+detail::cubic_lane_tuning streamed(detail::cubic_lane_tuning t) {
+  t.stream_bytes = 0;
+  return t;
+}
 
 using cubic_test::data;
 using cubic_test::ends;
@@ -111,11 +117,12 @@ TEST(CubicLanes, DefaultKnobsBitIdenticalToSerialSweep) {
           if (points > 50000 && (lo.kind != hi.kind || &lo != &all[1])) continue;  // natural
           const detail::cubic_lane_tuning t{};
           const auto want = build(d, cols, lo, hi, reference(points, cols, t));
-          const auto got = build(d, cols, lo, hi, t);
-          expect_same(got, want,
-                      "cols " + std::to_string(cols) + " points " + std::to_string(points) +
-                          " ends " + std::to_string(static_cast<int>(lo.kind)) + "/" +
-                          std::to_string(static_cast<int>(hi.kind)));
+          const std::string what = "cols " + std::to_string(cols) + " points " +
+                                   std::to_string(points) + " ends " +
+                                   std::to_string(static_cast<int>(lo.kind)) + "/" +
+                                   std::to_string(static_cast<int>(hi.kind));
+          expect_same(build(d, cols, lo, hi, t), want, what);
+          expect_same(build(d, cols, lo, hi, streamed(t)), want, what + " streamed");
         }
     }
 }
@@ -134,11 +141,13 @@ TEST(CubicLanes, ForcedRecomputationsStayBitIdentical) {
       for (const auto& lo : all)
         for (const auto& hi : {all[0], all[1], all[4]}) {
           const auto want = build(d, cols, lo, hi, reference(points, cols, cases[0]));
-          for (const auto& t : cases)
-            expect_same(build(d, cols, lo, hi, t), want,
-                        "cols " + std::to_string(cols) + " points " + std::to_string(points) +
-                            " rows " + std::to_string(t.lane_rows) + " warmup " +
-                            std::to_string(t.warmup) + "/" + std::to_string(t.back_warmup));
+          for (const auto& t0 : cases)
+            for (const auto& t : {t0, streamed(t0)})
+              expect_same(build(d, cols, lo, hi, t), want,
+                          "cols " + std::to_string(cols) + " points " + std::to_string(points) +
+                              " rows " + std::to_string(t.lane_rows) + " warmup " +
+                              std::to_string(t.warmup) + "/" + std::to_string(t.back_warmup) +
+                              (t.stream_bytes == 0 ? " streamed" : ""));
         }
     }
 }
@@ -151,11 +160,14 @@ TEST(CubicLanes, WildStepsAndFloat) {
     const auto want = build(d, cols, nat, nat, reference(60000, cols, tuned(8, 4, 4)));
     expect_same(build(d, cols, nat, nat, detail::cubic_lane_tuning{}), want, "wild");
     expect_same(build(d, cols, nat, nat, tuned(8, 4, 4)), want, "wild, short warmups");
+    expect_same(build(d, cols, nat, nat, streamed(detail::cubic_lane_tuning{})), want,
+                "wild, streamed");
     const auto f = make_data<float>(30000, cols, 5 + cols);
     const auto fn = cubic_end<float>::natural();
     const auto fw = build(f, cols, fn, fn, reference(30000, cols, tuned(8, 0, 0)));
     expect_same(build(f, cols, fn, fn, detail::cubic_lane_tuning{}), fw, "float");
     expect_same(build(f, cols, fn, fn, tuned(8, 0, 0)), fw, "float, no warmups");
+    expect_same(build(f, cols, fn, fn, streamed(tuned(8, 0, 0))), fw, "float, streamed");
   }
 }
 

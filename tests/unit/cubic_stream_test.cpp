@@ -93,12 +93,13 @@ std::vector<double> plain_coefficients(const std::vector<double>& x, const std::
       const double h = x[k + 1] - x[k];
       const double sl = (y[(k + 1) * cols + c] - y[k * cols + c]) / h;
       const double s0 = s[k * cols + c], s1 = s[(k + 1) * cols + c];
-      const double t = (s0 + s1 - sl - sl) / h;
+      const double rh = 1.0 / h;  // the Hermite step's one division (cubic_hermite.hpp)
+      const double t = (s0 + s1 - sl - sl) * rh;
       double* a = coef.data() + k * 4 * cols + c;
       a[0] = y[k * cols + c];
       a[cols] = s0;
-      a[2 * cols] = (sl - s0) / h - t;
-      a[3 * cols] = t / h;
+      a[2 * cols] = (sl - s0) * rh - t;
+      a[3 * cols] = t * rh;
     }
   return coef;
 }
