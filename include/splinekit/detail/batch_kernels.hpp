@@ -548,19 +548,22 @@ inline void eval_random_records(const segment_table<Real>& t, const Real* u, std
     return lo;
   };
   // Prefetches that load nothing themselves: the bucket's guess for uniform tables (off by
-  // at most one segment), the bucket's first candidate (its count prefetched earlier) else.
-  constexpr std::size_t far = 64, near = 32;
+  // at most one segment) `ahead` points ahead, the bucket's first candidate (its count
+  // prefetched earlier) `near` ahead else. Uniform tables ask from further ahead, as the
+  // guess needs no earlier load: W3u eval-random 12.7/13.7/13.7 -> 11.3/11.8/12.1 ns per
+  // point with 64 instead of 32 (alternating runs, 2026-12-17; 96: 13.6/12.0/11.8).
+  constexpr std::size_t far = 64, near = 32, ahead = 64;
   for (std::size_t i = 0; i < m; ++i) {
-    if (i + near < m) {
-      if (t.uniform) {
-        const std::size_t b = t.bucket(u[i + near]);
+    if (t.uniform) {
+      if (i + ahead < m) {
+        const std::size_t b = t.bucket(u[i + ahead]);
         // into L2 (locality 2): W3u eval-random 12.9/20.9/21.3/13.6/21.9 -> 12.2/17.8/11.8/
         // 12.4/16.6 ns per point, alternating runs on a loaded machine (load 4-5)
         __builtin_prefetch(rec + (b < last ? b : last) * w, 0, 2);
-      } else {
-        if (i + far < m) __builtin_prefetch(t.below + t.bucket(u[i + far]));
-        __builtin_prefetch(rec + t.below[t.bucket(u[i + near])] * w);
       }
+    } else if (i + near < m) {
+      if (i + far < m) __builtin_prefetch(t.below + t.bucket(u[i + far]));
+      __builtin_prefetch(rec + t.below[t.bucket(u[i + near])] * w);
     }
     const std::size_t k = t.segments == 1 ? 0 : locate(u[i]);
     const Real* r = rec + k * w;
