@@ -28,9 +28,11 @@ template <class Real>
   }
   if (f == output_format::csv) {
     for (const auto& p : points) {
-      std::vector<std::string> s;
-      for (const auto& x : p) s.push_back(format_number(x));
-      out += join(s, ",") + "\n";
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (i > 0) out += ',';
+        append_number(out, p[i]);
+      }
+      out += '\n';
     }
     return out;
   }

@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <system_error>
 
 #include "errors.hpp"
@@ -171,11 +172,19 @@ std::vector<double> parse_parameter_list(std::string_view text, std::string_view
 }
 
 std::string format_number(double x) {
-  if (x == 0) x = 0;  // print -0 as 0
-  return fmt::format("{}", x);
+  std::string s;
+  append_number(s, x);
+  return s;
 }
 
 std::string format_number(const rational& x) { return x.to_string(); }
+
+void append_number(std::string& out, double x) {
+  if (x == 0) x = 0;  // print -0 as 0
+  fmt::format_to(std::back_inserter(out), "{}", x);
+}
+
+void append_number(std::string& out, const rational& x) { out += x.to_string(); }
 
 json_t json_number(double x) {
   if (x == 0) return 0;

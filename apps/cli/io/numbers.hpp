@@ -42,6 +42,9 @@ template <class Real>
 [[nodiscard]] std::string format_number(double x);
 /// "n" or "n/d".
 [[nodiscard]] std::string format_number(const rational& x);
+/// format_number appended to `out` (no string per number: long outputs such as `sample`).
+void append_number(std::string& out, double x);
+void append_number(std::string& out, const rational& x);
 
 /// A JSON number: integers (|x| < 2^53) as JSON integers, others as round-trip doubles.
 [[nodiscard]] json_t json_number(double x);
