@@ -318,11 +318,13 @@ template <std::size_t C, class Real, class LastRow>
       pend_end = (B0 + cnt) * seg;
     }
     Real* const a = to_pend ? pend.data() : coef.data() + B0 * seg;
+    // By products with 1 / h only: where that is not normal a coefficient comes out
+    // non-finite, and the caller reruns the serial sweep, which divides there.
     for (std::size_t u = 0; u < cnt; ++u)
       for (std::size_t c = 0; c < C; ++c) {
         Real* r = a + u * seg;
-        hermite_segment_from_slope(h[u], Real(yb[u * C + c]), Real(sl[c * ls + u]), s[c * ss + u],
-                                   s[c * ss + u + 1], r + c, C);
+        hermite_segment_by_products(Real(Real(1) / h[u]), Real(yb[u * C + c]), Real(sl[c * ls + u]),
+                                    s[c * ss + u], s[c * ss + u + 1], r + c, C);
         nf |= static_cast<unsigned>(!finite_value(r[C + c])) |
               static_cast<unsigned>(!finite_value(r[2 * C + c])) |
               static_cast<unsigned>(!finite_value(r[3 * C + c]));
@@ -760,7 +762,8 @@ template <std::size_t C, scalar Real, class Validate>
         const bool ok0 = ok;
         unsigned lbad = 0;
         const Real ratio0 = prev_ratio;
-        const small rn0 = rp;
+        const small rn0 = rp, sc0 = sc;
+        const Real dxp0 = dxp;
         auto tail_row = [&](const Real& pr, const Real* rl, const Real* sl, const Real& h,
                             Real* out) {
           prev_ratio = pr;
@@ -775,12 +778,19 @@ template <std::size_t C, scalar Real, class Validate>
         if (cubic_spline_lanes<C>(x, y, ratio0, rn0.data(), coef, copy_x ? &owned_x : nullptr, ok,
                                   lbad, tail_row)) {
           if (!ok) validate();
-          if (copy_x) owned_x.push_back(x[n]);
-          if (lbad != 0)
-            return checked_hermite_ppoly(std::move(owned_x), std::move(coef), cols, "cubic_spline");
-          return ppoly<Real>(ppoly_trusted{}, std::move(owned_x), std::move(coef), 4, cols);
+          if (lbad == 0) {
+            if (copy_x) owned_x.push_back(x[n]);
+            return ppoly<Real>(ppoly_trusted{}, std::move(owned_x), std::move(coef), 4, cols);
+          }
+          // A coefficient is not finite: the lanes multiply by 1 / h always, which is not
+          // normal on spans below 1 / max (a flat one gives 0 * inf); the serial sweep's
+          // Hermite step divides there, and reports coefficients that really overflow.
+          prev_ratio = ratio0;
+          rp = rn0;
+          sc = sc0;
+          dxp = dxp0;
         }
-        coef.clear();  // a pivot of rows 1..n-1 failed: the serial sweep reports it
+        coef.clear();  // or a pivot of rows 1..n-1 failed: the serial sweep reports it
         if (copy_x) owned_x.clear();
         ok = ok0;
       }

@@ -54,12 +54,28 @@ struct ppoly_trusted {
 ///     auto p = q(0.5);  // {0.5, -0.25}
 template <scalar Real>
 class ppoly {
+  using storage = detail::uninit_vector<Real>;
+  template <class Alloc>
+  static storage take(std::vector<Real, Alloc>&& v) {
+    if constexpr (std::is_same_v<std::vector<Real, Alloc>, storage>)
+      return std::move(v);
+    else
+      return storage(std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
+  }
+
  public:
-  /// `coefficients`: a std::vector of Real with any allocator (the library's constructors
-  /// pass one whose growth does not zero-fill, which is moved; any other is copied once).
-  template <class Alloc = std::allocator<Real>>
-  ppoly(std::vector<Real> breakpoints, std::vector<Real, Alloc> coefficients, std::size_t order,
+  /// The coefficients are copied once into the object's storage (whose growth does not
+  /// zero-fill: the library's own constructors build it in place and use the overload below).
+  ppoly(std::vector<Real> breakpoints, const std::vector<Real>& coefficients, std::size_t order,
         std::size_t dim)
+      : ppoly(std::move(breakpoints), storage(coefficients.begin(), coefficients.end()), order,
+              dim) {}
+  /// `coefficients` in a vector with another allocator: moved when it is the storage's own
+  /// type (detail::uninit_vector), copied once otherwise.
+  template <class Alloc>
+  requires(!std::is_same_v<Alloc, std::allocator<Real>>)
+      ppoly(std::vector<Real> breakpoints, std::vector<Real, Alloc> coefficients, std::size_t order,
+            std::size_t dim)
       : x_(std::move(breakpoints)), c_(take(std::move(coefficients))), order_(order), dim_(dim) {
     if (dim_ == 0) throw invalid_input("dim = 0: a polynomial needs at least one coordinate");
     if (order_ == 0) throw invalid_input("order = 0: a polynomial needs at least one coefficient");
@@ -91,9 +107,14 @@ class ppoly {
   /// Not API: for constructors that have already established every guarantee the checked
   /// constructor tests (dim, order >= 1; at least 2 finite, strictly increasing breakpoints;
   /// segments * order * dim finite coefficients). Nothing is checked again.
-  template <class Alloc = std::allocator<Real>>
-  ppoly(detail::ppoly_trusted, std::vector<Real> breakpoints, std::vector<Real, Alloc> coefficients,
-        std::size_t order, std::size_t dim)
+  ppoly(detail::ppoly_trusted t, std::vector<Real> breakpoints,
+        const std::vector<Real>& coefficients, std::size_t order, std::size_t dim)
+      : ppoly(t, std::move(breakpoints), storage(coefficients.begin(), coefficients.end()), order,
+              dim) {}
+  template <class Alloc>
+  requires(!std::is_same_v<Alloc, std::allocator<Real>>)
+      ppoly(detail::ppoly_trusted, std::vector<Real> breakpoints,
+            std::vector<Real, Alloc> coefficients, std::size_t order, std::size_t dim)
       : x_(std::move(breakpoints)), c_(take(std::move(coefficients))), order_(order), dim_(dim) {}
 
   [[nodiscard]] std::size_t segments() const noexcept { return x_.size() - 1; }
@@ -179,15 +200,6 @@ class ppoly {
   }
 
  private:
-  using storage = detail::uninit_vector<Real>;
-  template <class Alloc>
-  static storage take(std::vector<Real, Alloc>&& v) {
-    if constexpr (std::is_same_v<std::vector<Real, Alloc>, storage>)
-      return std::move(v);
-    else
-      return storage(std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
-  }
-
   std::vector<Real> x_;
   storage c_;
   std::size_t order_;

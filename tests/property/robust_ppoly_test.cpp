@@ -170,6 +170,30 @@ TEST(robust_ppoly, cubic_spline_overflowing_coefficients_are_reported) {
               testing::ThrowsMessage<sk::numerical_error>(HasSubstr("cubic_spline: segment ")));
 }
 
+// Spans whose reciprocal is not a normal number (a subnormal width: 1 / h = inf) are valid
+// input: the Hermite step divides there instead of multiplying by 1 / h (a flat segment
+// would give 0 * inf = NaN), on the serial sweep, in the lanes, and in PCHIP and Akima.
+TEST(robust_ppoly, subnormal_spans_are_valid_input) {
+  const std::vector<double> x{0, 1e-310, 1, 2}, y{1, 1, 1, 1};
+  for (const auto& s :
+       {sk::natural_cubic_spline<double>(x, y), sk::pchip<double>(x, y), sk::akima<double>(x, y)}) {
+    for (const double c : s.coefficients()) ASSERT_TRUE(std::isfinite(c));
+    for (const double u : {0.0, 5e-311, 1e-310, 0.5, 1.5, 2.0}) EXPECT_EQ(s(u)[0], 1.0) << u;
+  }
+  const std::vector<float> xf{0, 1e-40f, 1, 2}, yf{1, 1, 1, 1};
+  const auto f = sk::natural_cubic_spline<float>(xf, yf);
+  for (const float c : f.coefficients()) ASSERT_TRUE(std::isfinite(c));
+  EXPECT_EQ(f(0.5f)[0], 1.0f);
+  // long input: the lanes, with and without streaming stores
+  std::vector<double> xl(20000), yl(20000, 1.0);
+  for (std::size_t i = 0; i < xl.size(); ++i) xl[i] = static_cast<double>(i);
+  xl[1] = 1e-310;
+  const auto l = sk::natural_cubic_spline<double>(xl, yl);
+  for (const double c : l.coefficients()) ASSERT_TRUE(std::isfinite(c));
+  EXPECT_EQ(l(0.5)[0], 1.0);
+  EXPECT_EQ(l(12345.5)[0], 1.0);
+}
+
 // The unchecked result is the object the checked constructor builds from the same values.
 TEST(robust_ppoly, streamed_result_equals_the_checked_construction) {
   for (std::size_t cols : {1u, 3u, 6u}) {

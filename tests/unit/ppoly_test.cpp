@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <splinekit/detail/storage.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/rational.hpp>
 #include <string>
@@ -71,6 +73,37 @@ TEST(ppoly, derivative_ppoly_matches_derivative) {
     EXPECT_EQ(d2(u)[0], q.derivative(u, 2)[0]) << u;
     EXPECT_EQ(d5(u)[0], 0.0);
   }
+}
+
+// The coefficients may come as anything a std::vector<double> converts from (the storage is
+// a vector of another allocator type): lvalues, rvalues, braced and named initializer lists,
+// types with a conversion operator, and the library's own storage type.
+TEST(ppoly, constructor_accepts_what_converts_to_a_vector) {
+  const std::vector<double> x{0, 1}, c{1, 2};
+  struct conv {
+    operator std::vector<double>() const { return {1, 2}; }
+  };
+  const std::initializer_list<double> il{1, 2};
+  splinekit::detail::uninit_vector<double> own(2);
+  own[0] = 1;
+  own[1] = 2;
+  std::vector<double> moved = c;
+  const std::vector<splinekit::ppoly<double>> all{
+      splinekit::ppoly<double>(x, c, 2, 1),
+      splinekit::ppoly<double>(x, std::move(moved), 2, 1),
+      splinekit::ppoly<double>(x, {1, 2}, 2, 1),
+      splinekit::ppoly<double>(x, il, 2, 1),
+      splinekit::ppoly<double>(x, conv{}, 2, 1),
+      splinekit::ppoly<double>(x, std::move(own), 2, 1),
+  };
+  for (const auto& p : all) {
+    ASSERT_EQ(p.coefficients().size(), 2u);
+    EXPECT_EQ(p.coefficients()[0], 1.0);
+    EXPECT_EQ(p.coefficients()[1], 2.0);
+    EXPECT_EQ(p(0.5)[0], 2.0);
+  }
+  const splinekit::ppoly<double> copy = all[0];
+  EXPECT_EQ(copy(0.25)[0], 1.5);
 }
 
 TEST(ppoly, exact_in_rational) {

@@ -41,17 +41,51 @@ void require_function_data(std::span<const Real> x, std::span<const Real> y, std
 /// `slope` must be the chord slope (y1 - y0) / h, computed exactly so. One division (1 / h)
 /// and products instead of three divisions: a long spline's build is bound by its divisions
 /// (W3 build 7.9 -> 6.9 ms); each product differs from the quotient by at most an ulp, and
-/// exact Real gives the same exact values.
+/// exact Real gives the same exact values. Where rh = 1 / h is not a normal number (h below
+/// 1 / max, a subnormal width, or above 1 / min) the three divisions are used instead (a
+/// flat segment would give 0 * inf): hermite_segment_from_slope chooses. The cubic spline's
+/// lanes call hermite_segment_by_products alone (a branch there costs 15-40 % of the W3
+/// build) and hand any non-finite result to the serial sweep, which chooses.
 template <scalar Real>
-inline void hermite_segment_from_slope(const Real& h, const Real& y0, const Real& slope,
-                                       const Real& s0, const Real& s1, Real* a,
-                                       std::size_t stride) {
-  const Real rh = Real(1) / h;
+[[nodiscard]] inline bool hermite_reciprocal_usable(const Real& rh) {
+  if constexpr (std::floating_point<Real>) {
+    // two compares, no short circuit (a loop over this vectorizes)
+    const Real m = rh < Real(0) ? -rh : rh;
+    return static_cast<bool>(static_cast<unsigned>(m >= std::numeric_limits<Real>::min()) &
+                             static_cast<unsigned>(m <= std::numeric_limits<Real>::max()));
+  } else {
+    return true;
+  }
+}
+template <scalar Real>
+inline void hermite_segment_by_products(const Real& rh, const Real& y0, const Real& slope,
+                                        const Real& s0, const Real& s1, Real* a,
+                                        std::size_t stride) {
   const Real t = (s0 + s1 - slope - slope) * rh;
   a[0] = y0;
   a[stride] = s0;
   a[2 * stride] = (slope - s0) * rh - t;
   a[3 * stride] = t * rh;
+}
+template <scalar Real>
+inline void hermite_segment_by_division(const Real& h, const Real& y0, const Real& slope,
+                                        const Real& s0, const Real& s1, Real* a,
+                                        std::size_t stride) {
+  const Real t = (s0 + s1 - slope - slope) / h;
+  a[0] = y0;
+  a[stride] = s0;
+  a[2 * stride] = (slope - s0) / h - t;
+  a[3 * stride] = t / h;
+}
+template <scalar Real>
+inline void hermite_segment_from_slope(const Real& h, const Real& y0, const Real& slope,
+                                       const Real& s0, const Real& s1, Real* a,
+                                       std::size_t stride) {
+  const Real rh = Real(1) / h;
+  if (hermite_reciprocal_usable(rh))
+    hermite_segment_by_products(rh, y0, slope, s0, s1, a, stride);
+  else
+    hermite_segment_by_division(h, y0, slope, s0, s1, a, stride);
 }
 template <scalar Real>
 inline void hermite_segment(const Real& h, const Real& y0, const Real& y1, const Real& s0,
