@@ -17,7 +17,7 @@ struct program_args {
   bool list = false;
 };
 
-/// --workload W (repeatable) --only SUBSTR (repeatable) --reps R --threads T --gencheck
+/// --workload W (repeatable) --only SUBSTR (repeatable) --reps R --threads T --stores S --gencheck
 /// --list; FLUSH=0 in the environment turns the cache sweep off, STEADY_HEAP=0 glibc's heap
 /// pinning (run_options::steady_heap). Exits on a bad argument.
 [[nodiscard]] inline program_args parse_args(int argc, char** argv) {
@@ -42,7 +42,19 @@ struct program_args {
       a.run.reps = std::atoi(value().c_str());
     else if (s == "--threads")
       a.cases.threads = static_cast<unsigned>(std::atoi(value().c_str()));
-    else if (s == "--gencheck")
+    else if (s == "--stores") {
+      const std::string v = value();
+      if (v == "automatic")
+        a.cases.stores = splinekit::batch_stores::automatic;
+      else if (v == "cached")
+        a.cases.stores = splinekit::batch_stores::cached;
+      else if (v == "streaming")
+        a.cases.stores = splinekit::batch_stores::streaming;
+      else {
+        std::fprintf(stderr, "--stores: '%s' is not automatic, cached or streaming\n", v.c_str());
+        std::exit(2);
+      }
+    } else if (s == "--gencheck")
       a.gencheck = true;
     else if (s == "--list")
       a.list = true;
@@ -51,7 +63,7 @@ struct program_args {
     else {
       std::fprintf(stderr,
                    "usage: %s [--workload W]... [--only SUBSTR]... [--reps R] [--threads T] "
-                   "[--gencheck] [--list]\n",
+                   "[--stores automatic|cached|streaming] [--gencheck] [--list]\n",
                    argv[0]);
       std::exit(2);
     }

@@ -309,6 +309,18 @@ inline void run_cases(std::vector<bench_case>& all, const run_options& o) {
 // ---------------------------------------------------------------- splinekit cases
 struct splinekit_case_options {
   unsigned threads = 1;  // batch_options::threads for the evaluation cases
+  splinekit::batch_stores stores = splinekit::batch_stores::automatic;  // batch_options::stores
+  [[nodiscard]] splinekit::batch_options batch() const {
+    return {.threads = threads, .stores = stores};
+  }
+  /// The note's suffix naming what differs from the defaults.
+  [[nodiscard]] std::string note() const {
+    std::string r;
+    if (threads > 1) r += ", threads=" + std::to_string(threads);
+    if (stores == splinekit::batch_stores::cached) r += ", stores=cached";
+    if (stores == splinekit::batch_stores::streaming) r += ", stores=streaming";
+    return r;
+  }
 };
 
 /// The W1/W2 curve: degree 3, the exact WORKLOADS knots.
@@ -317,7 +329,8 @@ struct splinekit_case_options {
   return splinekit::bspline<double>(3, d.knots, d.control, 3);
 }
 
-inline void add_w12(std::vector<bench_case>& r, bool derivative, bool sorted, unsigned threads) {
+inline void add_w12(std::vector<bench_case>& r, bool derivative, bool sorted,
+                    const splinekit_case_options& o) {
   struct state {
     std::unique_ptr<splinekit::batch_evaluator<double>> ev;
     std::vector<double> out;
@@ -330,13 +343,13 @@ inline void add_w12(std::vector<bench_case>& r, bool derivative, bool sorted, un
   c.n = w1_n;
   c.m = w1_m;
   c.note = "batch_evaluator: span polynomials, O(1) uniform span lookup, sorted-run walking";
-  if (threads > 1) c.note += ", threads=" + std::to_string(threads);
+  c.note += o.note();
   c.setup = [st, derivative] {
     st->ev = std::make_unique<splinekit::batch_evaluator<double>>(w1_curve(), derivative ? 1 : 0);
     st->out.assign(3 * w1_m, 0.0);
   };
-  c.run = [st, sorted, threads] {
-    (*st->ev)(sorted ? w1().sorted : w1().random, st->out, {.threads = threads});
+  c.run = [st, sorted, bo = o.batch()] {
+    (*st->ev)(sorted ? w1().sorted : w1().random, st->out, bo);
   };
   c.check = [st] { return sums(st->out); };
   c.teardown = [st] {
@@ -347,7 +360,7 @@ inline void add_w12(std::vector<bench_case>& r, bool derivative, bool sorted, un
 }
 
 #ifdef SPLINEKIT_BENCH_HAVE_CUBIC
-inline void add_w3(std::vector<bench_case>& r, bool uniform, unsigned threads) {
+inline void add_w3(std::vector<bench_case>& r, bool uniform, const splinekit_case_options& o) {
   const char* name = uniform ? "W3u" : "W3";
   {
     auto sp = std::make_shared<std::unique_ptr<splinekit::ppoly<double>>>();
@@ -365,10 +378,10 @@ inline void add_w3(std::vector<bench_case>& r, bool uniform, unsigned threads) {
     };
     c.check = [sp, uniform] {
       const auto& x = w3(uniform).x;
-      std::vector<double> mid(w3_n - 1), o(w3_n - 1);
+      std::vector<double> mid(w3_n - 1), val(w3_n - 1);
       for (std::size_t k = 0; k + 1 < w3_n; ++k) mid[k] = 0.5 * (x[k] + x[k + 1]);
-      splinekit::eval_batch(**sp, std::span<const double>(mid), std::span<double>(o));
-      return sums(o);
+      splinekit::eval_batch(**sp, std::span<const double>(mid), std::span<double>(val));
+      return sums(val);
     };
     c.teardown = [sp] { sp->reset(); };
     r.push_back(std::move(c));
@@ -388,15 +401,15 @@ inline void add_w3(std::vector<bench_case>& r, bool uniform, unsigned threads) {
     c.m = sorted ? w3_m_sorted : w3_m_random;
     c.note = uniform ? "batch_evaluator: uniform breakpoints, two-compare locator"
                      : "batch_evaluator: bucket index over the domain, branch-free finish";
-    if (threads > 1) c.note += ", threads=" + std::to_string(threads);
+    c.note += o.note();
     c.setup = [st, uniform, m = c.m] {
       st->s = std::make_unique<splinekit::ppoly<double>>(
           splinekit::natural_cubic_spline(w3(uniform).x, w3(uniform).y));
       st->ev = std::make_unique<splinekit::batch_evaluator<double>>(*st->s);
       st->out.assign(m, 0.0);
     };
-    c.run = [st, uniform, sorted, threads] {
-      (*st->ev)(sorted ? w3(uniform).sorted : w3(uniform).random, st->out, {.threads = threads});
+    c.run = [st, uniform, sorted, bo = o.batch()] {
+      (*st->ev)(sorted ? w3(uniform).sorted : w3(uniform).random, st->out, bo);
     };
     c.check = [st] { return sums(st->out); };
     c.teardown = [st] {
@@ -440,7 +453,7 @@ inline void add_w3(std::vector<bench_case>& r, bool uniform, unsigned threads) {
 }
 
 inline void add_w4(std::vector<bench_case>& r, double alpha, const char* variant,
-                   unsigned threads) {
+                   const splinekit_case_options& o) {
   struct state {
     std::unique_ptr<splinekit::hermite_spline<double>> s;
     std::unique_ptr<splinekit::batch_evaluator<double>> ev;
@@ -456,17 +469,17 @@ inline void add_w4(std::vector<bench_case>& r, double alpha, const char* variant
   c.note =
       "catmull_rom (end_rule::tangent with Boost's wrap-around neighbours) + "
       "batch_evaluator::eval_grid; parameters generated inside the timed loop like the peers";
-  if (threads > 1) c.note += ", threads=" + std::to_string(threads);
+  c.note += o.note();
   c.setup = [st, alpha] {
     st->s = std::make_unique<splinekit::hermite_spline<double>>(w4_curve(alpha));
     st->ev = std::make_unique<splinekit::batch_evaluator<double>>(st->s->pieces());
     st->out.assign(3 * w4_m, 0.0);
   };
-  c.run = [st, threads] {
+  c.run = [st, bo = o.batch()] {
     // the peers compute u_i = max * (i / (M-1)) in their timed loop: so does eval_grid (the
     // same values bit for bit, block by block, without a parameter array)
     const double hi = st->ev->domain().hi;
-    st->ev->eval_grid({0.0, hi}, w4_m, st->out, {.threads = threads});
+    st->ev->eval_grid({0.0, hi}, w4_m, st->out, bo);
   };
   c.check = [st] { return sums(st->out); };
   c.teardown = [st] {
@@ -541,14 +554,14 @@ inline void add_w5_cases(std::vector<bench_case>& r) {
 /// Every splinekit case, in WORKLOADS order.
 inline void add_splinekit_cases(std::vector<bench_case>& r, splinekit_case_options o = {}) {
   for (bool d : {false, true})
-    for (bool sorted : {true, false}) add_w12(r, d, sorted, o.threads);
+    for (bool sorted : {true, false}) add_w12(r, d, sorted, o);
 #ifdef SPLINEKIT_BENCH_HAVE_CUBIC
-  add_w3(r, false, o.threads);
-  add_w3(r, true, o.threads);
+  add_w3(r, false, o);
+  add_w3(r, true, o);
 #endif
 #ifdef SPLINEKIT_BENCH_HAVE_CATMULL_ROM
-  add_w4(r, 0.5, "centripetal-alpha0.5", o.threads);
-  add_w4(r, 0.0, "uniform-alpha0", o.threads);
+  add_w4(r, 0.5, "centripetal-alpha0.5", o);
+  add_w4(r, 0.0, "uniform-alpha0", o);
 #endif
 #ifdef SPLINEKIT_BENCH_HAVE_INTERPOLATE
   add_w5_cases(r);

@@ -239,15 +239,15 @@ inline void prefetch_next_block(const double* p) noexcept {
                _MM_HINT_T0);
 }
 
-/// eval_run for quadratic (O = 3) or cubic (O = 4) pieces in 3 dimensions, written with
-/// non-temporal stores: 8 points at a time, their x, y and z Horner sums (the same operations
-/// as horner<O, 3>, written with the vector type's operators so that the build contracts
-/// them exactly as it contracts the scalar code) interleaved into three whole 64-byte lines. Points
-/// before the first aligned line and after the last one use plain stores. The caller fences
-/// (stream_fence).
-template <std::size_t O>
-inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, const double* u,
-                             std::size_t n, double* out) {
+/// eval_run for quadratic (O = 3) or cubic (O = 4) pieces in 3 dimensions: 8 points at a
+/// time, their x, y and z Horner sums (the same operations as horner<O, 3>, written with the
+/// vector type's operators so that the build contracts them exactly as it contracts the
+/// scalar code) interleaved into three whole 64-byte lines. NT: the lines are written with
+/// non-temporal stores and the caller fences (stream_fence); otherwise plain stores. Points
+/// before the first aligned line and after the last one use plain stores.
+template <std::size_t O, bool NT>
+inline void eval_run_vec3(const segment_table<double>& t, std::size_t k, const double* u,
+                          std::size_t n, double* out) {
   static_assert(O == 3 || O == 4);
   const double* a = t.a + k * O * 3;
   const double xk = t.x[k];
@@ -277,12 +277,21 @@ inline void eval_run_stream3(const segment_table<double>& t, std::size_t k, cons
         v[cc] = w;
       }
       double* o = out + 3 * i;
-      _mm512_stream_pd(
-          o, _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i0, v[1]), 0x24, z0, v[2]));
-      _mm512_stream_pd(o + 8, _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i1, v[1]),
-                                                         0x49, z1, v[2]));
-      _mm512_stream_pd(o + 16, _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i2, v[1]),
-                                                          0x92, z2, v[2]));
+      const __m512d l0 =
+          _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i0, v[1]), 0x24, z0, v[2]);
+      const __m512d l1 =
+          _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i1, v[1]), 0x49, z1, v[2]);
+      const __m512d l2 =
+          _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(v[0], i2, v[1]), 0x92, z2, v[2]);
+      if constexpr (NT) {
+        _mm512_stream_pd(o, l0);
+        _mm512_stream_pd(o + 8, l1);
+        _mm512_stream_pd(o + 16, l2);
+      } else {
+        _mm512_store_pd(o, l0);
+        _mm512_store_pd(o + 8, l1);
+        _mm512_store_pd(o + 16, l2);
+      }
     }
   }
   for (; i < n; ++i) horner<O, 3>(a, u[i] - xk, out + 3 * i, O, 3);
@@ -389,8 +398,8 @@ inline void eval_sorted_walk(const segment_table<Real>& t, const Real* u, std::s
   }
 }
 
-/// NT: runs of quadratic and cubic 3-D pieces are written with non-temporal stores
-/// (eval_run_stream3).
+/// Runs of quadratic and cubic 3-D pieces go through eval_run_vec3, with non-temporal stores
+/// when NT.
 template <std::size_t O, std::size_t D, bool NT = false, std::floating_point Real>
 inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t m, Real* out) {
   const std::size_t d = D ? D : t.dim;
@@ -413,8 +422,8 @@ inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t
       e = static_cast<std::size_t>(std::lower_bound(u + lo + 1, u + hi, end) - u);
     }
 #if defined(SPLINEKIT_AVX512_KERNELS)
-    if constexpr (NT && (O == 3 || O == 4) && D == 3 && std::is_same_v<Real, double>)
-      eval_run_stream3<O>(t, k, u + j, e - j, out + j * d);
+    if constexpr ((O == 3 || O == 4) && D == 3 && std::is_same_v<Real, double>)
+      eval_run_vec3<O, NT>(t, k, u + j, e - j, out + j * d);
     else
 #endif
       eval_run<O, D>(t, k, u + j, e - j, out + j * d);
@@ -680,7 +689,7 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
 #if defined(SPLINEKIT_AVX512_KERNELS)
       if constexpr (((O == 4 && (D == 1 || D == 3)) || (O == 3 && D == 3)) &&
                     std::is_same_v<Real, double>) {
-        // sorted blocks write their lines directly: long 3-D runs (eval_run_stream3) and
+        // sorted blocks write their lines directly: long 3-D runs (eval_run_vec3) and
         // 1-D walks (eval_walk8_cubic1); other run shapes keep plain stores
         if (stream && sorted) {
           eval_sorted<O, D, true>(t, ub, m, out + i * d);
