@@ -29,6 +29,10 @@
 #include <splinekit/cubic_spline.hpp>
 #define SPLINEKIT_BENCH_HAVE_CUBIC 1
 #endif
+#if __has_include(<splinekit/uniform_cubic_spline.hpp>)
+#include <splinekit/uniform_cubic_spline.hpp>
+#define SPLINEKIT_BENCH_HAVE_UNIFORM_CUBIC 1
+#endif
 #if __has_include(<splinekit/catmull_rom.hpp>)
 #include <splinekit/catmull_rom.hpp>
 #define SPLINEKIT_BENCH_HAVE_CATMULL_ROM 1
@@ -360,6 +364,78 @@ inline void add_w12(std::vector<bench_case>& r, bool derivative, bool sorted,
 }
 
 #ifdef SPLINEKIT_BENCH_HAVE_CUBIC
+/// W3u's build/eval-sorted/eval-random lines measure uniform_cubic_spline, the form for
+/// equally spaced samples (as Boost's lines measure its cardinal B-spline); the ppoly path on
+/// the same grid keeps its lines as build-ppoly, eval-sorted-ppoly and eval-random-ppoly.
+[[nodiscard]] constexpr bool uniform_form(bool uniform) {
+#ifdef SPLINEKIT_BENCH_HAVE_UNIFORM_CUBIC
+  return uniform;
+#else
+  (void)uniform;
+  return false;
+#endif
+}
+
+#ifdef SPLINEKIT_BENCH_HAVE_UNIFORM_CUBIC
+inline void add_w3u_uniform(std::vector<bench_case>& r, const splinekit_case_options& o) {
+  using spline = splinekit::uniform_cubic_spline<double>;
+  {
+    auto sp = std::make_shared<std::unique_ptr<spline>>();
+    bench_case c;
+    c.workload = "W3u";
+    c.system = "splinekit";
+    c.variant = "build";
+    c.n = c.m = w3_n;
+    c.build = true;
+    c.note =
+        "uniform_cubic_spline from x and y (natural ends; the check that x is equally "
+        "spaced included)";
+    c.run = [sp] {
+      sp->reset();
+      *sp = std::make_unique<spline>(w3(true).x, w3(true).y);
+    };
+    c.check = [sp] {
+      const auto& x = w3(true).x;
+      std::vector<double> mid(w3_n - 1), val(w3_n - 1);
+      for (std::size_t k = 0; k + 1 < w3_n; ++k) mid[k] = 0.5 * (x[k] + x[k + 1]);
+      (*sp)->eval(std::span<const double>(mid), std::span<double>(val));
+      return sums(val);
+    };
+    c.teardown = [sp] { sp->reset(); };
+    r.push_back(std::move(c));
+  }
+  for (bool sorted : {true, false}) {
+    struct state {
+      std::unique_ptr<spline> s;
+      std::vector<double> out;
+    };
+    auto st = std::make_shared<state>();
+    bench_case c;
+    c.workload = "W3u";
+    c.system = "splinekit";
+    c.variant = sorted ? "eval-sorted" : "eval-random";
+    c.n = w3_n;
+    c.m = sorted ? w3_m_sorted : w3_m_random;
+    c.note = "uniform_cubic_spline::eval: O(1) span, four B-spline coefficients per point";
+    c.note += o.note();
+    c.setup = [st, m = c.m] {
+      st->s = std::make_unique<spline>(w3(true).x, w3(true).y);
+      st->out.assign(m, 0.0);
+    };
+    c.run = [st, sorted, bo = o.batch()] {
+      st->s->eval(std::span<const double>(sorted ? w3(true).sorted : w3(true).random),
+                  std::span<double>(st->out), 0, bo);
+    };
+    c.check = [st] { return sums(st->out); };
+    c.teardown = [st] {
+      st->s.reset();
+      st->out = {};
+    };
+    r.push_back(std::move(c));
+  }
+}
+#endif
+
 inline void add_w3(std::vector<bench_case>& r, bool uniform, const splinekit_case_options& o) {
   const char* name = uniform ? "W3u" : "W3";
   {
@@ -367,7 +443,7 @@ inline void add_w3(std::vector<bench_case>& r, bool uniform, const splinekit_cas
     bench_case c;
     c.workload = name;
     c.system = "splinekit";
-    c.variant = "build";
+    c.variant = uniform_form(uniform) ? "build-ppoly" : "build";
     c.n = c.m = w3_n;
     c.build = true;
     c.note = "natural_cubic_spline (validation included)";
@@ -396,7 +472,8 @@ inline void add_w3(std::vector<bench_case>& r, bool uniform, const splinekit_cas
     bench_case c;
     c.workload = name;
     c.system = "splinekit";
-    c.variant = sorted ? "eval-sorted" : "eval-random";
+    c.variant = std::string(sorted ? "eval-sorted" : "eval-random") +
+                (uniform_form(uniform) ? "-ppoly" : "");
     c.n = w3_n;
     c.m = sorted ? w3_m_sorted : w3_m_random;
     c.note = uniform ? "batch_evaluator: uniform breakpoints, two-compare locator"
@@ -558,6 +635,9 @@ inline void add_splinekit_cases(std::vector<bench_case>& r, splinekit_case_optio
 #ifdef SPLINEKIT_BENCH_HAVE_CUBIC
   add_w3(r, false, o);
   add_w3(r, true, o);
+#ifdef SPLINEKIT_BENCH_HAVE_UNIFORM_CUBIC
+  add_w3u_uniform(r, o);
+#endif
 #endif
 #ifdef SPLINEKIT_BENCH_HAVE_CATMULL_ROM
   add_w4(r, 0.5, "centripetal-alpha0.5", o);

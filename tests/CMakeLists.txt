@@ -19,20 +19,20 @@ foreach(src IN LISTS splinekit_test_sources)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
 endforeach()
 
-# The batch store paths again with -march=native, so that the AVX-512 kernels (compiled only
-# where the target has them) are tested on machines that do; the build machine runs them.
+# The batch paths again with -march=native, so that the AVX-512 kernels (compiled only where
+# the target has them) are tested on machines that do; the build machine runs them.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native splinekit_has_march_native)
 if(splinekit_has_march_native)
-  add_executable(unit_batch_stores_native ${CMAKE_CURRENT_SOURCE_DIR}/unit/batch_stores_test.cpp)
-  target_link_libraries(unit_batch_stores_native PRIVATE splinekit::splinekit GTest::gtest_main
-                                                         GTest::gmock)
-  target_compile_options(unit_batch_stores_native PRIVATE -march=native)
-  set_target_properties(unit_batch_stores_native PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-                                                            ${PROJECT_BINARY_DIR}/tests)
-  splinekit_warnings(unit_batch_stores_native)
-  gtest_discover_tests(unit_batch_stores_native DISCOVERY_TIMEOUT 60 TEST_PREFIX native.
-                       PROPERTIES LABELS unit)
+  foreach(name IN ITEMS batch_stores uniform_cubic_spline)
+    set(target unit_${name}_native)
+    add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/unit/${name}_test.cpp)
+    target_link_libraries(${target} PRIVATE splinekit::splinekit GTest::gtest_main GTest::gmock)
+    target_compile_options(${target} PRIVATE -march=native)
+    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+    splinekit_warnings(${target})
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX native. PROPERTIES LABELS unit)
+  endforeach()
 endif()
 
 # Each public header compiles on its own.

@@ -17,6 +17,7 @@
 #include <splinekit/bspline.hpp>
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
+#include <splinekit/uniform_cubic_spline.hpp>
 
 // constructors and conversions
 #include <splinekit/cardinal.hpp>

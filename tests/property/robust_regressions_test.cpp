@@ -19,7 +19,10 @@
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "../unit/message_of.hpp"
 
 namespace sk = splinekit;
 
@@ -27,13 +30,7 @@ namespace {
 // The message of the invalid_input that f throws ("" and a test failure if it throws none).
 template <class F>
 std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const sk::invalid_input& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no invalid_input thrown";
-  return "";
+  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
 }
 }  // namespace
 

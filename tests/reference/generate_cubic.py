@@ -3,7 +3,7 @@
 """Reference data for cubic splines and monotone interpolants, from SciPy (1.10).
 
 Run with the system Python that has SciPy:  /usr/bin/python3 tests/reference/generate_cubic.py
-Writes tests/reference/data/cubic_*.txt and monotone_*.txt. Fixed seeds: the output is the
+Writes tests/reference/data/cubic_*.txt, uniform_*.txt and monotone_*.txt. Fixed seeds: the output is the
 same on every run with the same SciPy.
 
 File format (read by cubic_reference_test.cpp and monotone_reference_test.cpp): one record a
@@ -13,6 +13,7 @@ line, `name count v_1 ... v_count`, numbers in round-trip precision (repr). Reco
   y n*c ...            ordinates, point-major
   left k kind ...      end conditions (cubic only): kind 0 not-a-knot, 1 natural,
   right k kind ...       2 first derivative, 3 second derivative, 4 periodic; then c values
+  grid 2 x0 h          (uniform_* only) the grid x_k = x0 + k h that x holds
   t m ...              evaluation points
   d0/d1/d2 m*c ...     value, first and second derivative at t, point-major
 """
@@ -105,6 +106,41 @@ def cubic_cases():
         write(os.path.join(DATA, "cubic_%s_n%d_c%d.txt" % (name, n, cols)), lines)
 
 
+def uniform_cases():
+    """CubicSpline on equally spaced abscissas x0 + h * k (uniform_cubic_spline's data)."""
+    rng = np.random.default_rng(20261220)
+    for cols in (1, 3):
+        for name, bc in [
+            ("natural", ("natural", "natural")),
+            ("first", ((1, 1.5), (1, -0.75))),
+            ("second", ((2, -2.0), (2, 0.5))),
+            ("notaknot", ("not-a-knot", "not-a-knot")),
+            ("periodic", ("periodic", "periodic")),
+            ("mixed_nak", ("not-a-knot", (1, 2.0))),
+        ]:
+            for n in (2, 3, 4, 5, 23, 200):
+                periodic = bc[0] == "periodic"
+                if (name == "mixed_nak" and n == 2) or (periodic and n == 2):
+                    continue
+                x0, h = rng.uniform(-3, 3), rng.uniform(0.05, 2.0)
+                x = x0 + h * np.arange(n)
+                y = rng.normal(0.0, 2.0, (n, cols))
+                if periodic:
+                    y[-1] = y[0]
+                scipy_bc = tuple(b if isinstance(b, str) else (b[0], np.broadcast_to(b[1], (cols,)))
+                                 for b in bc)
+                s = CubicSpline(x, y, bc_type=scipy_bc if not periodic else "periodic")
+                if periodic and n == 3 and cols > 1:  # SciPy 1.10's 3-point periodic bug, as above
+                    per = [CubicSpline(x, y[:, c], bc_type="periodic") for c in range(cols)]
+                    s = lambda tt, nu=0, per=per: np.stack([q(tt, nu) for q in per], axis=-1)
+                t = eval_points(rng, x, 60)
+                lines = [record("columns", [cols]), record("x", x), record("grid", [x0, h]),
+                         record("y", y), bc_record("left", bc[0], cols),
+                         bc_record("right", bc[1], cols), record("t", t)]
+                lines += evaluate(s, t, cols)
+                write(os.path.join(DATA, "uniform_%s_n%d_c%d.txt" % (name, n, cols)), lines)
+
+
 def monotone_cases():
     rng = np.random.default_rng(77)
     for method, cls in (("pchip", PchipInterpolator), ("akima", Akima1DInterpolator)):
@@ -128,4 +164,5 @@ def monotone_cases():
 if __name__ == "__main__":
     os.makedirs(DATA, exist_ok=True)
     cubic_cases()
+    uniform_cases()
     monotone_cases()

@@ -13,19 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "message_of.hpp"
+
 namespace {
 
 using ::testing::HasSubstr;
 
-template <class E, class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "expected exception not thrown";
-}
+using splinekit_test::message_of;
 
 template <class T>
 class bspline_test : public ::testing::Test {};

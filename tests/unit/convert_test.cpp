@@ -8,7 +8,10 @@
 #include <splinekit/convert.hpp>
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/rational.hpp>
+#include <utility>
 #include <vector>
+
+#include "message_of.hpp"
 
 namespace {
 
@@ -99,14 +102,8 @@ TEST(convert, bspline_to_ppoly_round_trip) {
 }
 
 template <class F>
-std::string message_of(F f) {
-  try {
-    f();
-  } catch (const splinekit::invalid_input& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected invalid_input";
-  return {};
+std::string message_of(F&& f) {
+  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
 }
 
 TEST(convert, errors) {

@@ -10,7 +10,10 @@
 #include <limits>
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/rational.hpp>
+#include <utility>
 #include <vector>
+
+#include "message_of.hpp"
 
 namespace {
 
@@ -150,14 +153,8 @@ TEST(cubic_spline, curve_parameters) {
 }
 
 template <class F>
-std::string message_of(F f) {
-  try {
-    f();
-  } catch (const splinekit::invalid_input& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected invalid_input";
-  return {};
+std::string message_of(F&& f) {
+  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
 }
 
 TEST(cubic_spline, errors) {

@@ -10,7 +10,10 @@
 #include <splinekit/knots.hpp>
 #include <splinekit/rational.hpp>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "message_of.hpp"
 
 namespace {
 
@@ -18,12 +21,7 @@ using ::testing::HasSubstr;
 
 template <class F>
 std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const splinekit::invalid_input& e) {
-    return e.what();
-  }
-  return "no invalid_input thrown";
+  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
 }
 
 template <class T>

@@ -10,7 +10,10 @@
 #include <limits>
 #include <splinekit/monotone.hpp>
 #include <splinekit/rational.hpp>
+#include <utility>
 #include <vector>
+
+#include "message_of.hpp"
 
 namespace {
 
@@ -127,14 +130,8 @@ TYPED_TEST(monotone_typed, all_reproduce_linear_data_and_interpolate) {
 }
 
 template <class F>
-std::string message_of(F f) {
-  try {
-    f();
-  } catch (const splinekit::invalid_input& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected invalid_input";
-  return {};
+std::string message_of(F&& f) {
+  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
 }
 
 TEST(monotone, errors) {

@@ -14,19 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "message_of.hpp"
+
 namespace {
 
 using ::testing::HasSubstr;
 
-template <class E, class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "expected exception not thrown";
-}
+using splinekit_test::message_of;
 
 TEST(nurbs_circle, radius_is_exact_to_1e_15_relative_at_many_u) {
   const double r = 2.5, cx = -1, cy = 3;

@@ -14,18 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "message_of.hpp"
+
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string message_of(auto f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "nothing thrown";
-}
+using splinekit_test::message_of;
 
 TEST(ppoly, scope_text_boundary_condition_example) {
   // Q(u) = (u, u^2 - u): Q(0) = 0, Q'(0) = (1, -1), Q(1) = (1, 0). Coefficients ascending.

@@ -10,7 +10,10 @@
 #include <limits>
 #include <splinekit/rational.hpp>
 #include <splinekit/segment.hpp>
+#include <utility>
 #include <vector>
+
+#include "message_of.hpp"
 
 namespace {
 
@@ -146,14 +149,8 @@ TEST(segment, polya_condition_matches_the_exact_determinant_for_every_set_up_to_
 }
 
 template <class F>
-std::string message_of(F f) {
-  try {
-    f();
-  } catch (const splinekit::invalid_input& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected invalid_input";
-  return {};
+std::string message_of(F&& f) {
+  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
 }
 
 TEST(segment, errors_name_the_condition) {
