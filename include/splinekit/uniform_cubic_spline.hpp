@@ -519,23 +519,15 @@ class uniform_cubic_spline {
       // settled rows: one multiply-add on the chain per row (6 y_k / p off it)
       const Real* yc = y.data() + c;
       Real* zc = coef_.data() + C + c;  // zc[k * C] = z_k
-      const Real six_inv = Real(6) * ratio;
-      Real zp = Z(k - 1);
-      for (; k < b; ++k) {
-        zp = six_inv * yc[k * C] - ratio * zp;
-        zc[k * C] = zp;
-      }
+      if (k < b) forward_settled(yc, zc, C, k, b, Real(6) * ratio, ratio, Z(k - 1));
       p = d1 - e1 * ratio;  // >= 3: the rows are diagonally dominant, no pivot can fail
       Z(b) = (r1 - e1 * Z(b - 1)) / p;
       // back: z_k = z_k' - ratio_k z_{k+1}; ratio_a = e0 / d0, ratio_{a+1+j} = ratios_[j]
       // until settled, then the settled ratio
       const std::size_t unsettled_end = a + 1 + ratios_.size();  // first row of the settled ratio
-      Real zn = Z(b);
-      for (k = b - 1; k >= unsettled_end && k > a; --k) {
-        zn = zc[k * C] - ratio * zn;
-        zc[k * C] = zn;
-      }
-      for (; k > a; --k) Z(k) -= ratios_[k - a - 1] * Z(k + 1);
+      const std::size_t lo = std::max(unsettled_end, a + 1);
+      if (lo < b) back_settled(zc, C, lo, b, ratio, Z(b));
+      for (k = std::min(lo, b) - 1; k > a; --k) Z(k) -= ratios_[k - a - 1] * Z(k + 1);
       Z(a) -= (e0 / d0) * Z(a + 1);
       ratios_.clear();
     }
@@ -567,6 +559,64 @@ class uniform_cubic_spline {
         cp = Real(2) * Z(n - 1) - Z(n - 2) + h2 * rv;
         break;
     }
+  }
+
+  // The settled part of Thomas' sweeps is a linear recurrence whose memory decays by the
+  // settled ratio r = 2 - sqrt(3) ~ 0.268 per row. Long runs are cut into `lanes` pieces
+  // that run interleaved (independent multiply-add chains instead of one); a piece other
+  // than the first starts `warm` rows early from 0, which leaves an error of r^warm ~ 1e-146
+  // of the values `warm` rows away: nothing in double unless the data spans 146 decades
+  // within 256 samples. Results depend on n only, not on the machine or the threads.
+  static constexpr std::size_t lanes = 8, warm = 256;
+
+  /// z'_k = s y_k - r z'_{k-1} for k in [k0, b), z'_{k0-1} = zp given; y[k * C], z[k * C].
+  static void forward_settled(const Real* y, Real* z, std::size_t C, std::size_t k0, std::size_t b,
+                              Real s, Real r, Real zp) {
+    const std::size_t len = b - k0;
+    if (len < lanes * 4 * warm) {
+      for (std::size_t k = k0; k < b; ++k) z[k * C] = zp = s * y[k * C] - r * zp;
+      return;
+    }
+    const std::size_t L = len / lanes;  // the last piece takes the remainder too
+    std::array<Real, lanes> acc{};
+    acc[0] = zp;
+    for (std::size_t w = warm; w > 0; --w)
+      for (std::size_t j = 1; j < lanes; ++j) {
+        const std::size_t k = k0 + j * L - w;
+        acc[j] = s * y[k * C] - r * acc[j];
+      }
+    for (std::size_t i = 0; i < L; ++i)
+      for (std::size_t j = 0; j < lanes; ++j) {
+        const std::size_t k = k0 + j * L + i;
+        z[k * C] = acc[j] = s * y[k * C] - r * acc[j];
+      }
+    Real t = acc[lanes - 1];
+    for (std::size_t k = k0 + lanes * L; k < b; ++k) z[k * C] = t = s * y[k * C] - r * t;
+  }
+
+  /// z_k = z'_k - r z_{k+1} for k from b - 1 down to lo, in place, z_b = zn given.
+  static void back_settled(Real* z, std::size_t C, std::size_t lo, std::size_t b, Real r, Real zn) {
+    const std::size_t len = b - lo;
+    if (len < lanes * 4 * warm) {
+      for (std::size_t k = b; k-- > lo;) z[k * C] = zn = z[k * C] - r * zn;
+      return;
+    }
+    const std::size_t L = len / lanes;  // pieces [lo + jL, lo + (j+1)L); the last to b
+    std::array<Real, lanes> acc{};
+    // the last piece's extra rows first (its top; the warm-ups below read its bottom)
+    for (std::size_t k = b; k-- > lo + lanes * L;) z[k * C] = zn = z[k * C] - r * zn;
+    acc[lanes - 1] = zn;
+    // warm-ups from 0, `warm` rows above each lower piece, on the rows' z' values
+    for (std::size_t w = warm; w > 0; --w)
+      for (std::size_t j = 0; j + 1 < lanes; ++j) {
+        const std::size_t k = lo + (j + 1) * L + w - 1;
+        acc[j] = z[k * C] - r * acc[j];
+      }
+    for (std::size_t i = L; i-- > 0;)
+      for (std::size_t j = 0; j < lanes; ++j) {
+        const std::size_t k = lo + j * L + i;
+        z[k * C] = acc[j] = z[k * C] - r * acc[j];
+      }
   }
 
   // Periodic: z_0 .. z_{n-2} on the cyclic rows z_{k-1} + 4 z_k + z_{k+1} = 6 y_k (indices

@@ -103,7 +103,9 @@ void expect_same_as_cubic_spline(std::size_t n, std::size_t cols, Real tol) {
       {E::second_derivative(v2), E::not_a_knot()},
       {E::periodic(), E::periodic()},
   };
-  const auto u = random_values<Real>(500, 12, x.front(), x.back());
+  // random points, and every node (where a wrong coefficient anywhere would show)
+  auto u = random_values<Real>(500, 12, x.front(), x.back());
+  u.insert(u.end(), x.begin(), x.end());
   for (const auto& [l, r] : ends) {
     auto yy = y;
     if (l.kind == splinekit::cubic_end_kind::periodic)
@@ -129,6 +131,9 @@ TEST(uniform_cubic_spline, is_cubic_spline_on_large_grids) {
   expect_same_as_cubic_spline<double>(1000, 1, 1e-12);
   expect_same_as_cubic_spline<double>(4, 2, 1e-12);
   expect_same_as_cubic_spline<double>(257, 3, 1e-12);
+  // long enough for the solver's interleaved pieces (>= 8192 settled rows), 1 and 2 columns
+  expect_same_as_cubic_spline<double>(30011, 1, 1e-12);
+  expect_same_as_cubic_spline<double>(12000, 2, 1e-12);
   expect_same_as_cubic_spline<float>(1000, 1, 1e-4f);
 }
 
