@@ -12,6 +12,7 @@
 #include <splinekit/interpolate.hpp>
 #include <splinekit/kochanek_bartels.hpp>
 #include <splinekit/monotone.hpp>
+#include <splinekit/uniform_cubic_spline.hpp>
 #include <string_view>
 
 #include "commands.hpp"
@@ -109,9 +110,10 @@ void run(const interpolate_options& o) {
       throw usage_error(
           fmt::format("{} does not apply to --method {} (only to {})", name, m, methods));
   };
-  const bool is_cubic = m == "cubic", is_bspline = m == "bspline";
-  reject((!o.bc_start.empty() || !o.bc_end.empty()) && !is_cubic && !is_bspline,
-         "--bc-start/--bc-end", "cubic, bspline");
+  const bool is_cubic = m == "cubic", is_bspline = m == "bspline",
+             is_uniform = m == "uniform-cubic";
+  reject((!o.bc_start.empty() || !o.bc_end.empty()) && !is_cubic && !is_bspline && !is_uniform,
+         "--bc-start/--bc-end", "cubic, uniform-cubic, bspline");
   reject(!o.tension.empty() && m != "cardinal" && m != "kochanek-bartels", "--tension",
          "cardinal, kochanek-bartels");
   reject((!o.continuity.empty() || !o.bias.empty()) && m != "kochanek-bartels",
@@ -134,7 +136,7 @@ void run(const interpolate_options& o) {
         "or kochanek-bartels)");
   if (o.function && m == "catmull-rom" && !o.alpha.empty())
     throw usage_error("--alpha sets curve parameters; with --function the parameters are x");
-  if (is_cubic && o.closed && (!o.bc_start.empty() || !o.bc_end.empty()))
+  if ((is_cubic || is_uniform) && o.closed && (!o.bc_start.empty() || !o.bc_end.empty()))
     throw usage_error(
         "--closed makes a cubic spline periodic; it conflicts with --bc-start/--bc-end");
   if (o.function && !o.parameterization.empty())
@@ -187,6 +189,22 @@ void run(const interpolate_options& o) {
                                        : (k == "chord" ? cubic_parameterization::chord_length
                                                        : cubic_parameterization::centripetal);
       result = cubic_spline_curve<double>(std::span<const double>(q), dim, kind, left, right);
+    }
+    if (!o.bc_start.empty()) meta["bc_start"] = o.bc_start[0];
+    if (!o.bc_end.empty()) meta["bc_end"] = o.bc_end[0];
+  } else if (is_uniform) {
+    // the same C2 spline as cubic on equally spaced x (curves: parameters 0, 1, 2, ...),
+    // built in the uniform B-spline form and printed as that B-spline
+    const auto left = cubic_condition(o.bc_start, "--bc-start", dim, o.closed);
+    const auto right = cubic_condition(o.bc_end, "--bc-end", dim, o.closed);
+    if (o.function) {
+      result = uniform_cubic_spline<double>(std::span<const double>(keys), p, dim, left, right)
+                   .to_bspline();
+    } else {
+      std::vector<double> q = pts;
+      if (o.closed) q.insert(q.end(), pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(dim));
+      result = uniform_cubic_spline<double>(0.0, 1.0, std::span<const double>(q), dim, left, right)
+                   .to_bspline();
     }
     if (!o.bc_start.empty()) meta["bc_start"] = o.bc_start[0];
     if (!o.bc_end.empty()) meta["bc_end"] = o.bc_end[0];
@@ -270,15 +288,16 @@ void register_interpolate_command(CLI::App& app) {
   auto o = std::make_shared<interpolate_options>();
   auto* sub = app.add_subcommand("interpolate", "a spline through data points, as a document");
   sub->add_option("--method,-m", o->method,
-                  "cubic|hermite|cardinal|catmull-rom|kochanek-bartels|pchip|akima|makima|"
-                  "bspline")
+                  "cubic|uniform-cubic|hermite|cardinal|catmull-rom|kochanek-bartels|pchip|akima|"
+                  "makima|bspline")
       ->required()
-      ->check(CLI::IsMember({"cubic", "hermite", "cardinal", "catmull-rom", "kochanek-bartels",
-                             "pchip", "akima", "makima", "bspline"}));
+      ->check(CLI::IsMember({"cubic", "uniform-cubic", "hermite", "cardinal", "catmull-rom",
+                             "kochanek-bartels", "pchip", "akima", "makima", "bspline"}));
   sub->add_option("data", o->data, "points: CSV or JSON file (default stdin)")->type_name("DATA");
   sub->add_flag("--function", o->function,
                 "first column is x (strictly increasing), the others y(x)");
-  sub->add_flag("--closed", o->closed, "a closed loop (cubic: periodic; point families)");
+  sub->add_flag("--closed", o->closed,
+                "a closed loop (cubic, uniform-cubic: periodic; point families)");
   sub->add_option("--bc-start", o->bc_start,
                   "start condition: natural|not-a-knot|periodic|clamped|d1=V|d2=V (repeatable "
                   "for bspline)")
