@@ -319,16 +319,24 @@ template <std::size_t C, class Real, class LastRow>
     }
     Real* const a = to_pend ? pend.data() : coef.data() + B0 * seg;
     // By products with 1 / h only: where that is not normal a coefficient comes out
-    // non-finite, and the caller reruns the serial sweep, which divides there.
-    for (std::size_t u = 0; u < cnt; ++u)
+    // non-finite, and the caller reruns the serial sweep, which divides there. Likewise
+    // when a slope or coefficient is subnormal or the span wider than 2^53 (K8's underflow
+    // half, which the serial sweep tests exactly: hermite_underflows).
+    for (std::size_t u = 0; u < cnt; ++u) {
+      const Real rh = Real(1) / h[u];
+      nf |= static_cast<unsigned>(rh < Real(1.0 / 9007199254740992.0));
       for (std::size_t c = 0; c < C; ++c) {
         Real* r = a + u * seg;
-        hermite_segment_by_products(Real(Real(1) / h[u]), Real(yb[u * C + c]), Real(sl[c * ls + u]),
-                                    s[c * ss + u], s[c * ss + u + 1], r + c, C);
+        hermite_segment_by_products(rh, Real(yb[u * C + c]), Real(sl[c * ls + u]), s[c * ss + u],
+                                    s[c * ss + u + 1], r + c, C);
         nf |= static_cast<unsigned>(!finite_value(r[C + c])) |
               static_cast<unsigned>(!finite_value(r[2 * C + c])) |
-              static_cast<unsigned>(!finite_value(r[3 * C + c]));
+              static_cast<unsigned>(!finite_value(r[3 * C + c])) |
+              static_cast<unsigned>(subnormal_nonzero(Real(sl[c * ls + u]))) |
+              static_cast<unsigned>(subnormal_nonzero(r[2 * C + c])) |
+              static_cast<unsigned>(subnormal_nonzero(r[3 * C + c]));
       }
+    }
     bad |= nf;
   };
 
@@ -856,8 +864,11 @@ template <std::size_t C, scalar Real, class Validate>
       Real* r = a + (k0 + j) * seg;
       const Real h = xs[k0 + j + 1] - xs[k0 + j];
       for (std::size_t c = 0; c < cols; ++c) {
-        hermite_segment_from_slope(h, Real(r[c]), Real(r[2 * cols + c]), s[j * cols + c],
-                                   s[(j + 1) * cols + c], r + c, cols);
+        const Real chord = r[2 * cols + c];
+        if (hermite_underflows(h, chord, s[j * cols + c], s[(j + 1) * cols + c]))
+          throw_hermite_underflow("cubic_spline", k0 + j, xs[k0 + j], xs[k0 + j + 1]);
+        hermite_segment_from_slope(h, Real(r[c]), chord, s[j * cols + c], s[(j + 1) * cols + c],
+                                   r + c, cols);
         bad |= static_cast<unsigned>(!finite_value(r[cols + c])) |
                static_cast<unsigned>(!finite_value(r[2 * cols + c])) |
                static_cast<unsigned>(!finite_value(r[3 * cols + c]));

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <span>
+#include <splinekit/detail/cubic_hermite.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
@@ -209,8 +210,17 @@ class hermite_spline {
         Real* a = coef.data() + k * 4 * dim + c;
         a[0] = p0;
         a[dim] = m0;
-        a[2 * dim] = (three * slope - two * m0 - m1) / h;
-        a[3 * dim] = (m0 + m1 - two * slope) / (h * h);
+        const Real n2 = three * slope - two * m0 - m1, n3 = m0 + m1 - two * slope;
+        a[2 * dim] = n2 / h;
+        a[3 * dim] = n3 / (h * h);
+        // K8's underflow half: a span so wide that a coefficient (~ dp / h^3) leaves the
+        // normal range although the points and tangents are normal numbers
+        if (detail::subnormal_nonzero(slope) || detail::quotient_underflowed(n2, a[2 * dim]) ||
+            detail::quotient_underflowed(n3, a[3 * dim]))
+          throw numerical_error(
+              detail::cat("segment ", k, " from key ", x[k], " to ", x[k + 1], " (length ", h,
+                          ") is so long for its change of position that its cubic coefficients "
+                          "(~ dp / length^3) underflow the double range; rescale the keys"));
         for (std::size_t j = 0; j < 4; ++j)
           if (!detail::is_finite(a[j * dim]))
             throw numerical_error(detail::cat("segment ", k, " from key ", x[k], " to ", x[k + 1],

@@ -236,7 +236,7 @@ TEST(robust_scale, function_families_scale_in_y_alone) {
 // K8 (docs/robustness.md): scaling x alone by 1e±150 takes a cubic's power-form coefficients
 // (~ y / h^3) out of the double range although every value is representable. Expected: the
 // same curve in the scaled variable, to the tolerance above, or numerical_error.
-TEST(robust_scale, DISABLED_K8_function_families_scale_in_x_alone) {
+TEST(robust_scale, K8_function_families_scale_in_x_alone) {
   const vec x = sample_x(), y = sample_y(x);
   for (const auto& fam : function_families()) {
     const auto ref = fam.build(x, y);

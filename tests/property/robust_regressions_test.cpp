@@ -13,9 +13,11 @@
 #include <splinekit/batch.hpp>
 #include <splinekit/bezier.hpp>
 #include <splinekit/bspline.hpp>
+#include <splinekit/cubic_spline.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/hermite.hpp>
 #include <splinekit/knots.hpp>
+#include <splinekit/monotone.hpp>
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
 #include <string>
@@ -159,10 +161,15 @@ TEST(robust_regression, K6_hermite_key_span_that_overflows_is_rejected) {
   o.keys = {-1.7e308, -1e308, 1e308, 1.7e308};
   EXPECT_THAT(message_of([&] { (void)sk::hermite_spline<double>(p4, m4, 1, o); }),
               ::testing::HasSubstr("keys[1] = -1e+308 and keys[2] = 1e+308"));
-  // Finite spans stay accepted even where the domain's length overflows.
-  const std::vector<double> p3{0, 1, 2}, m3{0, 0, 0};
+  // Finite spans stay accepted even where the domain's length overflows (flat data: every
+  // coefficient is exactly 0).
+  const std::vector<double> flat{5, 5, 5}, m3{0, 0, 0};
   o.keys = {-1e308, 0, 1e308};
-  EXPECT_NO_THROW((void)sk::hermite_spline<double>(p3, m3, 1, o));
+  EXPECT_NO_THROW((void)sk::hermite_spline<double>(flat, m3, 1, o));
+  // Through changing points such spans are K8's underflow (a_3 ~ dp / 1e924): numerical_error,
+  // not the keys' invalid_input.
+  const std::vector<double> p3{0, 1, 2};
+  EXPECT_THROW((void)sk::hermite_spline<double>(p3, m3, 1, o), sk::numerical_error);
 }
 
 // K8 (found by the control of K6): the piecewise-polynomial form stores each piece in powers
@@ -171,7 +178,7 @@ TEST(robust_regression, K6_hermite_key_span_that_overflows_is_rejected) {
 // representable: keys {0, 1e110}, points {0, 1}, zero tangents (smoothstep) give 0.75 instead
 // of 0.5 at the midpoint (c3 = -2 / h^3 underflows to 0). Expected: values to rounding, e.g.
 // by storing pieces in t = s / h, or numerical_error at construction.
-TEST(robust_regression, DISABLED_K8_hermite_on_a_huge_span_is_right) {
+TEST(robust_regression, K8_hermite_on_a_huge_span_is_right) {
   sk::hermite_options<double> o;
   o.keys = {0, 1e110};
   const std::vector<double> p{0, 1}, m{0, 0};
@@ -357,4 +364,42 @@ TEST(robust_regression, K13_knot_range_that_overflows_is_invalid_input) {
   for (const double u : {-big / 2, 0.0, big / 2}) EXPECT_TRUE(std::isfinite(c(u)[0])) << u;
   // ppoly and Hermite (K6) reject the same overflowing widths.
   EXPECT_THROW((void)sk::ppoly<double>({-big, big}, {1, 0}, 2, 1), sk::invalid_input);
+}
+
+// K8's underflow half in the function constructors: a span so wide that a cubic coefficient
+// (~ dy / h^3) leaves the normal range is numerical_error naming the segment, in the serial
+// sweep (3 points), the Hermite-family builder (PCHIP) and the cubic spline's vector lanes
+// (5000 points with one gap of 1e110: the lanes notice and rerun the serial sweep).
+TEST(robust_regression, K8_underflow_is_numerical_error_in_the_function_constructors) {
+  const std::vector<double> x{0, 1e110, 2e110}, y{0, 1, 0};
+  EXPECT_THAT(splinekit_test::message_of<sk::numerical_error>(
+                  [&] { (void)sk::natural_cubic_spline<double>(x, y); }),
+              ::testing::HasSubstr("cubic_spline: segment 0 from x = 0 to 1e+110"));
+  // PCHIP: either numerical_error or the curve of the data with x scaled to 0..2, to rounding
+  // (through these points its pieces are quadratics, a_3 = 0 exactly: it builds, and is right)
+  for (const std::vector<double>& yy : {y, std::vector<double>{0, 1, 3}}) {
+    try {
+      const auto p = sk::pchip<double>(x, yy);
+      const auto q = sk::pchip<double>(std::vector<double>{0, 1, 2}, yy);
+      for (double f : {0.1, 0.5, 0.77, 1.3, 1.9})
+        EXPECT_NEAR(p(f * 1e110)[0], q(f)[0], 1e-14) << "f = " << f;
+    } catch (const sk::numerical_error&) {
+    }
+  }
+  // 5000 points 1e110 apart (the lanes' size): every a_3 ~ 1e-330
+  std::vector<double> xl(5000), yl(5000);
+  for (std::size_t k = 0; k < xl.size(); ++k) {
+    xl[k] = static_cast<double>(k) * 1e110;
+    yl[k] = std::sin(static_cast<double>(k));
+  }
+  EXPECT_THAT(splinekit_test::message_of<sk::numerical_error>(
+                  [&] { (void)sk::natural_cubic_spline<double>(xl, yl); }),
+              ::testing::HasSubstr("underflow the double range; rescale x"));
+  // 1e100 apart they are ~1e-300, normal: the lanes build it, the same curve as on x / 1e100
+  for (std::size_t k = 0; k < xl.size(); ++k) xl[k] = static_cast<double>(k) * 1e100;
+  const auto wide = sk::natural_cubic_spline<double>(xl, yl);
+  for (auto& v : xl) v /= 1e100;
+  const auto unit = sk::natural_cubic_spline<double>(xl, yl);
+  for (double f : {0.5, 1234.25, 4998.75})
+    EXPECT_NEAR(wide(f * 1e100)[0], unit(f)[0], 1e-13) << "f = " << f;
 }

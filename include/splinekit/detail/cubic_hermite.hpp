@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/storage.hpp>
@@ -57,6 +58,55 @@ template <scalar Real>
     return true;
   }
 }
+/// True when v is a nonzero number below the normal range (exact types: never).
+template <scalar Real>
+[[nodiscard]] inline bool subnormal_nonzero(const Real& v) {
+  if constexpr (std::floating_point<Real>) {
+    const Real m = v < Real(0) ? -v : v;
+    return static_cast<bool>(static_cast<unsigned>(m < std::numeric_limits<Real>::min()) &
+                             static_cast<unsigned>(v != Real(0)));
+  } else {
+    (void)v;
+    return false;
+  }
+}
+
+/// True when q = num / d (|d| > 1) lost a normal, nonzero num to the subnormal range or zero.
+template <scalar Real>
+[[nodiscard]] inline bool quotient_underflowed(const Real& num, const Real& q) {
+  return !subnormal_nonzero(num) && num != Real(0) && (q == Real(0) || subnormal_nonzero(q));
+}
+
+/// K8's underflow half (docs/robustness.md): whether the Hermite coefficients of a segment of
+/// width h with chord slope `slope` and end slopes s0, s1 leave the normal range although
+/// the data are normal numbers, i.e. whether a division by a wide span (h > 1) turns a
+/// normal numerator into a subnormal or zero coefficient (a_3 ~ dy / h^3: keys {0, 1e110}
+/// through 0 and 1 lose a_3 = -2e-330 and give 0.75 for 0.5 at the midpoint), or the chord
+/// slope itself is subnormal. The constructors report it as numerical_error; exact types
+/// never lose anything.
+template <scalar Real>
+[[nodiscard]] inline bool hermite_underflows(const Real& h, const Real& slope, const Real& s0,
+                                             const Real& s1) {
+  if constexpr (std::floating_point<Real>) {
+    const Real tn = s0 + s1 - slope - slope, t = tn / h, q = slope - s0;
+    return subnormal_nonzero(slope) || quotient_underflowed(tn, t) ||
+           quotient_underflowed(q, Real(q / h)) || quotient_underflowed(t, Real(t / h));
+  } else {
+    (void)h, (void)slope, (void)s0, (void)s1;
+    return false;
+  }
+}
+
+/// The numerical_error of hermite_underflows for segment k of [x0, x1].
+template <scalar Real>
+[[noreturn]] void throw_hermite_underflow(std::string_view method, std::size_t k, const Real& x0,
+                                          const Real& x1) {
+  throw numerical_error(cat(method, ": segment ", k, " from x = ", x0, " to ", x1, " (width ",
+                            Real(x1 - x0),
+                            ") is so wide for its change of value that its cubic coefficients "
+                            "(~ dy / width^3) underflow the double range; rescale x"));
+}
+
 template <scalar Real>
 inline void hermite_segment_by_products(const Real& rh, const Real& y0, const Real& slope,
                                         const Real& s0, const Real& s1, Real* a,
@@ -134,9 +184,13 @@ template <scalar Real>
     const Real h = x[k + 1] - x[k];
     for (std::size_t c0 = 0; c0 < cols; c0 += cap) {
       const std::size_t w = std::min(cap, cols - c0);
-      for (std::size_t c = c0; c < c0 + w; ++c)
-        hermite_segment(h, y[k * cols + c], y[(k + 1) * cols + c], s[k * cols + c],
-                        s[(k + 1) * cols + c], a.data() + (c - c0), w);
+      for (std::size_t c = c0; c < c0 + w; ++c) {
+        const Real slope = (y[(k + 1) * cols + c] - y[k * cols + c]) / h;
+        hermite_segment_from_slope(h, y[k * cols + c], slope, s[k * cols + c],
+                                   s[(k + 1) * cols + c], a.data() + (c - c0), w);
+        if (hermite_underflows(h, slope, s[k * cols + c], s[(k + 1) * cols + c]))
+          throw_hermite_underflow(method, k, x[k], x[k + 1]);
+      }
       if (w == cols) {
         coef.insert(coef.end(), a.begin(), a.begin() + static_cast<std::ptrdiff_t>(4 * w));
       } else {  // more than `cap` columns: place this chunk's powers at their offsets
