@@ -508,12 +508,13 @@ class uniform_cubic_spline {
       Z(a) = r0 / p;
       // the interior pivots 4 - ratio converge to 2 + sqrt(3): recomputed until they repeat
       bool settled = false;
+      std::vector<Real> ratios;  // the unsettled rows' ratios (a few dozen)
       std::size_t k = a + 1;
       for (; k < b && !settled; ++k) {
         const Real nr = Real(1) / (Real(4) - ratio);
-        settled = nr == ratio;
+        settled = nr == ratio || ratios.size() >= 63;  // (a 2-cycle of roundings ends too)
         ratio = nr;
-        ratios_.push_back(ratio);
+        ratios.push_back(ratio);
         Z(k) = (Real(6) * Y(k) - Z(k - 1)) * ratio;
       }
       // settled rows: one multiply-add on the chain per row (6 y_k / p off it)
@@ -522,14 +523,13 @@ class uniform_cubic_spline {
       if (k < b) forward_settled(yc, zc, C, k, b, Real(6) * ratio, ratio, Z(k - 1));
       p = d1 - e1 * ratio;  // >= 3: the rows are diagonally dominant, no pivot can fail
       Z(b) = (r1 - e1 * Z(b - 1)) / p;
-      // back: z_k = z_k' - ratio_k z_{k+1}; ratio_a = e0 / d0, ratio_{a+1+j} = ratios_[j]
+      // back: z_k = z_k' - ratio_k z_{k+1}; ratio_a = e0 / d0, ratio_{a+1+j} = ratios[j]
       // until settled, then the settled ratio
-      const std::size_t unsettled_end = a + 1 + ratios_.size();  // first row of the settled ratio
+      const std::size_t unsettled_end = a + 1 + ratios.size();  // first row of the settled ratio
       const std::size_t lo = std::max(unsettled_end, a + 1);
       if (lo < b) back_settled(zc, C, lo, b, ratio, Z(b));
-      for (k = std::min(lo, b) - 1; k > a; --k) Z(k) -= ratios_[k - a - 1] * Z(k + 1);
+      for (k = std::min(lo, b) - 1; k > a; --k) Z(k) -= ratios[k - a - 1] * Z(k + 1);
       Z(a) -= (e0 / d0) * Z(a + 1);
-      ratios_.clear();
     }
     // the ends: not-a-knot's outer unknowns, then the coefficients beyond the grid
     if (left.kind == K::not_a_knot) Z(0) = Y(0) - Real(2) * Y(1) + Y(2) + Real(2) * Z(1) - Z(2);
@@ -650,7 +650,6 @@ class uniform_cubic_spline {
   Real x0_ = Real(0), h_ = Real(1), inv_h_ = Real(1), hi_ = Real(0);
   std::size_t n_ = 0, cols_ = 1;
   detail::uninit_vector<Real> coef_;  // every value written by build
-  std::vector<Real> ratios_;          // scratch of build_column
 };
 
 }  // namespace splinekit
