@@ -152,8 +152,8 @@ template <class Real>
 template <std::size_t C, class Real, class LastRow>
 [[nodiscard]] bool cubic_spline_lanes(std::span<const Real> x, std::span<const Real> y,
                                       const Real& ratio0, const Real* rn0,
-                                      uninit_vector<Real>& coef, std::vector<Real>* xcopy, bool& ok,
-                                      unsigned& bad, LastRow&& last_row) {
+                                      uninit_vector<Real>& coef, uninit_vector<Real>* xcopy,
+                                      bool& ok, unsigned& bad, LastRow&& last_row) {
   constexpr std::size_t P = 8, seg = 4 * C;
   using V = cubic_lanes_vec<Real>;
   using M = decltype(V{} > V{});
@@ -633,7 +633,7 @@ template <std::size_t C, class Real, class LastRow>
 /// 1..3 columns) run rows 1..n and the back substitution in cubic_spline_lanes instead,
 /// with the same results bit for bit.
 template <std::size_t C, scalar Real, class Validate>
-[[nodiscard]] ppoly<Real> cubic_spline_stream(std::span<const Real> x, std::vector<Real> owned_x,
+[[nodiscard]] ppoly<Real> cubic_spline_stream(std::span<const Real> x, uninit_vector<Real> owned_x,
                                               std::span<const Real> y, std::size_t columns,
                                               const cubic_end<Real>& lo, const cubic_end<Real>& hi,
                                               Validate&& validate) {
@@ -887,10 +887,10 @@ template <std::size_t C, scalar Real, class Validate>
 }
 
 /// cubic_spline with the breakpoints optionally owned: when `owned_x` is not empty it holds
-/// the same values as x (x may view its buffer: the vector is moved, never reallocated) and
+/// the same values as x (x may view its buffer: the storage is moved, never reallocated) and
 /// becomes the result's breakpoints instead of a copy.
 template <scalar Real>
-[[nodiscard]] ppoly<Real> cubic_spline_impl(std::span<const Real> x, std::vector<Real> owned_x,
+[[nodiscard]] ppoly<Real> cubic_spline_impl(std::span<const Real> x, uninit_vector<Real> owned_x,
                                             std::span<const Real> y, std::size_t columns,
                                             const cubic_end<Real>& left,
                                             const cubic_end<Real>& right) {
@@ -1009,7 +1009,7 @@ template <scalar Real>
 [[nodiscard]] ppoly<Real> cubic_spline(std::span<const Real> x, std::span<const Real> y,
                                        std::size_t columns = 1, const cubic_end<Real>& left = {},
                                        const cubic_end<Real>& right = {}) {
-  return detail::cubic_spline_impl(x, std::vector<Real>{}, y, columns, left, right);
+  return detail::cubic_spline_impl(x, detail::uninit_vector<Real>{}, y, columns, left, right);
 }
 
 /// cubic_spline for std::vector arguments (so that Real is deduced).
@@ -1116,8 +1116,9 @@ template <scalar Real>
         detail::cat("cubic_spline_curve needs at least 2 points, got ", points.size() / dim));
   detail::require_finite_points(points, dim, "points");
   auto t = detail::cubic_curve_parameters(points, dim, kind);
-  const std::span<const Real> tv(t);  // views t's buffer, which moves into the result
-  return detail::cubic_spline_impl(tv, std::move(t), points, dim, left, right);
+  const std::span<const Real> tv(t);  // the result's breakpoints: a copy in its own storage
+  return detail::cubic_spline_impl(tv, detail::uninit_vector<Real>(t.begin(), t.end()), points, dim,
+                                   left, right);
 }
 template <scalar Real>
 [[nodiscard]] ppoly<Real> cubic_spline_curve(const std::vector<Real>& points, std::size_t dim,

@@ -64,58 +64,43 @@ class ppoly {
   }
 
  public:
-  /// The coefficients are copied once into the object's storage (whose growth does not
-  /// zero-fill: the library's own constructors build it in place and use the overload below).
-  ppoly(std::vector<Real> breakpoints, const std::vector<Real>& coefficients, std::size_t order,
-        std::size_t dim)
-      : ppoly(std::move(breakpoints), storage(coefficients.begin(), coefficients.end()), order,
-              dim) {}
-  /// `coefficients` in a vector with another allocator: moved when it is the storage's own
-  /// type (detail::uninit_vector), copied once otherwise.
-  template <class Alloc>
-  requires(!std::is_same_v<Alloc, std::allocator<Real>>)
-      ppoly(std::vector<Real> breakpoints, std::vector<Real, Alloc> coefficients, std::size_t order,
-            std::size_t dim)
-      : x_(std::move(breakpoints)), c_(take(std::move(coefficients))), order_(order), dim_(dim) {
-    if (dim_ == 0) throw invalid_input("dim = 0: a polynomial needs at least one coordinate");
-    if (order_ == 0) throw invalid_input("order = 0: a polynomial needs at least one coefficient");
-    if (x_.size() < 2)
-      throw invalid_input(
-          detail::cat("a piecewise polynomial needs at least 2 breakpoints, got ", x_.size()));
-    detail::require_increasing(std::span<const Real>(x_), "breakpoints");
-    // Horner's rule runs in s = u - x_k; a segment wider than the largest finite value
-    // makes s infinite inside the domain (K13).
-    for (std::size_t k = 0; k + 1 < x_.size(); ++k)
-      if (!detail::is_finite(Real(x_[k + 1] - x_[k])))
-        throw invalid_input(detail::cat("breakpoints[", k, "] = ", x_[k], " and breakpoints[",
-                                        k + 1, "] = ", x_[k + 1],
-                                        " are further apart than the largest finite value"));
-    // segments * order * dim, refused when it does not fit in std::size_t (it would wrap
-    // to a small count and pass the comparison below)
-    std::size_t want = 0;
-    if (!detail::mul_fits(segments(), order_, want) || !detail::mul_fits(want, dim_, want))
-      throw invalid_input(detail::cat("coefficients: ", segments(), " segments of order ", order_,
-                                      " in ", dim_,
-                                      " dimensions need more values than std::size_t counts"));
-    if (c_.size() != want)
-      throw invalid_input(detail::cat("coefficients has ", c_.size(), " values; ", segments(),
-                                      " segments of order ", order_, " in ", dim_,
-                                      " dimensions need ", want));
-    detail::require_finite(std::span<const Real>(c_), "coefficients");
+  /// The breakpoints and coefficients are copied once into the object's storage (whose
+  /// growth does not zero-fill, and which puts large arrays on huge pages: the library's own
+  /// constructors build it in place and move it in through the overloads below).
+  ppoly(const std::vector<Real>& breakpoints, const std::vector<Real>& coefficients,
+        std::size_t order, std::size_t dim)
+      : ppoly(storage(breakpoints.begin(), breakpoints.end()),
+              storage(coefficients.begin(), coefficients.end()), order, dim) {}
+  /// Breakpoints or coefficients in vectors with another allocator: moved when they are the
+  /// storage's own type (detail::uninit_vector), copied once otherwise.
+  template <class XAlloc, class Alloc>
+  requires(!std::is_same_v<XAlloc, std::allocator<Real>> ||
+           !std::is_same_v<Alloc, std::allocator<Real>>)
+      ppoly(std::vector<Real, XAlloc> breakpoints, std::vector<Real, Alloc> coefficients,
+            std::size_t order, std::size_t dim)
+      : x_(take(std::move(breakpoints))),
+        c_(take(std::move(coefficients))),
+        order_(order),
+        dim_(dim) {
+    validate();
   }
 
   /// Not API: for constructors that have already established every guarantee the checked
   /// constructor tests (dim, order >= 1; at least 2 finite, strictly increasing breakpoints;
   /// segments * order * dim finite coefficients). Nothing is checked again.
-  ppoly(detail::ppoly_trusted t, std::vector<Real> breakpoints,
+  ppoly(detail::ppoly_trusted t, const std::vector<Real>& breakpoints,
         const std::vector<Real>& coefficients, std::size_t order, std::size_t dim)
-      : ppoly(t, std::move(breakpoints), storage(coefficients.begin(), coefficients.end()), order,
-              dim) {}
-  template <class Alloc>
-  requires(!std::is_same_v<Alloc, std::allocator<Real>>)
-      ppoly(detail::ppoly_trusted, std::vector<Real> breakpoints,
+      : ppoly(t, storage(breakpoints.begin(), breakpoints.end()),
+              storage(coefficients.begin(), coefficients.end()), order, dim) {}
+  template <class XAlloc, class Alloc>
+  requires(!std::is_same_v<XAlloc, std::allocator<Real>> ||
+           !std::is_same_v<Alloc, std::allocator<Real>>)
+      ppoly(detail::ppoly_trusted, std::vector<Real, XAlloc> breakpoints,
             std::vector<Real, Alloc> coefficients, std::size_t order, std::size_t dim)
-      : x_(std::move(breakpoints)), c_(take(std::move(coefficients))), order_(order), dim_(dim) {}
+      : x_(take(std::move(breakpoints))),
+        c_(take(std::move(coefficients))),
+        order_(order),
+        dim_(dim) {}
 
   [[nodiscard]] std::size_t segments() const noexcept { return x_.size() - 1; }
   [[nodiscard]] std::size_t order() const noexcept { return order_; }
@@ -200,7 +185,36 @@ class ppoly {
   }
 
  private:
-  std::vector<Real> x_;
+  // The checked constructors' tests.
+  void validate() const {
+    if (dim_ == 0) throw invalid_input("dim = 0: a polynomial needs at least one coordinate");
+    if (order_ == 0) throw invalid_input("order = 0: a polynomial needs at least one coefficient");
+    if (x_.size() < 2)
+      throw invalid_input(
+          detail::cat("a piecewise polynomial needs at least 2 breakpoints, got ", x_.size()));
+    detail::require_increasing(std::span<const Real>(x_), "breakpoints");
+    // Horner's rule runs in s = u - x_k; a segment wider than the largest finite value
+    // makes s infinite inside the domain (K13).
+    for (std::size_t k = 0; k + 1 < x_.size(); ++k)
+      if (!detail::is_finite(Real(x_[k + 1] - x_[k])))
+        throw invalid_input(detail::cat("breakpoints[", k, "] = ", x_[k], " and breakpoints[",
+                                        k + 1, "] = ", x_[k + 1],
+                                        " are further apart than the largest finite value"));
+    // segments * order * dim, refused when it does not fit in std::size_t (it would wrap
+    // to a small count and pass the comparison below)
+    std::size_t want = 0;
+    if (!detail::mul_fits(segments(), order_, want) || !detail::mul_fits(want, dim_, want))
+      throw invalid_input(detail::cat("coefficients: ", segments(), " segments of order ", order_,
+                                      " in ", dim_,
+                                      " dimensions need more values than std::size_t counts"));
+    if (c_.size() != want)
+      throw invalid_input(detail::cat("coefficients has ", c_.size(), " values; ", segments(),
+                                      " segments of order ", order_, " in ", dim_,
+                                      " dimensions need ", want));
+    detail::require_finite(std::span<const Real>(c_), "coefficients");
+  }
+
+  storage x_;
   storage c_;
   std::size_t order_;
   std::size_t dim_;

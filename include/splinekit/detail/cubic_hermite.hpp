@@ -150,7 +150,7 @@ inline void hermite_segment(const Real& h, const Real& y0, const Real& y1, const
 /// constructor's invalid_input about a coefficient the caller never passed; any other
 /// failure of the checked constructor (a span wider than the largest finite value) is its own.
 template <scalar Real>
-[[nodiscard]] ppoly<Real> checked_hermite_ppoly(std::vector<Real> x, uninit_vector<Real> coef,
+[[nodiscard]] ppoly<Real> checked_hermite_ppoly(uninit_vector<Real> x, uninit_vector<Real> coef,
                                                 std::size_t cols, std::string_view method) {
   const std::size_t n = x.size() - 1, seg = 4 * cols;
   bool widths = true;
@@ -172,7 +172,7 @@ template <scalar Real>
 /// caller owns them). Inputs already validated. Exact for exact Real. O(n cols) time; the
 /// coefficients are appended to reserved storage (no zero-filled temporary).
 template <scalar Real>
-[[nodiscard]] ppoly<Real> hermite_ppoly(std::vector<Real> x, std::span<const Real> y,
+[[nodiscard]] ppoly<Real> hermite_ppoly(uninit_vector<Real> x, std::span<const Real> y,
                                         std::span<const Real> s, std::size_t cols,
                                         std::string_view method) {
   const std::size_t n = x.size() - 1;
@@ -209,7 +209,7 @@ template <scalar Real>
 [[nodiscard]] ppoly<Real> hermite_ppoly(std::span<const Real> x, std::span<const Real> y,
                                         std::span<const Real> s, std::size_t cols,
                                         std::string_view method) {
-  return hermite_ppoly(std::vector<Real>(x.begin(), x.end()), y, s, cols, method);
+  return hermite_ppoly(uninit_vector<Real>(x.begin(), x.end()), y, s, cols, method);
 }
 
 }  // namespace splinekit::detail
