@@ -320,8 +320,9 @@ template <std::size_t C, class Real, class LastRow>
     Real* const a = to_pend ? pend.data() : coef.data() + B0 * seg;
     // By products with 1 / h only: where that is not normal a coefficient comes out
     // non-finite, and the caller reruns the serial sweep, which divides there. Likewise
-    // when a slope or coefficient is subnormal or the span wider than 2^53 (K8's underflow
-    // half, which the serial sweep tests exactly: hermite_underflows).
+    // when a chord slope or a_3 is subnormal or the span wider than 2^53 (K8's underflow
+    // half, which the serial sweep tests exactly: hermite_underflows; a subnormal part of
+    // a_2 beside a normal a_3 costs a_2 no relative precision).
     for (std::size_t u = 0; u < cnt; ++u) {
       const Real rh = Real(1) / h[u];
       nf |= static_cast<unsigned>(rh < Real(1.0 / 9007199254740992.0));
@@ -333,7 +334,6 @@ template <std::size_t C, class Real, class LastRow>
               static_cast<unsigned>(!finite_value(r[2 * C + c])) |
               static_cast<unsigned>(!finite_value(r[3 * C + c])) |
               static_cast<unsigned>(subnormal_nonzero(Real(sl[c * ls + u]))) |
-              static_cast<unsigned>(subnormal_nonzero(r[2 * C + c])) |
               static_cast<unsigned>(subnormal_nonzero(r[3 * C + c]));
       }
     }
