@@ -254,10 +254,17 @@ class uniform_cubic_spline {
   [[nodiscard]] Real local(Real u, std::size_t& k) const noexcept {
     const Real t = (u - x0_) * inv_h_;
     const Real top = static_cast<Real>(n_ - 2);
-    // written so that negative and huge t clamp without a float-to-integer overflow
-    const Real kf = t >= Real(0) ? (t < top ? std::floor(t) : top) : Real(0);
+    const Real kf = span_of(t, top);
     k = static_cast<std::size_t>(kf);
     return t - kf;
+  }
+
+  /// floor(t) clamped to [0, top], for finite t: truncation, which equals floor for t >= 0,
+  /// after the clamps, so that huge t cannot overflow the conversion (one instruction in
+  /// every SSE2 build; std::floor is a library call without SSE4.1).
+  [[nodiscard]] static Real span_of(Real t, Real top) noexcept {
+    const Real c = t < top ? t : top;
+    return c > Real(0) ? static_cast<Real>(static_cast<long long>(c)) : Real(0);
   }
 
   /// The m-th derivative from the four coefficients p[0], p[s], p[2s], p[3s] at local f.
@@ -368,9 +375,7 @@ class uniform_cubic_spline {
         }
         // local() and point(., 0) spelled out in one expression per point
         const Real t = (u[i] - x0) * ih;
-        Real kf = std::floor(t);  // clamped branch-free (select instructions), t is finite
-        kf = kf < Real(0) ? Real(0) : kf;
-        kf = kf > top ? top : kf;
+        const Real kf = span_of(t, top);
         const Real* p = c + static_cast<std::ptrdiff_t>(kf);
         const Real f = t - kf, g = Real(1) - f;
         const Real f2 = f * f, g2 = g * g;
