@@ -204,8 +204,7 @@ class uniform_cubic_spline {
     std::vector<Real> knots(n_ + 6);
     for (std::size_t j = 0; j < knots.size(); ++j)
       knots[j] = x0_ + (static_cast<Real>(j) - Real(3)) * h_;
-    knots[3] = x0_;
-    knots[n_ + 2] = hi_;
+    knots[n_ + 2] = hi_;  // the domain's end exactly (from abscissas it need not be x0 + (n-1) h)
     return bspline<Real>(3, std::move(knots), std::vector<Real>(coef_.begin(), coef_.end()), cols_);
   }
   /// The same spline as piecewise cubics on the breakpoints x0 + k h (the last one the
@@ -294,19 +293,19 @@ class uniform_cubic_spline {
   }
 
   /// One block of one-column points. Random: prefetch the coefficients `ahead` points on.
-  /// Values have a loop of their own, without the derivative switch, which the compiler
-  /// vectorizes (gathers of the four coefficients) where the target has them.
+  /// Values of doubles in AVX-512 builds go 8 at a time first (permutes for sorted groups,
+  /// gathers otherwise); the scalar loop takes the rest.
   template <bool Random>
   void block(const Real* u, std::size_t cnt, Real* out, unsigned m) const noexcept {
     constexpr std::size_t ahead = 64;
     const Real* c = coef_.data();
-    if (m == 0) {
-      const Real x0 = x0_, ih = inv_h_, top = static_cast<Real>(n_ - 2);
-      std::size_t i = 0;
+    std::size_t i = 0;
 #if defined(SPLINEKIT_AVX512_KERNELS)
+    if (m == 0) {
       if constexpr (std::is_same_v<Real, double>) {
-        // 8 points at a time, the coefficients by four gathers; the same operations as the
-        // scalar loop below (vector operators: the build contracts them alike)
+        const Real x0 = x0_, ih = inv_h_, top = static_cast<Real>(n_ - 2);
+        // 8 points at a time, the coefficients by four gathers; the same operations as
+        // point(., 0) in the scalar loop below (vector operators: the build contracts them alike)
         const __m512d vx0 = _mm512_set1_pd(x0), vih = _mm512_set1_pd(ih);
         const __m512d vtop = _mm512_set1_pd(top), zero = _mm512_setzero_pd();
         const __m512d one = _mm512_set1_pd(1.0), four = _mm512_set1_pd(4.0);
@@ -363,35 +362,16 @@ class uniform_cubic_spline {
           _mm512_storeu_pd(out + i, (p0 * (g2 * g) + p1 * w1 + p2 * w2 + p3 * (f2 * f)) * sixth);
         }
       }
-#endif
-      for (; i < cnt; ++i) {
-        if constexpr (Random) {
-          if (i + ahead < cnt) {
-            std::size_t kp;
-            (void)local(u[i + ahead], kp);
-            __builtin_prefetch(c + kp, 0, 3);
-            __builtin_prefetch(c + kp + 3, 0, 3);  // the fourth may sit on the next line
-          }
-        }
-        // local() and point(., 0) spelled out in one expression per point
-        const Real t = (u[i] - x0) * ih;
-        const Real kf = span_of(t, top);
-        const Real* p = c + static_cast<std::ptrdiff_t>(kf);
-        const Real f = t - kf, g = Real(1) - f;
-        const Real f2 = f * f, g2 = g * g;
-        const Real w1 = Real(4) - Real(6) * f2 + Real(3) * f2 * f;
-        const Real w2 = Real(4) - Real(6) * g2 + Real(3) * g2 * g;
-        out[i] = (p[0] * (g2 * g) + p[1] * w1 + p[2] * w2 + p[3] * (f2 * f)) * Real(1.0 / 6.0);
-      }
-      return;
     }
-    for (std::size_t i = 0; i < cnt; ++i) {
+#endif
+    // the rest (and every point of derivatives, of other types, of builds without AVX-512)
+    for (; i < cnt; ++i) {
       if constexpr (Random) {
         if (i + ahead < cnt) {
           std::size_t kp;
           (void)local(u[i + ahead], kp);
           __builtin_prefetch(c + kp, 0, 3);
-          __builtin_prefetch(c + kp + 3, 0, 3);
+          __builtin_prefetch(c + kp + 3, 0, 3);  // the fourth may sit on the next line
         }
       }
       std::size_t k;
