@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The lane construction of long cubic splines (cubic_spline.hpp, detail::cubic_spline_lanes):
+// The lane construction of long cubic splines (detail/cubic_lanes.hpp, detail::cubic_lanes):
 // Thomas' chains split across 8 lanes, each started early from a guess and verified bit for
 // bit, against the serial sweep (the same function with the lanes switched off, itself
 // compared with the plain assembly in cubic_stream_test.cpp; in FMA builds, where the two
 // may be contracted differently, against another lane configuration). Knobs shrink the
-// warmups and blocks so that every recomputation path runs: a lane's forward chain, a lane's
-// back substitution, a whole block at the end, and chains of such repairs.
+// warmups and blocks (detail::cubic_lane_tuning, a parameter of detail::cubic_spline_impl,
+// which cubic_spline calls with the defaults) so that every recomputation path runs: a lane's
+// forward chain, a lane's back substitution, a whole block at the end, and chains of such repairs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,14 +25,6 @@ namespace {
 using splinekit::cubic_end;
 namespace detail = splinekit::detail;
 
-// Sets the lane knobs for a scope.
-struct knobs {
-  detail::cubic_lane_tuning saved = detail::cubic_lane_knobs;
-  explicit knobs(const detail::cubic_lane_tuning& t) { detail::cubic_lane_knobs = t; }
-  knobs(const knobs&) = delete;
-  knobs& operator=(const knobs&) = delete;
-  ~knobs() { detail::cubic_lane_knobs = saved; }
-};
 detail::cubic_lane_tuning serial() {
   detail::cubic_lane_tuning t;
   t.min_points = std::numeric_limits<std::size_t>::max();
@@ -68,8 +61,9 @@ constexpr bool fused = false;
 bool uses_lanes(std::size_t points, std::size_t cols, const detail::cubic_lane_tuning& t) {
 #ifdef SPLINEKIT_CUBIC_LANES
   const std::size_t k = (std::max<std::size_t>(t.lane_rows, 1) + 7) / 8 * 8;
-  return cols >= 1 && cols <= 3 && points >= t.min_points &&
-         points - 1 > 1 + std::min(t.back_warmup, k) + 8 * k;
+  const bool want = points >= t.min_points && points - 1 > 1 + std::min(t.back_warmup, k) + 8 * k;
+  EXPECT_EQ(detail::cubic_lanes_apply(t, points), want);
+  return cols >= 1 && cols <= 3 && want;
 #else
   (void)points;
   (void)cols;
@@ -103,8 +97,13 @@ void expect_same(const splinekit::ppoly<Real>& got, const splinekit::ppoly<Real>
 template <class Real>
 splinekit::ppoly<Real> build(const data<Real>& d, std::size_t cols, const cubic_end<Real>& lo,
                              const cubic_end<Real>& hi, const detail::cubic_lane_tuning& t) {
-  const knobs k(t);
-  return splinekit::cubic_spline(d.x, d.y, cols, lo, hi);
+  return detail::cubic_spline_impl(std::span<const Real>(d.x), detail::uninit_vector<Real>{},
+                                   std::span<const Real>(d.y), cols, lo, hi, t);
+}
+// cubic_spline(x, y, 2, nat, nat) under t.
+splinekit::ppoly<double> build2(const data<double>& d, const detail::cubic_lane_tuning& t) {
+  const auto nat = cubic_end<double>::natural();
+  return build(d, 2, nat, nat, t);
 }
 
 TEST(CubicLanes, DefaultKnobsBitIdenticalToSerialSweep) {
@@ -176,15 +175,12 @@ TEST(CubicLanes, CurvesMoveTheirParameters) {
   const auto d = make_data<double>(20000, 3, 11);
   const auto nat = cubic_end<double>::natural();
   for (const auto& t : {detail::cubic_lane_tuning{}, tuned(8, 0, 0)}) {
-    splinekit::ppoly<double> want = [&] {
-      const knobs k(reference(20000, 3, t));
-      return splinekit::cubic_spline_curve(d.y, 3, splinekit::cubic_parameterization::centripetal,
-                                           nat, nat);
-    }();
-    const knobs k(t);
-    expect_same(splinekit::cubic_spline_curve(
-                    d.y, 3, splinekit::cubic_parameterization::centripetal, nat, nat),
-                want, "curve");
+    const auto curve = [&](const detail::cubic_lane_tuning& k) {
+      return detail::cubic_spline_curve_impl(std::span<const double>(d.y), 3,
+                                             splinekit::cubic_parameterization::centripetal, nat,
+                                             nat, k);
+    };
+    expect_same(curve(t), curve(reference(20000, 3, t)), "curve");
   }
 }
 
@@ -234,14 +230,13 @@ TEST(CubicLanes, ErrorsAreTheSerialSweepsErrors) {
   for (std::size_t b = 0; b < bad.size(); ++b)
     for (const auto& t : {detail::cubic_lane_tuning{}, tuned(8, 0, 0)}) {
       const auto& d = bad[b];
-      const std::string want = [&] {
-        const knobs k(serial());
-        return error_of([&] { return splinekit::cubic_spline(d.x, d.y, 2, nat, nat); });
-      }();
+      const std::string want = error_of([&] { return build2(d, serial()); });
       ASSERT_NE(want, "") << "case " << b;
-      const knobs k(t);
-      EXPECT_EQ(error_of([&] { return splinekit::cubic_spline(d.x, d.y, 2, nat, nat); }), want)
-          << "case " << b;
+      EXPECT_EQ(error_of([&] { return build2(d, t); }), want) << "case " << b;
+      if (t.lane_rows == detail::cubic_lane_tuning{}.lane_rows) {  // the public entry: defaults
+        EXPECT_EQ(error_of([&] { return splinekit::cubic_spline(d.x, d.y, 2, nat, nat); }), want)
+            << "case " << b;
+      }
     }
 }
 
