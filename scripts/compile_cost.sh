@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Compile cost of each public header and of the umbrella: the wall time of `$CXX -O2 -c` on a
-# translation unit that includes the header and nothing else (plus, for the umbrella, the same
-# with one B-spline evaluated, as a user's program would). Each figure is the best of REPS runs
-# (the machine is shared: the minimum is the least disturbed), with the preprocessed size in
-# lines as a load-independent measure of the fan-out.
+# Compile cost of each public header and of the umbrella: the CPU time (user + system) of
+# `$CXX -O2 -c` on a translation unit that includes the header and nothing else (plus, for the
+# umbrella, the same with one B-spline evaluated, as a user's program would). CPU time rather
+# than wall time, as other jobs on a shared machine stretch the wall clock; each figure is the
+# best of REPS runs. With the preprocessed size in lines, a load-independent measure of the
+# fan-out.
 # Usage: scripts/compile_cost.sh [header ...]   (default: every public header + the umbrella)
 #   CXX=clang++ REPS=5 FLAGS="-O2 -march=native" scripts/compile_cost.sh
 # Output: a Markdown table on stdout.
@@ -22,21 +23,19 @@ else
   headers+=(splinekit.hpp "splinekit.hpp+bspline")
 fi
 
-best_time() { # best wall time in seconds of compiling $1, over $reps runs
+best_time() { # best CPU time in seconds of compiling $1, over $reps runs
   local src=$1 best="" t
   for _ in $(seq "$reps"); do
-    local s e
-    s=$(date +%s.%N)
     # shellcheck disable=SC2086
-    "$cxx" -std=c++20 $flags -I"$root/include" -c "$src" -o "$tmp/out.o"
-    e=$(date +%s.%N)
-    t=$(echo "$e - $s" | bc)
+    /usr/bin/time -f "%U %S" -o "$tmp/time" "$cxx" -std=c++20 $flags -I"$root/include" -c "$src" \
+      -o "$tmp/out.o"
+    t=$(awk '{print $1 + $2}' "$tmp/time")
     if [ -z "$best" ] || [ "$(echo "$t < $best" | bc)" = 1 ]; then best=$t; fi
   done
   printf '%.2f' "$best"
 }
 
-echo "| header | -O2 compile (s) | preprocessed lines |"
+echo "| header | -O2 compile, CPU s | preprocessed lines |"
 echo "|---|---:|---:|"
 for h in "${headers[@]}"; do
   src="$tmp/tu.cpp"

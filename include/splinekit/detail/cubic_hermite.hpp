@@ -41,7 +41,7 @@ void require_function_data(std::span<const Real> x, std::span<const Real> y, std
 /// formula every Hermite constructor uses, so that all of them round identically.
 /// `slope` must be the chord slope (y1 - y0) / h, computed exactly so. One division (1 / h)
 /// and products instead of three divisions: a long spline's build is bound by its divisions
-/// (W3 build 7.9 -> 6.9 ms); each product differs from the quotient by at most an ulp, and
+/// (docs/benchmarks.md); each product differs from the quotient by at most an ulp, and
 /// exact Real gives the same exact values. Where rh = 1 / h is not a normal number (h below
 /// 1 / max, a subnormal width, or above 1 / min) the three divisions are used instead (a
 /// flat segment would give 0 * inf): hermite_segment_from_slope chooses. The cubic spline's

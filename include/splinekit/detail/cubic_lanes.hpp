@@ -100,31 +100,31 @@ class cubic_lanes {
   cubic_lanes(std::span<const Real> x_in, std::span<const Real> y_in, uninit_vector<Real>& coef_in,
               uninit_vector<Real>* xcopy_in, const cubic_lane_tuning& kn, bool& ok_in,
               unsigned& bad_in)
-      : x(x_in),
-        y(y_in),
-        coef(coef_in),
-        xcopy(xcopy_in),
-        ok(ok_in),
-        bad(bad_in),
-        n(x_in.size() - 1),
-        K(up8(std::max<std::size_t>(kn.lane_rows, 1))),
-        W(kn.warmup),
-        WB(std::min(kn.back_warmup, K)),
-        PK(P * K),
-        Q((n - 1 - WB) / PK),
-        L(W + 1 + PK + WB),
-        Lp(L + 8),
-        J(W + K),
-        Jp(up8(J + 1)),
-        tc(PK + WB + 2),
-        nat(Lp * (1 + 2 * C) + (PK + 1) * C + (1 + C) * WB),
-        lane(Jp * (1 + C) + (J + 1) * (1 + C) + K * C),
-        tail(tc * (2 + 3 * C)),
-        blocks(Q * (1 + 3 * C)),
-        stream(can_stream<Real>() && n * seg * sizeof(Real) >= kn.stream_bytes),
-        pend(stream ? PK * seg : 0),
-        line_off((reinterpret_cast<std::uintptr_t>(coef_in.data()) / sizeof(Real)) % per_line),
-        drain_step((PK * seg + W + K - 1) / (W + K)) {}
+      : x_(x_in),
+        y_(y_in),
+        coef_(coef_in),
+        xcopy_(xcopy_in),
+        ok_(ok_in),
+        bad_(bad_in),
+        n_(x_in.size() - 1),
+        K_(up8(std::max<std::size_t>(kn.lane_rows, 1))),
+        W_(kn.warmup),
+        WB_(std::min(kn.back_warmup, K_)),
+        PK_(P * K_),
+        Q_((n_ - 1 - WB_) / PK_),
+        L_(W_ + 1 + PK_ + WB_),
+        Lp_(L_ + 8),
+        J_(W_ + K_),
+        Jp_(up8(J_ + 1)),
+        tc_(PK_ + WB_ + 2),
+        nat_(Lp_ * (1 + 2 * C) + (PK_ + 1) * C + (1 + C) * WB_),
+        lane_(Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C),
+        tail_(tc_ * (2 + 3 * C)),
+        blocks_(Q_ * (1 + 3 * C)),
+        stream_(can_stream<Real>() && n_ * seg * sizeof(Real) >= kn.stream_bytes),
+        pend_(stream_ ? PK_ * seg : 0),
+        line_off_((reinterpret_cast<std::uintptr_t>(coef_in.data()) / sizeof(Real)) % per_line),
+        drain_step_((PK_ * seg + W_ + K_ - 1) / (W_ + K_)) {}
 
   /// Runs the construction from row 0's state (`ratio0`, `rn0`); `last_row(prev_ratio, rp,
   /// sc, dxp, rn)` runs row n (the end condition) as the serial code does. Returns false,
@@ -132,26 +132,26 @@ class cubic_lanes {
   /// serial sweep, which reports it.
   template <class LastRow>
   [[nodiscard]] bool run(const Real& ratio0, const Real* rn0, LastRow&& last_row) {
-    if (xcopy) xcopy->push_back(x[0]);
-    coef.resize(n * seg);  // no fill (uninit_vector): every value is written below
-    tr = ratio0;
-    for (std::size_t c = 0; c < C; ++c) tn[c] = rn0[c];
-    for (std::size_t q = 0; q < Q; ++q) {
-      const std::size_t B0 = 1 + q * PK;
-      fsR[q] = tr;
-      for (std::size_t c = 0; c < C; ++c) fsN[q * C + c] = tn[c];
+    if (xcopy_) xcopy_->push_back(x_[0]);
+    coef_.resize(n_ * seg);  // no fill (uninit_vector): every value is written below
+    tr_ = ratio0;
+    for (std::size_t c = 0; c < C; ++c) tn_[c] = rn0[c];
+    for (std::size_t q = 0; q < Q_; ++q) {
+      const std::size_t B0 = 1 + q * PK_;
+      fsR_[q] = tr_;
+      for (std::size_t c = 0; c < C; ++c) fsN_[q * C + c] = tn_[c];
       natural(B0);
       if (!forward_block(q, B0)) return false;
       rows_past_block();
       back_block(q);
-      drain(PK * seg);  // the previous block's rest, before `pend` takes this one
-      hermite(B0, PK, hN + W + 1, slN + W + 1, Lp, sN, PK + 1, true, stream);
+      drain(PK_ * seg);  // the previous block's rest, before `pend` takes this one
+      hermite(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, true, stream_);
     }
-    drain(PK * seg);
+    drain(PK_ * seg);
     if (!run_tail(last_row)) return false;
     repair_blocks();
     first_segment(ratio0, rn0);
-    if (stream) stream_fence();
+    if (stream_) stream_fence();
     return true;
   }
 
@@ -207,7 +207,7 @@ class cubic_lanes {
   void to_lanes(const Real* src, V* dst, std::size_t cnt) const {
     for (std::size_t j0 = 0; j0 < cnt; j0 += 8) {
       V r[8];
-      for (std::size_t p = 0; p < P; ++p) std::memcpy(&r[p], src + p * K + j0, sizeof(V));
+      for (std::size_t p = 0; p < P; ++p) std::memcpy(&r[p], src + p * K_ + j0, sizeof(V));
       transpose(r);
       for (std::size_t k = 0; k < 8; ++k) dst[j0 + k] = r[k];
     }
@@ -216,24 +216,24 @@ class cubic_lanes {
   /// Natural-order inputs of rows B0 - W - 1 .. B0 + PK + WB - 1 (rows before 0: stand-ins).
   void natural(std::size_t B0) {
     const Real three(3);
-    const std::ptrdiff_t r0 = static_cast<std::ptrdiff_t>(B0) - static_cast<std::ptrdiff_t>(W) - 1;
+    const std::ptrdiff_t r0 = static_cast<std::ptrdiff_t>(B0) - static_cast<std::ptrdiff_t>(W_) - 1;
     std::size_t t0 = 0;
     for (; r0 + static_cast<std::ptrdiff_t>(t0) < 0; ++t0) {
-      hN[t0] = Real(1);
-      for (std::size_t c = 0; c < C; ++c) slN[c * Lp + t0] = rhN[c * Lp + t0] = Real(0);
+      hN_[t0] = Real(1);
+      for (std::size_t c = 0; c < C; ++c) slN_[c * Lp_ + t0] = rhN_[c * Lp_ + t0] = Real(0);
     }
     const std::size_t b = static_cast<std::size_t>(r0 + static_cast<std::ptrdiff_t>(t0));
-    const Real* xb = x.data() + b;
-    const Real* yb = y.data() + b * C;
-    const std::size_t cnt = L - t0;
+    const Real* xb = x_.data() + b;
+    const Real* yb = y_.data() + b * C;
+    const std::size_t cnt = L_ - t0;
     unsigned good = 1;
-    Real* h = hN + t0;
+    Real* h = hN_ + t0;
     for (std::size_t t = 0; t < cnt; ++t) {
       h[t] = xb[t + 1] - xb[t];
       good &= static_cast<unsigned>(h[t] > Real(0));
     }
     for (std::size_t c = 0; c < C; ++c) {
-      Real* sl = slN + c * Lp + t0;
+      Real* sl = slN_ + c * Lp_ + t0;
       for (std::size_t t = 0; t < cnt; ++t) {
         const Real y1 = yb[(t + 1) * C + c];
         good &= static_cast<unsigned>(finite_value(y1));
@@ -242,15 +242,16 @@ class cubic_lanes {
     }
     std::size_t t1 = std::max<std::size_t>(t0, 1);
     if (b == 0) {  // row 0: its right-hand side is the end condition's, not used here
-      for (std::size_t c = 0; c < C; ++c) rhN[c * Lp + t0] = Real(0);
+      for (std::size_t c = 0; c < C; ++c) rhN_[c * Lp_ + t0] = Real(0);
       t1 = std::max(t1, t0 + 1);
     }
     for (std::size_t c = 0; c < C; ++c) {
-      const Real* sl = slN + c * Lp;
-      Real* rh = rhN + c * Lp;
-      for (std::size_t t = t1; t < L; ++t) rh[t] = three * (hN[t] * sl[t - 1] + hN[t - 1] * sl[t]);
+      const Real* sl = slN_ + c * Lp_;
+      Real* rh = rhN_ + c * Lp_;
+      for (std::size_t t = t1; t < L_; ++t)
+        rh[t] = three * (hN_[t] * sl[t - 1] + hN_[t - 1] * sl[t]);
     }
-    ok = ok && good != 0;
+    ok_ = ok_ && good != 0;
   }
 
   /// Streams at least `values` more pending values (up to a line boundary of coef), or the
@@ -260,11 +261,11 @@ class cubic_lanes {
   /// idles, stream them out a few lines a step. Coefficients of the tail and of the
   /// verification's recomputations, written after everything pending, go to `coef` directly.
   void drain(std::size_t values) {
-    if (pend_at >= pend_end) return;
-    const std::size_t want = (pend_at + values + line_off + per_line - 1) / per_line * per_line;
-    const std::size_t e = std::min(pend_end, want - line_off);
-    stream_copy(coef.data() + pend_at, pend.data() + (pend_at - pend_base), e - pend_at);
-    pend_at = e;
+    if (pend_at_ >= pend_end_) return;
+    const std::size_t want = (pend_at_ + values + line_off_ + per_line - 1) / per_line * per_line;
+    const std::size_t e = std::min(pend_end_, want - line_off_);
+    stream_copy(coef_.data() + pend_at_, pend_.data() + (pend_at_ - pend_base_), e - pend_at_);
+    pend_at_ = e;
   }
 
   /// Hermite coefficients of segments B0 .. B0 + cnt - 1 from h[u], slopes sl[c * ls + u]
@@ -273,15 +274,15 @@ class cubic_lanes {
   void hermite(std::size_t B0, std::size_t cnt, const Real* h, const Real* sl, std::size_t ls,
                const Real* s, std::size_t ss, bool append, bool to_pend) {
     unsigned nf = 0;
-    const Real* const yb = y.data() + B0 * C;
-    if (append && xcopy)
-      xcopy->insert(xcopy->end(), x.begin() + static_cast<std::ptrdiff_t>(B0),
-                    x.begin() + static_cast<std::ptrdiff_t>(B0 + cnt));
+    const Real* const yb = y_.data() + B0 * C;
+    if (append && xcopy_)
+      xcopy_->insert(xcopy_->end(), x_.begin() + static_cast<std::ptrdiff_t>(B0),
+                     x_.begin() + static_cast<std::ptrdiff_t>(B0 + cnt));
     if (to_pend) {
-      pend_base = pend_at = B0 * seg;
-      pend_end = (B0 + cnt) * seg;
+      pend_base_ = pend_at_ = B0 * seg;
+      pend_end_ = (B0 + cnt) * seg;
     }
-    Real* const a = to_pend ? pend.data() : coef.data() + B0 * seg;
+    Real* const a = to_pend ? pend_.data() : coef_.data() + B0 * seg;
     // By products with 1 / h only: where that is not normal a coefficient comes out
     // non-finite, and the caller reruns the serial sweep, which divides there. Likewise
     // when a chord slope or a_3 is subnormal or the span wider than 2^53 (K8's underflow
@@ -301,7 +302,7 @@ class cubic_lanes {
               static_cast<unsigned>(subnormal_nonzero(r[3 * C + c]));
       }
     }
-    bad |= nf;
+    bad_ |= nf;
   }
 
   /// Serial forward rows (broadcast: the lanes' code) from state (r, rp) over `cnt` rows with
@@ -347,19 +348,20 @@ class cubic_lanes {
     std::size_t oc = 0, ow = 0, ox = 0, oy = 0;
   };
   [[nodiscard]] block_prefetch prefetch_plan(std::size_t B0) const {
-    const std::size_t nx = std::min(n + 1, B0 + PK), nb = std::min(n + 1, nx + PK + WB + 1) - nx;
-    return {reinterpret_cast<const char*>(coef.data() + B0 * seg),
-            xcopy ? reinterpret_cast<const char*>(xcopy->data() + B0) : nullptr,
-            reinterpret_cast<const char*>(x.data() + nx),
-            reinterpret_cast<const char*>(y.data() + nx * C),
-            PK * seg * sizeof(Real),
-            xcopy ? PK * sizeof(Real) : 0,
+    const std::size_t nx = std::min(n_ + 1, B0 + PK_),
+                      nb = std::min(n_ + 1, nx + PK_ + WB_ + 1) - nx;
+    return {reinterpret_cast<const char*>(coef_.data() + B0 * seg),
+            xcopy_ ? reinterpret_cast<const char*>(xcopy_->data() + B0) : nullptr,
+            reinterpret_cast<const char*>(x_.data() + nx),
+            reinterpret_cast<const char*>(y_.data() + nx * C),
+            PK_ * seg * sizeof(Real),
+            xcopy_ ? PK_ * sizeof(Real) : 0,
             nb * sizeof(Real),
             nb * C * sizeof(Real)};
   }
   void prefetch_step(block_prefetch& f) {
-    if (stream)
-      drain(drain_step);
+    if (stream_)
+      drain(drain_step_);
     else
       for (std::size_t k = 0; k < 4; ++k, f.oc += 64)
         if (f.oc < f.ec) prefetch_write(f.pc + f.oc);
@@ -376,10 +378,10 @@ class cubic_lanes {
     for (std::size_t j = j0; j < j1; ++j) {
       prefetch_step(f);
       V rh[C];
-      for (std::size_t c = 0; c < C; ++c) rh[c] = LB[c * Jp + j];
-      fwd(LH[j + 1], LH[j], rh, r, rp, bm);
-      LR[j + 1] = r;
-      for (std::size_t c = 0; c < C; ++c) LN[c * (J + 1) + j + 1] = rp[c];
+      for (std::size_t c = 0; c < C; ++c) rh[c] = LB_[c * Jp_ + j];
+      fwd(LH_[j + 1], LH_[j], rh, r, rp, bm);
+      LR_[j + 1] = r;
+      for (std::size_t c = 0; c < C; ++c) LN_[c * (J_ + 1) + j + 1] = rp[c];
     }
   }
 
@@ -388,41 +390,41 @@ class cubic_lanes {
   /// (tr, tn). False when a pivot fails.
   [[nodiscard]] bool forward_block(std::size_t q, std::size_t B0) {
     // Lane layout: lane p's step j is row B0 + p K - W + j (natural index p K + j + 1).
-    to_lanes(hN, LH, J + 1);
-    for (std::size_t c = 0; c < C; ++c) to_lanes(rhN + c * Lp + 1, LB + c * Jp, J);
+    to_lanes(hN_, LH_, J_ + 1);
+    for (std::size_t c = 0; c < C; ++c) to_lanes(rhN_ + c * Lp_ + 1, LB_ + c * Jp_, J_);
     V r{}, rp[C]{};
     M bm{};
-    LR[0] = r;
-    for (std::size_t c = 0; c < C; ++c) LN[c * (J + 1)] = rp[c];
+    LR_[0] = r;
+    for (std::size_t c = 0; c < C; ++c) LN_[c * (J_ + 1)] = rp[c];
     block_prefetch f = prefetch_plan(B0);
-    forward_steps(0, W, r, rp, bm, f);
+    forward_steps(0, W_, r, rp, bm, f);
     bm = M{};  // the warmup's pivots do not count
-    forward_steps(W, J, r, rp, bm, f);
+    forward_steps(W_, J_, r, rp, bm, f);
     // Verify lane by lane against the true state; recompute a lane that differs.
     for (std::size_t p = 0; p < P; ++p) {
-      bool match = !(q == 0 && p == 0 && W > 0) && same_bits(Real(LR[W][p]), tr);
+      bool match = !(q == 0 && p == 0 && W_ > 0) && same_bits(Real(LR_[W_][p]), tr_);
       for (std::size_t c = 0; c < C && match; ++c)
-        match = same_bits(Real(LN[c * (J + 1) + W][p]), tn[c]);
+        match = same_bits(Real(LN_[c * (J_ + 1) + W_][p]), tn_[c]);
       bool pivot_bad = bm[p] != 0;
       if (!match) {
         V r1, rp1[C];
         M bm1{};
-        splat(tr, r1);
-        for (std::size_t c = 0; c < C; ++c) splat(tn[c], rp1[c]);
-        for (std::size_t j = W; j < J; ++j) {
+        splat(tr_, r1);
+        for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp1[c]);
+        for (std::size_t j = W_; j < J_; ++j) {
           V lo, up, rh[C];
-          splat(LH[j + 1][p], lo);
-          splat(LH[j][p], up);
-          for (std::size_t c = 0; c < C; ++c) splat(LB[c * Jp + j][p], rh[c]);
+          splat(LH_[j + 1][p], lo);
+          splat(LH_[j][p], up);
+          for (std::size_t c = 0; c < C; ++c) splat(LB_[c * Jp_ + j][p], rh[c]);
           fwd(lo, up, rh, r1, rp1, bm1);
-          LR[j + 1][p] = r1[0];
-          for (std::size_t c = 0; c < C; ++c) LN[c * (J + 1) + j + 1][p] = rp1[c][0];
+          LR_[j + 1][p] = r1[0];
+          for (std::size_t c = 0; c < C; ++c) LN_[c * (J_ + 1) + j + 1][p] = rp1[c][0];
         }
         pivot_bad = bm1[0] != 0;
       }
       if (pivot_bad) return false;
-      tr = LR[J][p];
-      for (std::size_t c = 0; c < C; ++c) tn[c] = LN[c * (J + 1) + J][p];
+      tr_ = LR_[J_][p];
+      for (std::size_t c = 0; c < C; ++c) tn_[c] = LN_[c * (J_ + 1) + J_][p];
     }
     return true;
   }
@@ -431,9 +433,9 @@ class cubic_lanes {
   void rows_past_block() {
     V r, rp[C];
     M bm{};
-    splat(tr, r);
-    for (std::size_t c = 0; c < C; ++c) splat(tn[c], rp[c]);
-    serial_fwd(r, rp, WB, hN + W + 1 + PK, rhN + W + 1 + PK, Lp, lookR, lookN, bm);
+    splat(tr_, r);
+    for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp[c]);
+    serial_fwd(r, rp, WB_, hN_ + W_ + 1 + PK_, rhN_ + W_ + 1 + PK_, Lp_, lookR_, lookN_, bm);
   }
 
   /// Back substitution of block q in the lanes, each from a guess WB rows past its last row,
@@ -442,55 +444,55 @@ class cubic_lanes {
   /// first slope into vq.
   void back_block(std::size_t q) {
     V s[C]{}, g[C];
-    for (std::size_t t = WB; t-- > 0;) {
+    for (std::size_t t = WB_; t-- > 0;) {
       V lr, rr;
-      splat(lookR[t], lr);
-      rr = __builtin_shufflevector(LR[W + t + 1], lr, 1, 2, 3, 4, 5, 6, 7, 8);
+      splat(lookR_[t], lr);
+      rr = __builtin_shufflevector(LR_[W_ + t + 1], lr, 1, 2, 3, 4, 5, 6, 7, 8);
       for (std::size_t c = 0; c < C; ++c) {
         V ln, nn;
-        splat(lookN[t * C + c], ln);
-        nn = __builtin_shufflevector(LN[c * (J + 1) + W + t + 1], ln, 1, 2, 3, 4, 5, 6, 7, 8);
+        splat(lookN_[t * C + c], ln);
+        nn = __builtin_shufflevector(LN_[c * (J_ + 1) + W_ + t + 1], ln, 1, 2, 3, 4, 5, 6, 7, 8);
         back(rr, nn, s[c]);
       }
     }
     for (std::size_t c = 0; c < C; ++c) g[c] = s[c];
-    for (std::size_t j = J; j-- > W;)
+    for (std::size_t j = J_; j-- > W_;)
       for (std::size_t c = 0; c < C; ++c) {
-        back(LR[j + 1], LN[c * (J + 1) + j + 1], s[c]);
-        LS[c * K + (j - W)] = s[c];
+        back(LR_[j + 1], LN_[c * (J_ + 1) + j + 1], s[c]);
+        LS_[c * K_ + (j - W_)] = s[c];
       }
     for (std::size_t p = P - 1; p-- > 0;) {
       bool match = true;
       for (std::size_t c = 0; c < C && match; ++c)
-        match = same_bits(Real(g[c][p]), Real(LS[c * K][p + 1]));
+        match = same_bits(Real(g[c][p]), Real(LS_[c * K_][p + 1]));
       if (match) continue;
       V s1[C];
       for (std::size_t c = 0; c < C; ++c) {
-        splat(LS[c * K][p + 1], s1[c]);
-        g[c][p] = LS[c * K][p + 1];
+        splat(LS_[c * K_][p + 1], s1[c]);
+        g[c][p] = LS_[c * K_][p + 1];
       }
-      for (std::size_t j = J; j-- > W;) {
+      for (std::size_t j = J_; j-- > W_;) {
         V rr;
-        splat(LR[j + 1][p], rr);
+        splat(LR_[j + 1][p], rr);
         for (std::size_t c = 0; c < C; ++c) {
           V nn;
-          splat(LN[c * (J + 1) + j + 1][p], nn);
+          splat(LN_[c * (J_ + 1) + j + 1][p], nn);
           back(rr, nn, s1[c]);
-          LS[c * K + (j - W)][p] = s1[c][0];
+          LS_[c * K_ + (j - W_)][p] = s1[c][0];
         }
       }
     }
     for (std::size_t c = 0; c < C; ++c) {
-      gq[q * C + c] = g[c][P - 1];
-      vq[q * C + c] = LS[c * K][0];
-      Real* sc = sN + c * (PK + 1);
-      for (std::size_t u0 = 0; u0 < K; u0 += 8) {
+      gq_[q * C + c] = g[c][P - 1];
+      vq_[q * C + c] = LS_[c * K_][0];
+      Real* sc = sN_ + c * (PK_ + 1);
+      for (std::size_t u0 = 0; u0 < K_; u0 += 8) {
         V r[8];
-        for (std::size_t k = 0; k < 8; ++k) r[k] = LS[c * K + u0 + k];
+        for (std::size_t k = 0; k < 8; ++k) r[k] = LS_[c * K_ + u0 + k];
         transpose(r);
-        for (std::size_t p = 0; p < P; ++p) std::memcpy(sc + p * K + u0, &r[p], sizeof(V));
+        for (std::size_t p = 0; p < P; ++p) std::memcpy(sc + p * K_ + u0, &r[p], sizeof(V));
       }
-      sc[PK] = g[c][P - 1];
+      sc[PK_] = g[c][P - 1];
     }
   }
 
@@ -499,37 +501,37 @@ class cubic_lanes {
   template <class LastRow>
   [[nodiscard]] bool run_tail(LastRow& last_row) {
     const Real three(3);
-    const std::size_t BT = 1 + Q * PK, tl = n - BT;
+    const std::size_t BT = 1 + Q_ * PK_, tl = n_ - BT;
     unsigned good = 1;
-    Real hp = x[BT] - x[BT - 1];
+    Real hp = x_[BT] - x_[BT - 1];
     Real slp[C];
-    for (std::size_t c = 0; c < C; ++c) slp[c] = (y[BT * C + c] - y[(BT - 1) * C + c]) / hp;
+    for (std::size_t c = 0; c < C; ++c) slp[c] = (y_[BT * C + c] - y_[(BT - 1) * C + c]) / hp;
     V r, rp[C];
     M bm{};
-    splat(tr, r);
-    for (std::size_t c = 0; c < C; ++c) splat(tn[c], rp[c]);
+    splat(tr_, r);
+    for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp[c]);
     for (std::size_t u = 0; u < tl; ++u) {
       const std::size_t i = BT + u;
-      const Real hi = x[i + 1] - x[i];
+      const Real hi = x_[i + 1] - x_[i];
       good &= static_cast<unsigned>(hi > Real(0));
-      tH[u] = hi;
+      tH_[u] = hi;
       V lo, up, rh[C];
       for (std::size_t c = 0; c < C; ++c) {
-        const Real y1 = y[(i + 1) * C + c];
+        const Real y1 = y_[(i + 1) * C + c];
         good &= static_cast<unsigned>(finite_value(y1));
-        const Real sl = (y1 - y[i * C + c]) / hi;
-        tSl[c * tc + u] = sl;
+        const Real sl = (y1 - y_[i * C + c]) / hi;
+        tSl_[c * tc_ + u] = sl;
         splat(three * (hi * slp[c] + hp * sl), rh[c]);
         slp[c] = sl;
       }
       splat(hi, lo);
       splat(hp, up);
       fwd(lo, up, rh, r, rp, bm);
-      tR[u] = r[0];
-      for (std::size_t c = 0; c < C; ++c) tN[u * C + c] = rp[c][0];
+      tR_[u] = r[0];
+      for (std::size_t c = 0; c < C; ++c) tN_[u * C + c] = rp[c][0];
       hp = hi;
     }
-    ok = ok && good != 0;
+    ok_ = ok_ && good != 0;
     if (bm[0] != 0) return false;
     Real rl[C], rn[C];
     for (std::size_t c = 0; c < C; ++c) rl[c] = rp[c][0];
@@ -537,10 +539,10 @@ class cubic_lanes {
     V s[C];
     for (std::size_t c = 0; c < C; ++c) {
       splat(rn[c], s[c]);
-      tS[c * tc + tl] = rn[c];
+      tS_[c * tc_ + tl] = rn[c];
     }
-    serial_back(s, tl, tR, tN, tS, tc);
-    hermite(BT, tl, tH, tSl, tc, tS, tc, true, false);
+    serial_back(s, tl, tR_, tN_, tS_, tc_);
+    hermite(BT, tl, tH_, tSl_, tc_, tS_, tc_, true, false);
     return true;
   }
 
@@ -548,94 +550,94 @@ class cubic_lanes {
   /// block that differs is recomputed serially from its start state and the true value.
   /// Leaves s_1 in `next`.
   void repair_blocks() {
-    for (std::size_t c = 0; c < C; ++c) next[c] = tS[c * tc];  // s_BT
-    for (std::size_t q = Q; q-- > 0;) {
+    for (std::size_t c = 0; c < C; ++c) next_[c] = tS_[c * tc_];  // s_BT
+    for (std::size_t q = Q_; q-- > 0;) {
       bool match = true;
-      for (std::size_t c = 0; c < C && match; ++c) match = same_bits(gq[q * C + c], next[c]);
+      for (std::size_t c = 0; c < C && match; ++c) match = same_bits(gq_[q * C + c], next_[c]);
       if (!match) {
-        const std::size_t B0 = 1 + q * PK;
+        const std::size_t B0 = 1 + q * PK_;
         natural(B0);
         V r, rp[C], s[C];
         M bm{};
-        splat(fsR[q], r);
-        for (std::size_t c = 0; c < C; ++c) splat(fsN[q * C + c], rp[c]);
-        serial_fwd(r, rp, PK, hN + W + 1, rhN + W + 1, Lp, tR, tN, bm);
+        splat(fsR_[q], r);
+        for (std::size_t c = 0; c < C; ++c) splat(fsN_[q * C + c], rp[c]);
+        serial_fwd(r, rp, PK_, hN_ + W_ + 1, rhN_ + W_ + 1, Lp_, tR_, tN_, bm);
         for (std::size_t c = 0; c < C; ++c) {
-          splat(next[c], s[c]);
-          sN[c * (PK + 1) + PK] = next[c];
+          splat(next_[c], s[c]);
+          sN_[c * (PK_ + 1) + PK_] = next_[c];
         }
-        serial_back(s, PK, tR, tN, sN, PK + 1);
-        hermite(B0, PK, hN + W + 1, slN + W + 1, Lp, sN, PK + 1, false, false);
-        for (std::size_t c = 0; c < C; ++c) vq[q * C + c] = sN[c * (PK + 1)];
+        serial_back(s, PK_, tR_, tN_, sN_, PK_ + 1);
+        hermite(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, false, false);
+        for (std::size_t c = 0; c < C; ++c) vq_[q * C + c] = sN_[c * (PK_ + 1)];
       }
-      for (std::size_t c = 0; c < C; ++c) next[c] = vq[q * C + c];
+      for (std::size_t c = 0; c < C; ++c) next_[c] = vq_[q * C + c];
     }
   }
 
   /// Segment 0 (row 0's slope from s_1).
   void first_segment(const Real& ratio0, const Real* rn0) {
-    const Real h0 = x[1] - x[0];
+    const Real h0 = x_[1] - x_[0];
     Real sl0[C], s01[2 * C];
     V rr;
     splat(ratio0, rr);
     for (std::size_t c = 0; c < C; ++c) {
-      sl0[c] = (y[C + c] - y[c]) / h0;
+      sl0[c] = (y_[C + c] - y_[c]) / h0;
       V nn, s;
       splat(rn0[c], nn);
-      splat(next[c], s);
+      splat(next_[c], s);
       back(rr, nn, s);
       s01[2 * c] = s[0];
-      s01[2 * c + 1] = next[c];
+      s01[2 * c + 1] = next_[c];
     }
     hermite(0, 1, &h0, sl0, 1, s01, 2, false, false);
   }
 
   // Inputs and results.
-  std::span<const Real> x, y;
-  uninit_vector<Real>& coef;
-  uninit_vector<Real>* xcopy;
-  bool& ok;
-  unsigned& bad;
+  std::span<const Real> x_, y_;
+  uninit_vector<Real>& coef_;
+  uninit_vector<Real>* xcopy_;
+  bool& ok_;
+  unsigned& bad_;
   // Sizes: n segments; K rows a lane, W and WB rows of forward and back warmup, PK rows a
   // block, Q full blocks (the caller makes n - 1 > WB + PK), L rows of a block's
   // natural-order inputs (Lp: with room for the transposes' last columns), J steps of a lane
   // (Jp rounded up to 8), tc the tail's capacity (>= its rows + 1, and >= PK).
-  const std::size_t n, K, W, WB, PK, Q, L, Lp, J, Jp, tc;
+  const std::size_t n_, K_, W_, WB_, PK_, Q_, L_, Lp_, J_, Jp_, tc_;
   // Buffers, allocated once: natural-order inputs of a block (column planes), lane layout,
   // the tail's rows, per block its start state (ratio, rn), its guess g and first slope v.
-  std::vector<Real> nat;
-  std::vector<V> lane;
-  std::vector<Real> tail;
-  std::vector<Real> blocks;
-  Real* const hN = nat.data();            // h of row B0 - W - 1 + t
-  Real* const slN = hN + Lp;              // [C][Lp]: chord slopes
-  Real* const rhN = slN + Lp * C;         // [C][Lp]: right-hand sides
-  Real* const sN = rhN + Lp * C;          // [C][PK + 1]: the block's slopes s, and the next's first
-  Real* const lookR = sN + (PK + 1) * C;  // forward rows past the block (lane 7's back warmup)
-  Real* const lookN = lookR + WB;         // [t * C + c]
-  V* const LH = lane.data();              // [Jp]: h of the row before step j, then step j's
-  V* const LB = LH + Jp;                  // [C][Jp]: step j's right-hand side inputs
-  V* const LR = LB + Jp * C;              // [J + 1]: ratio after step j - 1 (LR[0]: the guess)
-  V* const LN = LR + (J + 1);             // [C][J + 1]: right-hand sides after step j - 1
-  V* const LS = LN + (J + 1) * C;         // [C][K]: slopes of the lanes' rows
-  Real* const tR = tail.data();
-  Real* const tH = tR + tc;
-  Real* const tN = tH + tc;       // [u * C + c]
-  Real* const tSl = tN + tc * C;  // [C][tc]
-  Real* const tS = tSl + tc * C;  // [C][tc]
-  Real* const fsR = blocks.data();
-  Real* const fsN = fsR + Q;
-  Real* const gq = fsN + Q * C;
-  Real* const vq = gq + Q * C;
+  std::vector<Real> nat_;
+  std::vector<V> lane_;
+  std::vector<Real> tail_;
+  std::vector<Real> blocks_;
+  Real* const hN_ = nat_.data();      // h of row B0 - W - 1 + t
+  Real* const slN_ = hN_ + Lp_;       // [C][Lp]: chord slopes
+  Real* const rhN_ = slN_ + Lp_ * C;  // [C][Lp]: right-hand sides
+  Real* const sN_ = rhN_ + Lp_ * C;   // [C][PK + 1]: the block's slopes s, and the next's first
+  Real* const lookR_ = sN_ + (PK_ + 1) * C;  // forward rows past the block (lane 7's back warmup)
+  Real* const lookN_ = lookR_ + WB_;         // [t * C + c]
+  V* const LH_ = lane_.data();               // [Jp]: h of the row before step j, then step j's
+  V* const LB_ = LH_ + Jp_;                  // [C][Jp]: step j's right-hand side inputs
+  V* const LR_ = LB_ + Jp_ * C;              // [J + 1]: ratio after step j - 1 (LR[0]: the guess)
+  V* const LN_ = LR_ + (J_ + 1);             // [C][J + 1]: right-hand sides after step j - 1
+  V* const LS_ = LN_ + (J_ + 1) * C;         // [C][K]: slopes of the lanes' rows
+  Real* const tR_ = tail_.data();
+  Real* const tH_ = tR_ + tc_;
+  Real* const tN_ = tH_ + tc_;       // [u * C + c]
+  Real* const tSl_ = tN_ + tc_ * C;  // [C][tc]
+  Real* const tS_ = tSl_ + tc_ * C;  // [C][tc]
+  Real* const fsR_ = blocks_.data();
+  Real* const fsN_ = fsR_ + Q_;
+  Real* const gq_ = fsN_ + Q_ * C;
+  Real* const vq_ = gq_ + Q_ * C;
   // Streaming: coef[pend_at, pend_end) is still in `pend` (which holds coef[pend_base, ...)).
-  const bool stream;
-  std::vector<Real> pend;
-  std::size_t pend_base = 0, pend_at = 0, pend_end = 0;
-  const std::size_t line_off;    // coef.data() is reserved: it does not move
-  const std::size_t drain_step;  // values streamed per forward step
+  const bool stream_;
+  std::vector<Real> pend_;
+  std::size_t pend_base_ = 0, pend_at_ = 0, pend_end_ = 0;
+  const std::size_t line_off_;    // coef.data() is reserved: it does not move
+  const std::size_t drain_step_;  // values streamed per forward step
   // The true forward state after the rows done so far; the true slope after a block.
-  Real tr{}, tn[C]{};
-  Real next[C]{};
+  Real tr_{}, tn_[C]{};
+  Real next_[C]{};
 };
 #endif
 

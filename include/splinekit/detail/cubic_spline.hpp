@@ -255,8 +255,8 @@ template <std::size_t C, scalar Real, class Validate>
       if (staged == rows) {
         flush();
         // Ask for the storage two buffers ahead now (reserved: the addresses are the
-        // vector's), so that the next flushes find their lines on the way: W3 forward sweep
-        // 9.2 -> 7.7 ms when memory is contended, no change when it is not.
+        // vector's), so that the next flushes find their lines on the way (it pays when the
+        // memory is contended, and costs nothing when it is not: docs/benchmarks.md).
         const std::size_t ahead = std::min(coef.capacity(), coef.size() + 2 * rows * seg);
         constexpr std::size_t line = sizeof(Real) < 64 ? 64 / sizeof(Real) : 1;
         for (std::size_t q = ahead > rows * seg ? ahead - rows * seg : 0; q < ahead; q += line)
@@ -275,7 +275,7 @@ template <std::size_t C, scalar Real, class Validate>
   // (s[j] is s_{k0 + j}, s[len] the next block's s_{k0}, node n's at first: rp, the last
   // right-hand side), then the block's coefficients. Small enough that a block's vectorized
   // coefficient loop and the next block's chain fit in the out-of-order window together
-  // (W3, back substitution: 4.8 ms with 64 segments, 2.8 ms with 32, 3.3 ms with 16).
+  // (32 measured faster than 16 and 64: docs/benchmarks.md).
   constexpr std::size_t block = 32;
   using slopes = std::conditional_t<(C > 0), std::array<Real, (block + 1) * (C > 0 ? C : 1)>,
                                     std::vector<Real>>;

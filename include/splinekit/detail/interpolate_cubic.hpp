@@ -23,57 +23,11 @@
 #include <span>
 #include <splinekit/basis.hpp>
 #include <splinekit/detail/banded.hpp>
+#include <splinekit/detail/memory.hpp>
 #include <splinekit/knots.hpp>
 #include <vector>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 namespace splinekit::detail {
-
-/// Uninitialized scratch of n trivially copyable values, freed on destruction. From 2 MB on,
-/// on Linux, its own 2 MB-aligned mapping advised to use transparent huge pages: a fresh
-/// 4 KB page costs a fault each (about 10 us on the benchmark machine, so 3 MB of 4 KB pages
-/// cost more than the whole solve), a huge page one fault per 2 MB.
-template <class T>
-class scratch_buffer {
- public:
-  explicit scratch_buffer(std::size_t n) {
-    const std::size_t bytes = n * sizeof(T);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::size_t huge = std::size_t{2} << 20;
-    if (bytes >= huge) {
-      map_bytes_ = (bytes + huge - 1) / huge * huge + huge;
-      void* m =
-          mmap(nullptr, map_bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-      if (m != MAP_FAILED) {
-        map_ = m;
-        auto a = reinterpret_cast<std::uintptr_t>(m);
-        a = (a + huge - 1) / huge * huge;
-        p_ = reinterpret_cast<T*>(a);
-        (void)madvise(p_, map_bytes_ - huge, MADV_HUGEPAGE);  // advice only
-        return;
-      }
-    }
-#endif
-    owned_ = std::make_unique_for_overwrite<T[]>(n);
-    p_ = owned_.get();
-  }
-  scratch_buffer(const scratch_buffer&) = delete;
-  scratch_buffer& operator=(const scratch_buffer&) = delete;
-  ~scratch_buffer() {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (map_) (void)munmap(map_, map_bytes_);
-#endif
-  }
-  [[nodiscard]] T& operator[](std::size_t i) noexcept { return p_[i]; }
-
- private:
-  T* p_ = nullptr;
-  std::unique_ptr<T[]> owned_;
-  void* map_ = nullptr;
-  std::size_t map_bytes_ = 0;
-};
 
 /// The knot span of every parameter of a non-decreasing sequence, walked instead of searched:
 /// next(u) equals knot_vector::find_span(u) for each u of the sequence. O(n + count) in all.

@@ -3,22 +3,19 @@
 // Storage whose growth does not write: a std::vector whose resize(n) default-initializes new
 // elements (for double and float: leaves them unwritten) instead of zero-filling them, so
 // that a constructor which writes every value anyway, possibly with streaming stores, does
-// not first pay a fill that reads every line of the array into the caches. Arrays of 16 MB
-// and more are aligned to 2 MB and, on Linux, advised to use transparent huge pages: a fresh
-// 320 MB coefficient array otherwise costs ~80k first-touch page faults (on the benchmark
-// VM ~10 us each, 0.9 s for a 10^7-point cubic spline whose solve takes 0.07 s). Not API.
+// not first pay a fill that reads every line of the array into the caches. Large arrays go on
+// transparent huge pages (memory.hpp's one threshold): a fresh 320 MB coefficient array
+// otherwise costs ~80k first-touch page faults (on the benchmark VM ~10 us each, 0.9 s for a
+// 10^7-point cubic spline whose solve takes 0.07 s). Not API.
 
 #include <cstddef>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <new>
+#include <splinekit/detail/memory.hpp>
 #include <type_traits>
 #include <utility>
 #include <vector>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 namespace splinekit::detail {
 
@@ -34,35 +31,21 @@ struct default_init_allocator : std::allocator<T> {
   template <class U>
   default_init_allocator(const default_init_allocator<U>&) noexcept {}
 
-  static constexpr std::size_t huge_page = std::size_t{2} << 20;
-  static constexpr std::size_t huge_from = 8 * huge_page;  // bytes
-
+  /// Huge-page storage for large arrays (wants_huge_pages), std::allocator's for the rest.
+  [[nodiscard]] static bool huge(std::size_t n) noexcept {
+    return wants_huge_pages(n * sizeof(T)) && alignof(T) <= huge_page_bytes;
+  }
   [[nodiscard]] T* allocate(std::size_t n) {
     if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_array_new_length();
-    const std::size_t bytes = n * sizeof(T);
-    if (bytes < huge_from || alignof(T) > huge_page) return std::allocator<T>::allocate(n);
-    const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
-#if defined(_MSC_VER)
-    void* p = _aligned_malloc(rounded, huge_page);
-#else
-    void* p = std::aligned_alloc(huge_page, rounded);
-#endif
-    if (!p) throw std::bad_alloc();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    (void)madvise(p, rounded, MADV_HUGEPAGE);  // advice only
-#endif
-    return static_cast<T*>(p);
+    if (!huge(n)) return std::allocator<T>::allocate(n);
+    return static_cast<T*>(allocate_huge(n * sizeof(T)));
   }
   void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) < huge_from || alignof(T) > huge_page) {
+    if (!huge(n)) {
       std::allocator<T>::deallocate(p, n);
       return;
     }
-#if defined(_MSC_VER)
-    _aligned_free(p);
-#else
-    std::free(p);
-#endif
+    free_aligned(p);
   }
 
   template <class U>

@@ -10,7 +10,13 @@
 #include <cstdint>
 #include <type_traits>
 #if defined(__SSE2__) || defined(_M_X64)
+// Only the instruction sets used below: <immintrin.h> (every x86 extension, ~40k lines)
+// where the build has AVX, SSE2's header (~3.5k) otherwise.
+#if defined(__AVX__)
 #include <immintrin.h>
+#else
+#include <emmintrin.h>
+#endif
 #define SPLINEKIT_HAVE_STREAM_STORES 1
 #endif
 

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The one home of the library's memory policy: aligned allocation, and which buffers go on
+// transparent huge pages. Every huge-page-aware buffer (uninit_vector's allocator in
+// storage.hpp, the batch evaluator's records, the interpolation scratch) asks
+// wants_huge_pages(), so that all of them switch at the same size. Not API.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+#if defined(_MSC_VER)
+#include <malloc.h>
+#endif
+
+namespace splinekit::detail {
+
+/// The size of a transparent huge page on x86-64 and AArch64 Linux (4 KB base pages).
+inline constexpr std::size_t huge_page_bytes = std::size_t{2} << 20;
+
+/// Buffers of at least this many bytes are aligned to huge_page_bytes and, on Linux, advised
+/// to use transparent huge pages. One huge page: a fresh buffer pays one fault per 4 KB page
+/// on first touch, and at 2 MB that already costs several times the huge page's one fault
+/// (measured from 1 to 32 MB: docs/benchmarks.md, "One huge-page threshold"). Below one
+/// page the rounding up to a whole page would waste more than it saves.
+inline constexpr std::size_t huge_page_threshold = huge_page_bytes;
+
+[[nodiscard]] constexpr bool wants_huge_pages(std::size_t bytes) noexcept {
+  return bytes >= huge_page_threshold;
+}
+
+/// Advises the kernel to back [p, p + bytes) with huge pages (Linux; elsewhere nothing). p and
+/// bytes are multiples of huge_page_bytes. Advice only: no effect on results.
+inline void advise_huge_pages(void* p, std::size_t bytes) noexcept {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  (void)madvise(p, bytes, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+/// bytes rounded up to a multiple of align (a power of two).
+[[nodiscard]] constexpr std::size_t round_up(std::size_t bytes, std::size_t align) noexcept {
+  return (bytes + align - 1) / align * align;
+}
+
+/// Uninitialized storage of `bytes` bytes (rounded up to `align`, a power of two no less
+/// than alignof(std::max_align_t)), aligned to `align`; freed by free_aligned.
+/// @throws std::bad_alloc
+[[nodiscard]] inline void* allocate_aligned(std::size_t bytes, std::size_t align) {
+  const std::size_t rounded = round_up(bytes, align);
+#if defined(_MSC_VER)
+  void* p = _aligned_malloc(rounded, align);
+#else
+  void* p = std::aligned_alloc(align, rounded);
+#endif
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+inline void free_aligned(void* p) noexcept {
+#if defined(_MSC_VER)
+  _aligned_free(p);
+#else
+  std::free(p);
+#endif
+}
+
+/// allocate_aligned for a buffer that wants_huge_pages(bytes): aligned to a huge page and
+/// advised to use huge pages.
+[[nodiscard]] inline void* allocate_huge(std::size_t bytes) {
+  void* p = allocate_aligned(bytes, huge_page_bytes);
+  advise_huge_pages(p, round_up(bytes, huge_page_bytes));
+  return p;
+}
+
+/// Uninitialized scratch of n trivially copyable values, freed on destruction. Large ones
+/// (wants_huge_pages), on Linux, in their own huge-page-aligned mapping advised to use
+/// transparent huge pages (fresh pages, never a reused heap block): a fresh 4 KB page costs
+/// a fault each (about 10 us on the benchmark VM, so 3 MB of 4 KB pages cost more than the
+/// whole solve of interpolate()), a huge page one fault per 2 MB.
+template <class T>
+class scratch_buffer {
+ public:
+  explicit scratch_buffer(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::size_t huge = huge_page_bytes;
+    if (wants_huge_pages(bytes)) {
+      map_bytes_ = (bytes + huge - 1) / huge * huge + huge;
+      void* m =
+          mmap(nullptr, map_bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (m != MAP_FAILED) {
+        map_ = m;
+        auto a = reinterpret_cast<std::uintptr_t>(m);
+        a = (a + huge - 1) / huge * huge;
+        p_ = reinterpret_cast<T*>(a);
+        advise_huge_pages(p_, map_bytes_ - huge);
+        return;
+      }
+    }
+#endif
+    owned_ = std::make_unique_for_overwrite<T[]>(n);
+    p_ = owned_.get();
+  }
+  scratch_buffer(const scratch_buffer&) = delete;
+  scratch_buffer& operator=(const scratch_buffer&) = delete;
+  ~scratch_buffer() {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (map_) (void)munmap(map_, map_bytes_);
+#endif
+  }
+  [[nodiscard]] T& operator[](std::size_t i) noexcept { return p_[i]; }
+
+ private:
+  T* p_ = nullptr;
+  std::unique_ptr<T[]> owned_;
+  void* map_ = nullptr;
+  std::size_t map_bytes_ = 0;
+};
+
+}  // namespace splinekit::detail
