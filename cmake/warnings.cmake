@@ -5,6 +5,11 @@ function(splinekit_warnings target)
     target_compile_options(${target} PRIVATE /W4 /permissive-)
   else()
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      # Clang's -Wconversion includes -Wsign-conversion, GCC's (in C++) does not: one warning
+      # set on both compilers, the one the code is written to.
+      target_compile_options(${target} PRIVATE -Wno-sign-conversion)
+    endif()
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
       # GCC 12 at -O3 reports -Wrestrict inside libstdc++'s std::string (GCC bug 105329) and
       # -Warray-bounds / -Wstringop-* on paths that an earlier check throws out of (GCC bugs

@@ -9,10 +9,10 @@
 #   SPLINEKIT_FUZZ_TOLERATE  known-bug ids to skip (docs/robustness.md); unset in CI
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-out=${FUZZ_BUILD:-$root/build/fuzz}
+out=$root/build/fuzz/bin
 seconds=${FUZZ_SECONDS:-30}
 jobs=${FUZZ_JOBS:-2}
-"$root/fuzz/build.sh" "$out" || exit 1
+(cd "$root" && cmake --preset fuzz >/dev/null && cmake --build --preset fuzz) || exit 1
 work=$(mktemp -d /tmp/splinekit-fuzz.XXXXXX)
 targets=(fuzz_document fuzz_points fuzz_construct fuzz_eval)
 run_one() {

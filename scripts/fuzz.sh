@@ -7,8 +7,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup-fuzz.sh"
 if [[ $# -eq 0 ]]; then exec "$root/fuzz/run.sh"; fi
 t=$1; shift
-out=${FUZZ_BUILD:-$root/build/fuzz}
-"$root/fuzz/build.sh" "$out"
+out=$root/build/fuzz/bin
+(cd "$root" && cmake --preset fuzz >/dev/null && cmake --build --preset fuzz)
 work=$(mktemp -d /tmp/splinekit-fuzz-$t.XXXXXX)
 cp "$root/fuzz/corpus/$t"/* "$work/"
 echo "corpus: $work (merge new inputs with: $out/$t -merge=1 $root/fuzz/corpus/$t $work)"

@@ -6,6 +6,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   clang clang-format clang-tidy
+  clang-14 libclang-rt-14-dev ccache
   librsvg2-bin
   python3-numpy python3-scipy
 )

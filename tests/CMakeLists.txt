@@ -1,22 +1,67 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/test_groups.cmake)
+add_subdirectory(support)
 
-# Every tests/unit/*_test.cpp and tests/property/*_test.cpp is one test executable, so that
-# engineers adding a family add a file and nothing else.
+# Test executables: one per area, not one per file (each test file instantiates the header-only
+# library again, so 54 executables cost 54 instantiations and 54 links). Within an area the
+# files are compiled in groups of SPLINEKIT_TEST_GROUP_SIZE per translation unit; each file is
+# wrapped in a namespace of its own (cmake/test_groups.cmake), so file-local helpers of the
+# same name do not collide. A new *_test.cpp joins its area by its name (the lists below) or,
+# when it is in none, the area "<dir>_misc": adding a file is still all it takes.
+set(SPLINEKIT_TEST_GROUP_SIZE 6 CACHE STRING
+    "Test files per translation unit (1: every file on its own, as a developer may prefer)")
+
+set(unit_forms basis bezier bspline convert exercises knots nurbs ppoly rational segment)
+set(unit_interp cardinal catmull_rom cubic_lanes cubic_spline cubic_stream fit hermite interpolate
+                interpolate_fast kochanek_bartels monotone uniform_cubic_spline)
+set(unit_geometry arc_length bounds flatten frames geometry_forms intersect project reparam
+                  self_intersect_cusp zero_speed_geometry)
+set(unit_batch batch batch_stores)
+# compile_archetype explicitly instantiates every form for four scalar types (it checks that
+# each member compiles); explicit instantiations may not sit in a wrapping namespace.
+set(unit_archetype compile_archetype)
+set(property_threads robust_threads)  # alone, so that the TSan build compiles only this
+set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
+                         property_threads)
+
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)
+set(splinekit_test_extra_areas)
 foreach(src IN LISTS splinekit_test_sources)
   get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "_test$" "" name ${name})
   get_filename_component(kind ${src} DIRECTORY)
   get_filename_component(kind ${kind} NAME)
-  set(target ${kind}_${name})
-  add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE splinekit::splinekit GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${target} PRIVATE
-                             SPLINEKIT_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference/data")
-  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  splinekit_warnings(${target})
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
+  set(area)
+  foreach(a IN LISTS splinekit_test_areas)
+    if(a MATCHES "^${kind}_" AND name IN_LIST ${a})
+      set(area ${a})
+    endif()
+  endforeach()
+  if(NOT area)
+    if(kind STREQUAL "unit")
+      set(area unit_misc)
+    else()
+      set(area ${kind})  # property, reference: one executable each
+    endif()
+    list(APPEND splinekit_test_extra_areas ${area})
+  endif()
+  list(APPEND ${area}_sources ${src})
+endforeach()
+list(REMOVE_DUPLICATES splinekit_test_extra_areas)
+
+foreach(area IN LISTS splinekit_test_areas splinekit_test_extra_areas)
+  if(NOT ${area}_sources)
+    continue()
+  endif()
+  string(REGEX REPLACE "_.*" "" kind ${area})
+  set(group_size ${SPLINEKIT_TEST_GROUP_SIZE})
+  if(area STREQUAL "unit_archetype")
+    set(group_size 1)
+  endif()
+  splinekit_test_executable(${area} GROUP_SIZE ${group_size} LABELS ${kind} ${area}
+                            SOURCES ${${area}_sources})
 endforeach()
 
 # The batch paths again with -march=native, so that the AVX-512 kernels (compiled only where
@@ -24,15 +69,11 @@ endforeach()
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native splinekit_has_march_native)
 if(splinekit_has_march_native)
-  foreach(name IN ITEMS batch_stores uniform_cubic_spline)
-    set(target unit_${name}_native)
-    add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/unit/${name}_test.cpp)
-    target_link_libraries(${target} PRIVATE splinekit::splinekit GTest::gtest_main GTest::gmock)
-    target_compile_options(${target} PRIVATE -march=native)
-    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-    splinekit_warnings(${target})
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX native. PROPERTIES LABELS unit)
-  endforeach()
+  splinekit_test_executable(unit_native GROUP_SIZE ${SPLINEKIT_TEST_GROUP_SIZE} TEST_PREFIX native.
+                            LABELS unit unit_native
+                            SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/unit/batch_stores_test.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/unit/uniform_cubic_spline_test.cpp)
+  target_compile_options(unit_native PRIVATE -march=native)
 endif()
 
 # Each public header compiles on its own.
@@ -48,6 +89,7 @@ add_library(splinekit_header_check OBJECT ${header_sources})
 target_link_libraries(splinekit_header_check PRIVATE splinekit::splinekit)
 splinekit_warnings(splinekit_header_check)
 
+add_subdirectory(package)
 if(SPLINEKIT_BUILD_CLI)
   add_subdirectory(cli)
   add_subdirectory(cli_corpus)

@@ -1,0 +1,30 @@
+# The libFuzzer targets (SPLINEKIT_BUILD_FUZZERS, the fuzz preset): Clang with ASan and UBSan,
+# every UBSan finding fatal. The two reader targets compile the CLI's reader sources
+# (apps/cli/io/*.cpp) themselves, so no CMake build of the CLI is needed. fuzz/run.sh runs
+# them on their seed corpora.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SPLINEKIT_BUILD_FUZZERS needs Clang (libFuzzer): use the fuzz preset")
+endif()
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+set(sanitize -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+set(io ${PROJECT_SOURCE_DIR}/apps/cli/io)
+foreach(t IN ITEMS fuzz_document fuzz_points fuzz_construct fuzz_eval)
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE splinekit::splinekit)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${t} PRIVATE ${sanitize} -Wall -Wextra -Wno-unused-parameter)
+  target_link_options(${t} PRIVATE ${sanitize})
+  set_target_properties(${t} PROPERTIES COMPILE_WARNING_AS_ERROR ON)
+endforeach()
+# The readers once, for both reader targets.
+add_library(splinekit_fuzz_io OBJECT ${io}/input.cpp ${io}/numbers.cpp ${io}/points.cpp
+                                     ${io}/document.cpp)
+target_include_directories(splinekit_fuzz_io PUBLIC ${PROJECT_SOURCE_DIR}/apps/cli)
+target_link_libraries(splinekit_fuzz_io PUBLIC splinekit::splinekit nlohmann_json::nlohmann_json
+                                               fmt::fmt)
+target_compile_options(splinekit_fuzz_io PRIVATE ${sanitize} -Wall -Wextra -Wno-unused-parameter)
+set_target_properties(splinekit_fuzz_io PROPERTIES COMPILE_WARNING_AS_ERROR ON)
+foreach(t IN ITEMS fuzz_document fuzz_points)
+  target_link_libraries(${t} PRIVATE splinekit_fuzz_io)
+endforeach()

@@ -1,0 +1,26 @@
+# One step of the package-consumer tests (tests/package/CMakeLists.txt), run with cmake -P:
+#   STEP=install           install the build tree BUILD into WORK/prefix
+#   STEP=find_package      configure, build and run SRC against WORK/prefix
+#   STEP=add_subdirectory  configure, build and run SRC (which adds the source tree)
+cmake_minimum_required(VERSION 3.25)
+if(STEP STREQUAL "install")
+  file(REMOVE_RECURSE ${WORK}/prefix)
+  execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix
+                  OUTPUT_QUIET COMMAND_ERROR_IS_FATAL ANY)
+  if(NOT EXISTS ${WORK}/prefix/include/splinekit/splinekit.hpp)
+    message(FATAL_ERROR "install left no include/splinekit/splinekit.hpp in ${WORK}/prefix")
+  endif()
+  return()
+endif()
+set(bin ${WORK}/${STEP})
+file(REMOVE_RECURSE ${bin})
+set(args -S ${SRC} -B ${bin} -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release)
+if(LAUNCHER)
+  list(APPEND args -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+endif()
+if(STEP STREQUAL "find_package")
+  list(APPEND args -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} ${args} OUTPUT_QUIET COMMAND_ERROR_IS_FATAL ANY)
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${bin} OUTPUT_QUIET COMMAND_ERROR_IS_FATAL ANY)
+execute_process(COMMAND ${bin}/consumer COMMAND_ERROR_IS_FATAL ANY)
