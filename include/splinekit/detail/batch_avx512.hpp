@@ -197,28 +197,29 @@ inline std::size_t uniform_cubic_values8(const Grid& g, const double* c, const d
         kf = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(kf, zero, _CMP_LT_OQ), kf, zero);
         kf = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(kf, vtop, _CMP_GT_OQ), kf, vtop);
         const __m512i k = _mm512_mask_cvttpd_epi64(_mm512_setzero_si512(), 0xFF, kf);
-        __m512d p0, p1, p2, p3;
-        bool gather = true;
+        // sorted: when the 8 points lie within 5 spans, their coefficients are all in
+        // c[k0 .. k0 + 7], one load, and each lane's four come by permutes; else gathers
+        // (one if-else that sets p0..p3 on both sides, so that no compiler sees a path
+        // without them)
+        std::size_t k0 = 0, k7 = 0;  // the spans of lanes 0 and 7, as the lanes compute them
+        bool window = false;
         if constexpr (!Random) {
-          // sorted: when the 8 points lie within 5 spans, their coefficients are all in
-          // c[k0 .. k0 + 7], one load, and each lane's four come by permutes
-          std::size_t k0, k7;  // the spans of lanes 0 and 7, as the lanes compute them
           (void)g.local(u[i], k0);
           (void)g.local(u[i + 7], k7);
-          if (k7 - k0 <= 4 && k0 + 8 <= g.n_ + 2) {
-            const __m512d win = _mm512_loadu_pd(c + k0);
-            const __m512i d = _mm512_sub_epi64(k, _mm512_set1_epi64(static_cast<long long>(k0)));
-            const __m512i o1 = _mm512_set1_epi64(1);
-            p0 = _mm512_mask_permutexvar_pd(zero, 0xFF, d, win);
-            p1 = _mm512_mask_permutexvar_pd(zero, 0xFF, _mm512_add_epi64(d, o1), win);
-            p2 = _mm512_mask_permutexvar_pd(zero, 0xFF, _mm512_add_epi64(d, _mm512_set1_epi64(2)),
-                                            win);
-            p3 = _mm512_mask_permutexvar_pd(zero, 0xFF, _mm512_add_epi64(d, _mm512_set1_epi64(3)),
-                                            win);
-            gather = false;
-          }
+          window = k7 - k0 <= 4 && k0 + 8 <= g.n_ + 2;
         }
-        if (gather) {
+        __m512d p0, p1, p2, p3;
+        if (window) {
+          const __m512d win = _mm512_loadu_pd(c + k0);
+          const __m512i d = _mm512_sub_epi64(k, _mm512_set1_epi64(static_cast<long long>(k0)));
+          const __m512i o1 = _mm512_set1_epi64(1);
+          p0 = _mm512_mask_permutexvar_pd(zero, 0xFF, d, win);
+          p1 = _mm512_mask_permutexvar_pd(zero, 0xFF, _mm512_add_epi64(d, o1), win);
+          p2 = _mm512_mask_permutexvar_pd(zero, 0xFF, _mm512_add_epi64(d, _mm512_set1_epi64(2)),
+                                          win);
+          p3 = _mm512_mask_permutexvar_pd(zero, 0xFF, _mm512_add_epi64(d, _mm512_set1_epi64(3)),
+                                          win);
+        } else {
           p0 = _mm512_mask_i64gather_pd(zero, 0xFF, k, c, 8);
           p1 = _mm512_mask_i64gather_pd(zero, 0xFF, k, c + 1, 8);
           p2 = _mm512_mask_i64gather_pd(zero, 0xFF, k, c + 2, 8);
