@@ -423,8 +423,9 @@ inline void add_w3u_uniform(std::vector<bench_case>& r, const splinekit_case_opt
       st->out.assign(m, 0.0);
     };
     c.run = [st, sorted, bo = o.batch()] {
-      st->s->eval(std::span<const double>(sorted ? w3(true).sorted : w3(true).random),
-                  std::span<double>(st->out), 0, bo);
+      splinekit::eval_batch(*st->s,
+                            std::span<const double>(sorted ? w3(true).sorted : w3(true).random),
+                            std::span<double>(st->out), 0, bo);
     };
     c.check = [st] { return sums(st->out); };
     c.teardown = [st] {
@@ -549,7 +550,7 @@ inline void add_w4(std::vector<bench_case>& r, double alpha, const char* variant
   c.note += o.note();
   c.setup = [st, alpha] {
     st->s = std::make_unique<splinekit::hermite_spline<double>>(w4_curve(alpha));
-    st->ev = std::make_unique<splinekit::batch_evaluator<double>>(st->s->pieces());
+    st->ev = std::make_unique<splinekit::batch_evaluator<double>>(to_ppoly(*st->s));
     st->out.assign(3 * w4_m, 0.0);
   };
   c.run = [st, bo = o.batch()] {
@@ -594,7 +595,7 @@ inline void add_w5(std::vector<bench_case>& r, std::size_t n, const char* varian
   c.run = [st, v] {
     using namespace splinekit;
     interpolation_options<double> o;
-    parameterization kind = parameterization::chord;
+    parameterization kind = parameterization::chord_length;
     if (v == "chord-notaknot") {
       o.placement = knot_placement::scipy;
     } else if (v == "chord-knotavg-clamped") {

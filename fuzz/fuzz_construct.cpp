@@ -277,7 +277,7 @@ void run(fuzz::bytes& in) {
             fuzz::accepted([&] { probe(c.split(in.real()).first, in, moderate); });
             break;
           case 2:
-            fuzz::accepted([&] { probe(c.to_bspline(in.real(), in.real()), in, moderate); });
+            fuzz::accepted([&] { probe(to_bspline(c, in.real(), in.real()), in, moderate); });
             break;
           default:
             probe_batch(c, in, moderate);
@@ -315,7 +315,7 @@ void run(fuzz::bytes& in) {
     case 5: {  // cubic_spline_curve
       fuzz::accepted([&] {
         const vec pts = in.reals(in.flag() ? n * dim : in.size(0, 40));
-        const auto kind = static_cast<sk::cubic_parameterization>(in.byte() % 3);
+        const auto kind = static_cast<sk::parameterization>(in.byte() % 3);
         const auto left = end_condition(in, dim), right = end_condition(in, dim);
         const auto s = sk::cubic_spline_curve<double>(pts, dim, kind, left, right);
         probe(s, in, !in.extreme());

@@ -117,8 +117,8 @@ std::span<const double> knots_of(const C& c) {
     return c.knots().values();
   } else if constexpr (requires { c.breakpoints(); }) {
     return c.breakpoints();
-  } else if constexpr (requires { c.keys(); }) {
-    return c.keys();
+  } else if constexpr (requires { c.breakpoints(); }) {
+    return c.breakpoints();
   } else {
     return {};
   }

@@ -21,23 +21,8 @@ struct convert_options {
 };
 
 /// Bézier segments of any form (with weights for NURBS).
-std::vector<bezier_piece> bezier_pieces(const curve& c) {
-  std::vector<bezier_piece> out;
-  if (const auto* z = std::get_if<bezier<double>>(&c)) {
-    out.push_back({0, 1, {z->control_points().begin(), z->control_points().end()}, {}});
-  } else if (const auto* b = std::get_if<bspline<double>>(&c)) {
-    for (auto& [iv, pts] : b->bezier_segments()) out.push_back({iv.lo, iv.hi, pts, {}});
-  } else if (const auto* n = std::get_if<nurbs<double>>(&c)) {
-    for (const auto& s : n->bezier_segments())
-      out.push_back({s.domain().lo,
-                     s.domain().hi,
-                     {s.control_points().begin(), s.control_points().end()},
-                     {s.weights().begin(), s.weights().end()}});
-  } else {
-    for (auto& [iv, pts] : splinekit::bezier_segments(std::get<ppoly<double>>(c)))
-      out.push_back({iv.lo, iv.hi, pts, {}});
-  }
-  return out;
+std::vector<bezier_piece<double>> bezier_pieces(const curve& c) {
+  return std::visit([](const auto& s) { return s.bezier_segments(); }, c);
 }
 
 std::string svg_path(const curve& c, int samples) {
@@ -56,14 +41,14 @@ std::string svg_path(const curve& c, int samples) {
     const auto cp = [&](std::size_t i) {
       return std::span<const double>(piece.control_points).subspan(i * dim, dim);
     };
-    if (s == 0) d += "M " + xy(piece.lo, cp(0));
+    if (s == 0) d += "M " + xy(piece.range.lo, cp(0));
     if (polynomial && n >= 2 && n <= 4) {  // exact: SVG has linear, quadratic and cubic Béziers
       d += n == 2 ? " L" : (n == 3 ? " Q" : " C");
       for (std::size_t i = 1; i < n; ++i) d += " " + xy(0, cp(i));
     } else {  // rational, higher degree or a graph x(u): a polyline through sampled points
       for (int k = 1; k <= samples; ++k) {
-        const double u = piece.lo + (piece.hi - piece.lo) * k / samples;
-        const auto p = curve_eval(c, k == samples ? piece.hi : u);
+        const double u = piece.range.lo + (piece.range.hi - piece.range.lo) * k / samples;
+        const auto p = curve_eval(c, k == samples ? piece.range.hi : u);
         d += " L " + xy(u, p);
       }
     }

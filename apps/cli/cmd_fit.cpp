@@ -73,7 +73,7 @@ void run(const fit_options& o) {
       for (std::size_t c = 0; c < table.dim; ++c)
         if (static_cast<long>(c) != wc) y.push_back(table.at(i, c));
     const auto kind = o.parameterization == "uniform" ? parameterization::uniform
-                      : o.parameterization == "chord" ? parameterization::chord
+                      : o.parameterization == "chord" ? parameterization::chord_length
                                                       : parameterization::centripetal;
     x = curve_parameters(std::span<const double>(y), dim, kind);
     meta["parameterization"] = o.parameterization;

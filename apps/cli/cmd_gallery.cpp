@@ -183,7 +183,7 @@ void add_exercises(gallery& g) {
   {
     const auto p = exact_list({0, 0, 0, 2, 1, 3, 3, 4});
     const auto s = cubic_spline_curve<rational>(
-        std::span<const rational>(p), 2, cubic_parameterization::uniform,
+        std::span<const rational>(p), 2, parameterization::uniform,
         cubic_end<rational>::natural(), cubic_end<rational>::natural());
     std::string body = "Q''= 0 at both ends; segment k on u in [0, 1]:\n";
     for (std::size_t k = 0; k < s.segments(); ++k) {
@@ -232,7 +232,7 @@ void run(const gallery_options& o) {
   const std::span<const double> cp(cur.values);
   {
     const auto s =
-        cubic_spline_curve<double>(cp, 2, cubic_parameterization::uniform,
+        cubic_spline_curve<double>(cp, 2, parameterization::uniform,
                                    cubic_end<double>::natural(), cubic_end<double>::natural());
     g.figure("natural_cubic.svg", "Natural cubic spline: C2, Q'' = 0 at both ends",
              one("Natural cubic spline", "uniform parameters, 7 points", s, false));
@@ -248,14 +248,14 @@ void run(const gallery_options& o) {
     po.title = "Hermite splines";
     po.subtitle = "the exercise's points, two sets of given tangents";
     g.figure("hermite.svg", "Hermite: the same points with given tangents (1, 0) or (0, 3)",
-             plot_svg({plot_layer{h.pieces(), "tangents (1, 0)", false, false, true},
-                       plot_layer{h2.pieces(), "tangents (0, 3)", false, false, true}},
+             plot_svg({plot_layer{to_ppoly(h), "tangents (1, 0)", false, false, true},
+                       plot_layer{to_ppoly(h2), "tangents (0, 3)", false, false, true}},
                       po));
   }
   {
     std::vector<plot_layer> layers;
     for (const double t : {-1.0, 0.0, 0.5, 3.0})
-      layers.push_back({cardinal<double>(ep, 2, t).pieces(),
+      layers.push_back({to_ppoly(cardinal<double>(ep, 2, t)),
                         fmt::format("t = {}{}", t, t == 3.0 ? " (the exercise)" : ""), false, false,
                         true});
     plot_options po;
@@ -272,7 +272,7 @@ void run(const gallery_options& o) {
                                                      {1.0, "chordal (alpha 1)"}}) {
       catmull_rom_options<double> co;
       co.alpha = a;
-      layers.push_back({catmull_rom<double>(cp, 2, co).pieces(), name, false, false, true});
+      layers.push_back({to_ppoly(catmull_rom<double>(cp, 2, co)), name, false, false, true});
     }
     plot_options po;
     po.title = "Catmull-Rom splines";
@@ -288,7 +288,7 @@ void run(const gallery_options& o) {
       double t, c, b;
     };
     for (const auto& v : {tcb{0, 0, 0}, tcb{0.5, 0, 0}, tcb{0, -1, 0}, tcb{0, 0, 1}})
-      layers.push_back({kochanek_bartels<double>(zp, 2, v.t, v.c, v.b).pieces(),
+      layers.push_back({to_ppoly(kochanek_bartels<double>(zp, 2, v.t, v.c, v.b)),
                         fmt::format("T = {}, C = {}, B = {}", v.t, v.c, v.b), false, false, true});
     plot_options po;
     po.title = "Kochanek-Bartels (TCB) splines";

@@ -185,26 +185,30 @@ void run(const interpolate_options& o) {
       if (o.closed) q.insert(q.end(), pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(dim));
       const std::string k = o.parameterization.empty() ? "uniform" : o.parameterization;
       meta["parameterization"] = k;
-      const auto kind = k == "uniform" ? cubic_parameterization::uniform
-                                       : (k == "chord" ? cubic_parameterization::chord_length
-                                                       : cubic_parameterization::centripetal);
+      const auto kind = k == "uniform" ? parameterization::uniform
+                                       : (k == "chord" ? parameterization::chord_length
+                                                       : parameterization::centripetal);
       result = cubic_spline_curve<double>(std::span<const double>(q), dim, kind, left, right);
     }
     if (!o.bc_start.empty()) meta["bc_start"] = o.bc_start[0];
     if (!o.bc_end.empty()) meta["bc_end"] = o.bc_end[0];
   } else if (is_uniform) {
-    // the same C2 spline as cubic on equally spaced x (curves: parameters 0, 1, 2, ...),
-    // built in the uniform B-spline form and printed as that B-spline
+    // the same C2 spline as cubic on equally spaced x (curves: the uniform parameters
+    // i / (n - 1) of curve_parameters), built in the uniform B-spline form and printed as that
+    // B-spline
     const auto left = cubic_condition(o.bc_start, "--bc-start", dim, o.closed);
     const auto right = cubic_condition(o.bc_end, "--bc-end", dim, o.closed);
     if (o.function) {
-      result = uniform_cubic_spline<double>(std::span<const double>(keys), p, dim, left, right)
-                   .to_bspline();
+      result = to_bspline(
+          uniform_cubic_spline<double>(std::span<const double>(keys), p, dim, left, right));
     } else {
       std::vector<double> q = pts;
       if (o.closed) q.insert(q.end(), pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(dim));
-      result = uniform_cubic_spline<double>(0.0, 1.0, std::span<const double>(q), dim, left, right)
-                   .to_bspline();
+      const std::vector<double> t = curve_parameters(std::span<const double>(q), dim,
+                                                     parameterization::uniform);
+      result = to_bspline(uniform_cubic_spline<double>(std::span<const double>(t),
+                                                       std::span<const double>(q), dim, left,
+                                                       right));
     }
     if (!o.bc_start.empty()) meta["bc_start"] = o.bc_start[0];
     if (!o.bc_end.empty()) meta["bc_end"] = o.bc_end[0];
@@ -216,21 +220,21 @@ void run(const interpolate_options& o) {
                       "data has {} points of {}",
                       tg.size(), tg.dim, pts.size() / dim, dim));
     hermite_options<double> ho{o.function ? keys : std::vector<double>{}, o.closed};
-    result = hermite_spline<double>(p, std::span<const double>(tg.values), dim, ho).pieces();
+    result = to_ppoly(hermite_spline<double>(p, std::span<const double>(tg.values), dim, ho));
   } else if (m == "cardinal") {
     const double t = number(o.tension, "--tension");
     meta["tension"] = json_number(t);
-    result = cardinal<double>(p, dim, t, ps).pieces();
+    result = to_ppoly(cardinal<double>(p, dim, t, ps));
   } else if (m == "catmull-rom") {
     if (o.function) {
-      result = cardinal<double>(p, dim, 0.0, ps).pieces();
+      result = to_ppoly(cardinal<double>(p, dim, 0.0, ps));
     } else {
       catmull_rom_options<double> co;
       co.alpha = number(o.alpha, "--alpha");
       co.closed = o.closed;
       co.ends = ps.ends;
       meta["alpha"] = json_number(co.alpha);
-      result = catmull_rom<double>(p, dim, co).pieces();
+      result = to_ppoly(catmull_rom<double>(p, dim, co));
     }
   } else if (m == "kochanek-bartels") {
     const double t = number(o.tension, "--tension"), c = number(o.continuity, "--continuity"),
@@ -238,7 +242,7 @@ void run(const interpolate_options& o) {
     meta["tension"] = json_number(t);
     meta["continuity"] = json_number(c);
     meta["bias"] = json_number(b);
-    result = kochanek_bartels<double>(p, dim, t, c, b, ps).pieces();
+    result = to_ppoly(kochanek_bartels<double>(p, dim, t, c, b, ps));
   } else if (monotone) {
     const std::span<const double> x(keys);
     result = m == "pchip"   ? pchip<double>(x, p, dim)
@@ -267,7 +271,7 @@ void run(const interpolate_options& o) {
       } else {
         meta["parameterization"] = k;
         const auto kind = k == "uniform" ? parameterization::uniform
-                                         : (k == "chord" ? parameterization::chord
+                                         : (k == "chord" ? parameterization::chord_length
                                                          : parameterization::centripetal);
         result = interpolate_curve<double>(p, dim, kind, io);
       }

@@ -230,7 +230,7 @@ double curve_length_tolerance(const curve& c) {
 std::variant<bspline<double>, nurbs<double>> bspline_form(const curve& c, const std::string& what) {
   if (const auto* b = std::get_if<bspline<double>>(&c)) return *b;
   if (const auto* n = std::get_if<nurbs<double>>(&c)) return *n;
-  if (const auto* z = std::get_if<bezier<double>>(&c)) return z->to_bspline();
+  if (const auto* z = std::get_if<bezier<double>>(&c)) return to_bspline(*z);
   throw data_error(what +
                    " needs a B-spline, NURBS or Bézier curve, but the document is a "
                    "piecewise polynomial (convert it first: splinekit convert --to bspline)");

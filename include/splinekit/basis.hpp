@@ -178,11 +178,31 @@ void basis_derivatives(const knot_vector<Real>& t, std::size_t span, const Real&
 
 /// One polynomial piece of a basis function: coefficients in ascending powers of u (the
 /// global parameter, not a local one) on the knot interval [lo, hi].
+///
+/// It evaluates itself by Horner's rule at any u (no domain check: the piece is a polynomial
+/// everywhere). Exact for exact Real. In floating point, powers of the global u lose digits
+/// on knots far from zero; curves and basis values are evaluated by Cox-de Boor
+/// (basis_functions) instead: this form is for exact output and for teaching.
 template <scalar Real>
 struct polynomial_piece {
   Real lo;
   Real hi;
   std::vector<Real> coefficients;  // c0 + c1 u + c2 u^2 + ...
+
+  /// The piece's value at u.
+  [[nodiscard]] Real operator()(const Real& u) const { return derivative(u, 0); }
+  /// The k-th derivative at u (k >= 0; zero above the degree).
+  /// @throws invalid_input  k < 0
+  [[nodiscard]] Real derivative(const Real& u, int k = 1) const {
+    const std::size_t m = detail::derivative_order(k);
+    Real v(0);
+    for (std::size_t j = coefficients.size(); j-- > m;) {
+      Real f(1);  // j! / (j - m)!
+      for (std::size_t q = j; q > j - m; --q) f *= detail::from_int<Real>(q);
+      v = v * u + f * coefficients[j];
+    }
+    return v;
+  }
 };
 
 /// B_{i,p} as an exact piecewise polynomial: one piece per non-empty knot interval of its

@@ -17,10 +17,13 @@
 #include <splinekit/detail/batch_kernels.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/hermite.hpp>
 #include <splinekit/interval.hpp>
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
+#include <splinekit/uniform_cubic_spline.hpp>
+#include <type_traits>
 #include <vector>
 
 namespace splinekit {
@@ -82,9 +85,9 @@ struct batch_options {
 ///   weight.
 /// Build O(n p^2 dim); the evaluator does not allocate when called (except for points on
 /// fallback spans: derivatives there use bspline::derivatives, which allocates, and values
-/// de Boor's thread-local scratch). It refers to a ppoly's coefficients for derivative 0 (the
-/// ppoly must outlive it) and owns a copy otherwise; with fallback spans it also holds a copy
-/// of the curve.
+/// de Boor's thread-local scratch). It owns everything it reads (a copy of the ppoly's
+/// coefficients or of the span polynomials, and, with fallback spans, of the curve), so it
+/// may outlive the curve it was built from, a temporary included.
 /// @throws invalid_input  a negative derivative order; out.size() < u.size() * dim().
 /// @throws out_of_domain  a parameter outside the domain under boundary::error, or NaN
 ///         (the contents of `out` are then unspecified).
@@ -104,7 +107,9 @@ class batch_evaluator {
     const std::size_t s = p.segments(), o = p.order(), d = p.dim();
     x_.assign(p.breakpoints().begin(), p.breakpoints().end());
     if (m == 0) {
-      table_.a = p.coefficients().data();
+      // A copy, not a pointer into p: the evaluator must not outlive what it reads
+      // (batch_evaluator<double> ev(natural_cubic_spline(x, y)) binds a temporary).
+      own_.assign(p.coefficients().begin(), p.coefficients().end());
       table_.order = o;
     } else if (m >= o) {
       own_.assign(s * d, Real(0));
@@ -123,6 +128,10 @@ class batch_evaluator {
     finish(s, d);
   }
 
+  /// The m-th derivative of a Hermite spline (its piecewise polynomial, bit for bit).
+  explicit batch_evaluator(const hermite_spline<Real>& h, int derivative = 0)
+      : batch_evaluator(to_ppoly(h), derivative) {}
+
   /// The m-th derivative of a B-spline curve.
   explicit batch_evaluator(const bspline<Real>& c, int derivative = 0)
       : dom_(c.domain()), dim_(c.dim()) {
@@ -137,7 +146,7 @@ class batch_evaluator {
     build_from_bspline(c.homogeneous(), 0);
   }
 
-  /// Copies refer to their own tables (and, for derivative 0 of a ppoly, to the same ppoly).
+  /// Copies refer to their own tables.
   batch_evaluator(const batch_evaluator& o)
       : dom_(o.dom_),
         dim_(o.dim_),
@@ -248,10 +257,7 @@ class batch_evaluator {
     }
   }
 
-  static std::size_t check_order(int m) {
-    if (m < 0) throw invalid_input(detail::cat("derivative order = ", m, " must be >= 0"));
-    return static_cast<std::size_t>(m);
-  }
+  static std::size_t check_order(int m) { return detail::derivative_order(m); }
 
   void build_from_bspline(const bspline<Real>& c, std::size_t m) {
     const auto& t = c.knots();
@@ -316,7 +322,7 @@ class batch_evaluator {
   void fallback_point(Real v, std::size_t m, Real* out) const {
     const std::size_t d = curve_->dim();
     if (m == 0) {
-      curve_->eval(v, std::span<Real>(out, d), boundary::extrapolate);
+      curve_->eval(v, std::span<Real>(out, d), 0, boundary::extrapolate);
     } else if (rational_) {
       curve_->derivatives(v, static_cast<int>(m), std::span<Real>(out, (m + 1) * d),
                           boundary::extrapolate);
@@ -328,7 +334,7 @@ class batch_evaluator {
 
   void finish(std::size_t s, std::size_t d) {
     table_.x = x_.data();
-    if (!own_.empty()) table_.a = own_.data();
+    table_.a = own_.data();
     table_.segments = s;
     table_.dim = d;
     detail::build_locator(table_, below_);
@@ -341,7 +347,7 @@ class batch_evaluator {
   // Re-points the table at this object's own storage after a copy.
   void repoint(const batch_evaluator& o) {
     table_.x = x_.data();
-    if (o.table_.a == o.own_.data() && !o.own_.empty()) table_.a = own_.data();
+    table_.a = own_.data();
     table_.below = below_.empty() ? nullptr : below_.data();
     if (o.table_.rec) detail::build_records(table_, records_);  // realigned
   }
@@ -414,24 +420,11 @@ class batch_evaluator {
 };
 
 namespace detail {
+// Exact scalars: the form's own span evaluation (point by point, same checks).
 template <scalar Real, class Curve>
 void plain_batch(const Curve& c, std::span<const Real> u, int m, std::span<Real> out,
                  batch_options o) {
-  const std::size_t d = c.dim();
-  if (out.size() / d < u.size())
-    throw invalid_input(detail::cat("out has ", out.size(), " values; ", u.size(),
-                                    " parameters in ", d, " dimensions need ", u.size() * d));
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    try {
-      const auto v = c.derivative(u[i], m, o.policy);
-      std::copy(v.begin(), v.end(), out.begin() + static_cast<std::ptrdiff_t>(i * d));
-    } catch (const out_of_domain&) {
-      if (detail::is_finite(u[i]))
-        throw out_of_domain(detail::cat("u[", i, "] = ", u[i], " is outside the domain [",
-                                        c.domain().lo, ", ", c.domain().hi, "]"));
-      throw out_of_domain(detail::cat("u[", i, "] = ", u[i], " is not finite"));
-    }
-  }
+  c.eval(u, out, m, o.policy);
 }
 
 template <std::floating_point Real, std::size_t N>
@@ -450,45 +443,83 @@ void de_casteljau_run(const Real* cp, std::size_t npts, std::size_t dim, const R
 }
 }  // namespace detail
 
-/// The m-th derivative (m = 0: values) of `p` at every u[i] into out[i * dim + c].
+/// The k-th derivative (k = 0: values) of `p` at every u[i] into out[i * dim + c].
 /// Builds a batch_evaluator per call (O(segments)); reuse one for repeated batches.
 /// Exact types (rational) are evaluated point by point with the same checks.
+/// The arrays are not deduced (std::type_identity_t): std::vector, std::array and spans
+/// all convert, Real comes from the form.
 template <scalar Real>
-void eval_batch(const ppoly<Real>& p, std::span<const Real> u, std::span<Real> out,
-                batch_options o = {}, int derivative = 0) {
+void eval_batch(const ppoly<Real>& p, std::span<const std::type_identity_t<Real>> u,
+                std::span<std::type_identity_t<Real>> out, int derivative = 0,
+                batch_options o = {}) {
   if constexpr (std::floating_point<Real>)
     batch_evaluator<Real>(p, derivative)(u, out, o);
   else
     detail::plain_batch(p, u, derivative, out, o);
 }
 template <scalar Real>
-void eval_batch(const bspline<Real>& c, std::span<const Real> u, std::span<Real> out,
-                batch_options o = {}, int derivative = 0) {
+void eval_batch(const bspline<Real>& c, std::span<const std::type_identity_t<Real>> u,
+                std::span<std::type_identity_t<Real>> out, int derivative = 0,
+                batch_options o = {}) {
   if constexpr (std::floating_point<Real>)
     batch_evaluator<Real>(c, derivative)(u, out, o);
   else
     detail::plain_batch(c, u, derivative, out, o);
 }
 template <scalar Real>
-void eval_batch(const nurbs<Real>& c, std::span<const Real> u, std::span<Real> out,
-                batch_options o = {}, int derivative = 0) {
+void eval_batch(const nurbs<Real>& c, std::span<const std::type_identity_t<Real>> u,
+                std::span<std::type_identity_t<Real>> out, int derivative = 0,
+                batch_options o = {}) {
   if constexpr (std::floating_point<Real>)
     batch_evaluator<Real>(c, derivative)(u, out, o);
   else
     detail::plain_batch(c, u, derivative, out, o);
+}
+/// A Hermite spline through its piecewise polynomial (bit for bit hermite_spline::eval).
+template <scalar Real>
+void eval_batch(const hermite_spline<Real>& h, std::span<const std::type_identity_t<Real>> u,
+                std::span<std::type_identity_t<Real>> out, int derivative = 0,
+                batch_options o = {}) {
+  if constexpr (std::floating_point<Real>)
+    batch_evaluator<Real>(h, derivative)(u, out, o);
+  else
+    detail::plain_batch(h, u, derivative, out, o);
+}
+
+namespace detail {
+struct uniform_batch_access {
+  template <class Real>
+  static void run(const uniform_cubic_spline<Real>& s, const Real* u, std::size_t begin,
+                  std::size_t end, Real* out, unsigned d, boundary policy) {
+    s.eval_range(u, begin, end, out, d, policy);
+  }
+};
+}  // namespace detail
+
+/// A uniform cubic spline's own O(1) kernel (bit for bit uniform_cubic_spline::eval), with
+/// `o.threads` sharing a large batch.
+template <std::floating_point Real>
+void eval_batch(const uniform_cubic_spline<Real>& s, std::span<const std::type_identity_t<Real>> u,
+                std::span<std::type_identity_t<Real>> out, int derivative = 0,
+                batch_options o = {}) {
+  const auto d = static_cast<unsigned>(detail::derivative_order(derivative));
+  detail::require_output(out, u.size(), s.dim());
+  detail::parallel_chunks(u.size(), o.threads, [&](std::size_t begin, std::size_t end) {
+    detail::uniform_batch_access::run(s, u.data(), begin, end, out.data(), d, o.policy);
+  });
 }
 
 /// Bézier curve at many parameters: de Casteljau per point, bit for bit bezier::operator()
 /// (and bezier::derivative for derivative > 0, through the derivative curve); no allocation
 /// for degree * dim < 64, one scratch vector per call otherwise.
 template <scalar Real>
-void eval_batch(const bezier<Real>& b, std::span<const Real> u, std::span<Real> out,
-                batch_options o = {}, int derivative = 0) {
+void eval_batch(const bezier<Real>& b, std::span<const std::type_identity_t<Real>> u,
+                std::span<std::type_identity_t<Real>> out, int derivative = 0,
+                batch_options o = {}) {
   if constexpr (!std::floating_point<Real>) {
     detail::plain_batch(b, u, derivative, out, o);
   } else {
-    if (derivative < 0)
-      throw invalid_input(detail::cat("derivative order = ", derivative, " must be >= 0"));
+    (void)detail::derivative_order(derivative);
     const bezier<Real> c = derivative == 0 ? b : b.derivative_curve(derivative);
     const std::size_t d = c.dim(), n = c.size();
     if (out.size() / d < u.size())

@@ -8,6 +8,7 @@
 #include <span>
 #include <splinekit/bspline.hpp>
 #include <splinekit/detail/bspline_algorithms.hpp>
+#include <splinekit/detail/form_verbs.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -29,15 +30,16 @@ namespace splinekit {
 ///
 /// Reference: Farin, "Curves and Surfaces for CAGD", ch. 4–5.
 template <scalar Real>
-class bezier {
+class bezier : public detail::form_verbs<bezier<Real>, Real> {
+  using verbs = detail::form_verbs<bezier<Real>, Real>;
+
  public:
+  using verbs::operator();
+  using verbs::eval;
+
   bezier(std::vector<Real> control_points, std::size_t dim)
       : cp_(std::move(control_points)), dim_(dim) {
-    if (dim_ == 0) throw invalid_input("dim = 0: control points need at least one coordinate");
-    if (cp_.empty() || cp_.size() % dim_ != 0)
-      throw invalid_input(detail::cat("control_points has ", cp_.size(),
-                                      " values: need a positive multiple of dim = ", dim_));
-    detail::require_finite_points(std::span<const Real>(cp_), dim_, "control_points");
+    (void)detail::require_points(std::span<const Real>(cp_), dim_, "control_points", 1);
   }
   template <point_range R>
   explicit bezier(const R& points)
@@ -52,30 +54,43 @@ class bezier {
   }
   [[nodiscard]] interval<Real> domain() const noexcept { return {Real(0), Real(1)}; }
 
-  /// B(u) by de Casteljau's algorithm.
-  [[nodiscard]] std::vector<Real> operator()(Real u, boundary b = boundary::error) const {
-    u = resolve(u, b);
-    std::vector<Real> w = cp_;
-    for (std::size_t r = 1; r < size(); ++r)
-      for (std::size_t i = 0; i + r < size(); ++i)
+  /// The parameters where the pieces meet: {0, 1} (a Bézier curve is one piece).
+  [[nodiscard]] std::vector<Real> breakpoints() const { return {Real(0), Real(1)}; }
+
+  /// The k-th derivative (k = 0: the point) at u into out[0..dim), by de Casteljau's
+  /// algorithm on the k-th difference points (the control points of derivative_curve(k), in
+  /// the same order of operations: the same bits). No allocation after the first call on a
+  /// thread (thread-local scratch).
+  void eval(Real u, std::span<Real> out, int k = 0, boundary b = boundary::error) const {
+    const std::size_t m = detail::derivative_order(k);
+    detail::require_output(out, 1, dim_);
+    u = detail::resolve_parameter(u, domain(), b);
+    std::size_t n = size();
+    if (m >= n) {
+      std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(dim_), Real(0));
+      return;
+    }
+    thread_local std::vector<Real> w;
+    w.assign(cp_.begin(), cp_.end());
+    for (std::size_t q = 0; q < m; ++q, --n) {
+      const Real deg = detail::from_int<Real>(n - 1);
+      for (std::size_t i = 0; i + 1 < n; ++i)
+        for (std::size_t c = 0; c < dim_; ++c)
+          w[i * dim_ + c] = deg * (w[(i + 1) * dim_ + c] - w[i * dim_ + c]);
+    }
+    for (std::size_t r = 1; r < n; ++r)
+      for (std::size_t i = 0; i + r < n; ++i)
         for (std::size_t c = 0; c < dim_; ++c)
           w[i * dim_ + c] = (Real(1) - u) * w[i * dim_ + c] + u * w[(i + 1) * dim_ + c];
-    w.resize(dim_);
-    return w;
-  }
-
-  /// The k-th derivative at u.
-  [[nodiscard]] std::vector<Real> derivative(Real u, int order = 1,
-                                             boundary b = boundary::error) const {
-    return derivative_curve(order)(u, b);
+    std::copy(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(dim_), out.begin());
   }
 
   /// The k-th derivative as a Bézier curve of degree n - k (the zero curve when k > n).
   [[nodiscard]] bezier derivative_curve(int order = 1) const {
-    if (order < 0) throw invalid_input(detail::cat("derivative order = ", order, " must be >= 0"));
+    const std::size_t m = detail::derivative_order(order);
     std::vector<Real> w = cp_;
     std::size_t n = size();
-    for (int k = 0; k < order; ++k) {
+    for (std::size_t k = 0; k < m; ++k) {
       if (n == 1) return bezier(std::vector<Real>(dim_, Real(0)), dim_);
       const Real deg = detail::from_int<Real>(n - 1);
       for (std::size_t i = 0; i + 1 < n; ++i)
@@ -119,24 +134,24 @@ class bezier {
                   dim_);
   }
 
-  /// The same curve as a clamped B-spline on [lo, hi] (default [0, 1]).
-  [[nodiscard]] bspline<Real> to_bspline(Real lo = Real(0), Real hi = Real(1)) const {
-    std::vector<Real> t(size(), lo);
-    t.insert(t.end(), size(), hi);
-    return bspline<Real>(degree(), std::move(t), cp_, dim_);
+  /// The curve as its one Bézier piece on [0, 1].
+  [[nodiscard]] std::vector<bezier_piece<Real>> bezier_segments() const {
+    return {bezier_piece<Real>{{Real(0), Real(1)}, dim_, cp_, {}}};
   }
 
  private:
-  [[nodiscard]] Real resolve(const Real& u, boundary b) const {
-    if (Real(0) <= u && u <= Real(1)) return u;
-    if (!detail::is_finite(u)) throw out_of_domain(detail::cat("u = ", u, " is not finite"));
-    if (b == boundary::clamp) return u < Real(0) ? Real(0) : Real(1);
-    if (b == boundary::extrapolate) return u;
-    throw out_of_domain(detail::cat("u = ", u, " is outside the domain [0, 1]"));
-  }
-
   std::vector<Real> cp_;
   std::size_t dim_;
 };
+
+/// The same curve as a clamped B-spline on [lo, hi] (default [0, 1]).
+template <scalar Real>
+[[nodiscard]] bspline<Real> to_bspline(const bezier<Real>& b, Real lo = Real(0),
+                                       Real hi = Real(1)) {
+  std::vector<Real> t(b.size(), lo);
+  t.insert(t.end(), b.size(), hi);
+  const auto cp = b.control_points();
+  return bspline<Real>(b.degree(), std::move(t), std::vector<Real>(cp.begin(), cp.end()), b.dim());
+}
 
 }  // namespace splinekit

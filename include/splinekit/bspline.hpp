@@ -10,7 +10,9 @@
 #include <optional>
 #include <span>
 #include <splinekit/basis.hpp>
+#include <splinekit/bezier_piece.hpp>
 #include <splinekit/detail/bspline_algorithms.hpp>
+#include <splinekit/detail/form_verbs.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -49,8 +51,13 @@ struct removal_result {
 ///
 /// Reference: Piegl & Tiller, "The NURBS Book", 2nd ed., ch. 2–5.
 template <scalar Real>
-class bspline {
+class bspline : public detail::form_verbs<bspline<Real>, Real> {
+  using verbs = detail::form_verbs<bspline<Real>, Real>;
+
  public:
+  using verbs::operator();
+  using verbs::eval;
+
   /// Flat control points: `dim` values per point, point i at [i*dim, (i+1)*dim).
   bspline(knot_vector<Real> knots, std::vector<Real> control_points, std::size_t dim)
       : t_(std::move(knots)), cp_(std::move(control_points)), dim_(dim) {
@@ -69,11 +76,8 @@ class bspline {
   /// C^{p-1} everywhere, including where it closes. Needs m >= max(2, p) points.
   [[nodiscard]] static bspline closed(int degree, std::vector<Real> control_points, std::size_t dim,
                                       Real a = Real(0), Real b = Real(1)) {
-    if (dim == 0) throw invalid_input("dim = 0: control points need at least one coordinate");
-    if (control_points.size() % dim != 0)
-      throw invalid_input(detail::cat("control_points has ", control_points.size(),
-                                      " values, not a multiple of dim = ", dim));
-    const std::size_t m = control_points.size() / dim;
+    const std::size_t m = detail::require_points(std::span<const Real>(control_points), dim,
+                                                 "control_points", 0);
     auto t = knot_vector<Real>::periodic(m, degree, a, b);
     for (std::size_t i = 0; i < static_cast<std::size_t>(degree) * dim; ++i)
       control_points.push_back(control_points[i]);
@@ -86,7 +90,11 @@ class bspline {
   [[nodiscard]] std::size_t dim() const noexcept { return dim_; }
   /// Number of control points.
   [[nodiscard]] std::size_t size() const noexcept { return cp_.size() / dim_; }
-  [[nodiscard]] const knot_vector<Real>& knots() const noexcept { return t_; }
+  [[nodiscard]] const knot_vector<Real>& knots() const& noexcept { return t_; }
+  /// On a temporary the knots are moved out (a reference would dangle).
+  [[nodiscard]] knot_vector<Real> knots() && noexcept { return std::move(t_); }
+  /// The distinct knot values inside the domain, ends included: where the pieces meet.
+  [[nodiscard]] std::vector<Real> breakpoints() const { return t_.breakpoints(); }
   /// All control points, flat (dim values each).
   [[nodiscard]] std::span<const Real> control_points() const noexcept { return cp_; }
   [[nodiscard]] std::span<const Real> control_point(std::size_t i) const {
@@ -96,62 +104,42 @@ class bspline {
   /// True for curves made by closed(): the last `degree` control points repeat the first.
   [[nodiscard]] bool is_closed() const noexcept { return closed_; }
 
-  /// C(u) into out[0..dim). No allocation after the first call on a thread.
-  void eval(Real u, std::span<Real> out, boundary b = boundary::error) const {
-    u = resolve(u, b);
-    thread_local std::vector<Real> work;
-    detail::de_boor(t_, std::span<const Real>(cp_), dim_, t_.find_span(u), u, out, work);
-  }
-  /// C(u) as a new vector of dim values.
-  [[nodiscard]] std::vector<Real> operator()(Real u, boundary b = boundary::error) const {
-    std::vector<Real> out(dim_);
-    eval(u, out, b);
-    return out;
+  /// The k-th derivative C^(k)(u) (k = 0: the point) into out[0..dim); zero for k above the
+  /// degree, without work proportional to k. No allocation after the first call on a thread
+  /// (a thread-local scratch). At a knot the right-hand limit (the left one at the end of
+  /// the domain).
+  void eval(Real u, std::span<Real> out, int k = 0, boundary b = boundary::error) const {
+    const std::size_t m = detail::derivative_order(k);
+    detail::require_output(out, 1, dim_);
+    u = detail::resolve_parameter(u, domain(), b);
+    if (m == 0) {
+      thread_local std::vector<Real> work;
+      detail::de_boor(t_, std::span<const Real>(cp_), dim_, t_.find_span(u), u, out, work);
+    } else if (m > static_cast<std::size_t>(degree())) {
+      std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(dim_), Real(0));
+    } else {
+      thread_local std::vector<Real> all;
+      all.resize((m + 1) * dim_);
+      derivatives_at(u, m, all);
+      std::copy(all.end() - static_cast<std::ptrdiff_t>(dim_), all.end(), out.begin());
+    }
   }
 
   /// C(u), C'(u), ..., C^(n)(u) into out[k*dim + c] (out has (n + 1) * dim values). Derivatives
   /// above the degree are zero. At a knot the right-hand limit is returned (the left one at
   /// the end of the domain).
   void derivatives(Real u, int n, std::span<Real> out, boundary b = boundary::error) const {
-    if (n < 0) throw invalid_input(detail::cat("derivative order = ", n, " must be >= 0"));
-    u = resolve(u, b);
-    const std::size_t k = t_.find_span(u);
-    const auto p = static_cast<std::size_t>(degree());
-    const std::size_t w = p + 1;
-    // Orders above p are zero: scratch for orders 0..min(n, p) only (K5).
-    const std::size_t top = std::min(static_cast<std::size_t>(n), p);
-    std::vector<Real> ders((top + 1) * w);
-    basis_derivatives(t_, k, u, static_cast<int>(top), std::span<Real>(ders));
-    for (std::size_t d = 0; d <= top; ++d)
-      for (std::size_t c = 0; c < dim_; ++c) {
-        Real s(0);
-        for (std::size_t j = 0; j <= p; ++j) s += ders[d * w + j] * cp_[(k - p + j) * dim_ + c];
-        out[d * dim_ + c] = s;
-      }
-    std::fill(out.begin() + static_cast<std::ptrdiff_t>((top + 1) * dim_),
-              out.begin() + static_cast<std::ptrdiff_t>((static_cast<std::size_t>(n) + 1) * dim_),
-              Real(0));
-  }
-  /// The k-th derivative C^(k)(u) (k >= 0); zero for k above the degree, without work or
-  /// memory proportional to k.
-  [[nodiscard]] std::vector<Real> derivative(Real u, int order = 1,
-                                             boundary b = boundary::error) const {
-    if (order < 0) throw invalid_input(detail::cat("derivative order = ", order, " must be >= 0"));
-    if (order > degree()) {
-      (void)resolve(u, b);  // the same domain checks as every order
-      return std::vector<Real>(dim_, Real(0));
-    }
-    std::vector<Real> all((static_cast<std::size_t>(order) + 1) * dim_);
-    derivatives(u, order, all, b);
-    return std::vector<Real>(all.end() - static_cast<std::ptrdiff_t>(dim_), all.end());
+    const std::size_t nn = detail::derivative_order(n);
+    detail::require_output(out, nn + 1, dim_);
+    derivatives_at(detail::resolve_parameter(u, domain(), b), nn, out);
   }
 
   /// The derivative as a curve of degree p - 1 on the knots without their first and last
   /// entry (The NURBS Book, eq. 3.8); a degree-0 curve gives the zero curve of degree 0.
   [[nodiscard]] bspline derivative_curve(int order = 1) const {
-    if (order < 0) throw invalid_input(detail::cat("derivative order = ", order, " must be >= 0"));
+    const std::size_t m = detail::derivative_order(order);
     bspline c = *this;
-    for (int k = 0; k < order; ++k) c = c.first_derivative_curve();
+    for (std::size_t k = 0; k < m; ++k) c = c.first_derivative_curve();
     return c;
   }
 
@@ -204,18 +192,20 @@ class bspline {
 
   /// The Bézier segments of the curve over its domain, one per non-empty knot span, in order,
   /// each with its parameter interval (the segment's own parameter runs over [0, 1]).
-  [[nodiscard]] std::vector<std::pair<interval<Real>, std::vector<Real>>> bezier_segments() const {
+  [[nodiscard]] std::vector<bezier_piece<Real>> bezier_segments() const {
     const auto p = static_cast<std::size_t>(degree());
     const bspline r = bezier_refined();
-    std::vector<std::pair<interval<Real>, std::vector<Real>>> out;
+    std::vector<bezier_piece<Real>> out;
     const auto& t = r.knots();
     const auto cp = r.control_points();
     const auto d = domain();
     for (std::size_t k = p; k + 1 < t.size() - p; ++k) {
       if (!(t[k] < t[k + 1]) || t[k] < d.lo || t[k + 1] > d.hi) continue;
       out.push_back({{t[k], t[k + 1]},
+                     dim_,
                      std::vector<Real>(cp.begin() + static_cast<std::ptrdiff_t>((k - p) * dim_),
-                                       cp.begin() + static_cast<std::ptrdiff_t>((k + 1) * dim_))});
+                                       cp.begin() + static_cast<std::ptrdiff_t>((k + 1) * dim_)),
+                     {}});
     }
     return out;
   }
@@ -232,25 +222,26 @@ class bspline {
     const std::size_t q = p + times;
     const auto segments = bezier_segments();
     std::vector<Real> knots, cp;
-    for (std::size_t i = 0; i <= q; ++i) knots.push_back(segments.front().first.lo);
+    for (std::size_t i = 0; i <= q; ++i) knots.push_back(segments.front().range.lo);
     for (std::size_t s = 0; s < segments.size(); ++s) {
-      auto e = detail::elevate_bezier(std::span<const Real>(segments[s].second), dim_, p, times);
+      auto e = detail::elevate_bezier(std::span<const Real>(segments[s].control_points), dim_, p,
+                                      times);
       const bool joined =
           s > 0 && std::equal(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(dim_),
                               cp.end() - static_cast<std::ptrdiff_t>(dim_));
-      const bool jump = s > 0 && t_.multiplicity(segments[s].first.lo) >= p + 1;
+      const bool jump = s > 0 && t_.multiplicity(segments[s].range.lo) >= p + 1;
       if (s > 0) {
-        for (std::size_t i = 0; i < (jump ? q + 1 : q); ++i) knots.push_back(segments[s].first.lo);
+        for (std::size_t i = 0; i < (jump ? q + 1 : q); ++i) knots.push_back(segments[s].range.lo);
       }
       const std::size_t skip = (s > 0 && !jump && joined) ? 1 : 0;
       if (s > 0 && !jump && !joined) cp.resize(cp.size() - dim_);  // rounding: keep the new one
       cp.insert(cp.end(), e.begin() + static_cast<std::ptrdiff_t>(skip * dim_), e.end());
     }
-    for (std::size_t i = 0; i <= q; ++i) knots.push_back(segments.back().first.hi);
+    for (std::size_t i = 0; i <= q; ++i) knots.push_back(segments.back().range.hi);
     knot_vector<Real> t(std::move(knots), static_cast<int>(q));
     // Bring each interior knot down to its original multiplicity + times (exact removal).
     for (std::size_t s = 1; s < segments.size(); ++s) {
-      const Real u = segments[s].first.lo;
+      const Real u = segments[s].range.lo;
       const std::size_t want = std::min(t_.multiplicity(u) + times, q + 1);
       const std::size_t have = t.multiplicity(u);
       if (have > want) detail::remove_knot(t, cp, dim_, u, have - want, Real(0), true);
@@ -293,26 +284,32 @@ class bspline {
     return refine(std::move(extra));
   }
 
-  /// Parameter u checked against the domain and mapped by the boundary policy.
-  [[nodiscard]] Real resolve(const Real& u, boundary b) const {
-    const auto d = domain();
-    if (d.contains(u)) return u;
-    if (!detail::is_finite(u)) throw out_of_domain(detail::cat("u = ", u, " is not finite"));
-    if (b == boundary::clamp) return u < d.lo ? d.lo : d.hi;
-    if (b == boundary::extrapolate) return u;
-    throw out_of_domain(detail::cat("u = ", u, " is outside the domain [", d.lo, ", ", d.hi, "]"));
+ private:
+  // Derivatives 0..n at a resolved u (the scratch for the basis derivatives is thread-local).
+  void derivatives_at(const Real& u, std::size_t n, std::span<Real> out) const {
+    const std::size_t k = t_.find_span(u);
+    const auto p = static_cast<std::size_t>(degree());
+    const std::size_t w = p + 1;
+    // Orders above p are zero: scratch for orders 0..min(n, p) only (K5).
+    const std::size_t top = std::min(n, p);
+    thread_local std::vector<Real> ders;
+    ders.resize((top + 1) * w);
+    basis_derivatives(t_, k, u, static_cast<int>(top), std::span<Real>(ders));
+    for (std::size_t d = 0; d <= top; ++d)
+      for (std::size_t c = 0; c < dim_; ++c) {
+        Real s(0);
+        for (std::size_t j = 0; j <= p; ++j) s += ders[d * w + j] * cp_[(k - p + j) * dim_ + c];
+        out[d * dim_ + c] = s;
+      }
+    std::fill(out.begin() + static_cast<std::ptrdiff_t>((top + 1) * dim_),
+              out.begin() + static_cast<std::ptrdiff_t>((n + 1) * dim_), Real(0));
   }
 
- private:
   void validate() {
-    if (dim_ == 0) throw invalid_input("dim = 0: control points need at least one coordinate");
-    if (cp_.size() % dim_ != 0)
-      throw invalid_input(detail::cat("control_points has ", cp_.size(),
-                                      " values, not a multiple of dim = ", dim_));
+    (void)detail::require_points(std::span<const Real>(cp_), dim_, "control_points", 0);
     if (size() != t_.count())
       throw invalid_input(detail::cat(t_.size(), " knots of degree ", degree(), " need ",
                                       t_.count(), " control points, got ", size()));
-    detail::require_finite_points(std::span<const Real>(cp_), dim_, "control_points");
   }
 
   // u inside the domain, and its multiplicity after `times` insertions <= degree + 1 (without

@@ -12,6 +12,7 @@
 #include <splinekit/hermite.hpp>
 #include <splinekit/point.hpp>
 #include <splinekit/scalar.hpp>
+#include <type_traits>
 #include <vector>
 
 namespace splinekit {
@@ -36,9 +37,9 @@ namespace splinekit {
 ///
 /// Reference: the scope text, "Cardinal splines"; Foley et al., "Computer Graphics", 11.2.
 template <scalar Real>
-[[nodiscard]] hermite_spline<Real> cardinal(std::span<const Real> points, std::size_t dim,
-                                            const Real& tension,
-                                            const point_spline_options<Real>& options = {}) {
+[[nodiscard]] hermite_spline<Real> cardinal(
+    std::span<const Real> points, std::size_t dim, const std::type_identity_t<Real>& tension,
+    const point_spline_options<std::type_identity_t<Real>>& options = {}) {
   detail::check_point_input(points, dim, 2, "cardinal", options.closed, options.ends,
                             options.start_tangent, options.end_tangent);
   if (!detail::is_finite(tension))
@@ -66,6 +67,14 @@ template <point_range R,
   const auto flat = detail::flatten<Real>(points);
   return cardinal<Real>(std::span<const Real>(flat),
                         point_traits<std::ranges::range_value_t<R>>::dim, tension, options);
+}
+
+/// cardinal deduces Real from a std::vector of flat points as well (docs/vocabulary.md).
+template <scalar Real>
+[[nodiscard]] hermite_spline<Real> cardinal(
+    const std::vector<Real>& points, std::size_t dim, const std::type_identity_t<Real>& tension,
+    const point_spline_options<std::type_identity_t<Real>>& options = {}) {
+  return cardinal(std::span<const Real>(points), dim, tension, options);
 }
 
 }  // namespace splinekit

@@ -14,6 +14,7 @@
 #include <splinekit/hermite.hpp>
 #include <splinekit/point.hpp>
 #include <splinekit/scalar.hpp>
+#include <type_traits>
 #include <vector>
 
 namespace splinekit {
@@ -73,8 +74,9 @@ template <std::floating_point Real>
 /// Catmull-Rom splines", SIGGRAPH 1988; C. Yuksel, S. Schaefer, J. Keyser, "Parameterization
 /// and applications of Catmull-Rom curves", Computer-Aided Design 43 (2011) 747-755.
 template <scalar Real>
-[[nodiscard]] hermite_spline<Real> catmull_rom(std::span<const Real> points, std::size_t dim,
-                                               const catmull_rom_options<Real>& options = {}) {
+[[nodiscard]] hermite_spline<Real> catmull_rom(
+    std::span<const Real> points, std::size_t dim,
+    const catmull_rom_options<std::type_identity_t<Real>>& options = {}) {
   detail::check_point_input(points, dim, 2, "Catmull-Rom", options.closed, options.ends,
                             options.start_tangent, options.end_tangent);
   const Real alpha = options.alpha;
@@ -131,6 +133,14 @@ template <point_range R,
   const auto flat = detail::flatten<Real>(points);
   return catmull_rom<Real>(std::span<const Real>(flat),
                            point_traits<std::ranges::range_value_t<R>>::dim, options);
+}
+
+/// catmull_rom deduces Real from a std::vector of flat points as well (docs/vocabulary.md).
+template <scalar Real>
+[[nodiscard]] hermite_spline<Real> catmull_rom(
+    const std::vector<Real>& points, std::size_t dim,
+    const catmull_rom_options<std::type_identity_t<Real>>& options = {}) {
+  return catmull_rom(std::span<const Real>(points), dim, options);
 }
 
 }  // namespace splinekit

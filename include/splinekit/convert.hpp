@@ -23,44 +23,7 @@
 
 namespace splinekit {
 
-/// Bézier segments: each with its parameter interval and order * dim flat control points
-/// (the same shape as bspline::bezier_segments()).
-template <scalar Real>
-using bezier_segment_list = std::vector<std::pair<interval<Real>, std::vector<Real>>>;
-
 namespace detail {
-
-/// Binomial coefficients C(p, j), j = 0..p, as Real (exact: integers).
-template <scalar Real>
-[[nodiscard]] std::vector<Real> binomial_row(std::size_t p) {
-  std::vector<Real> row(p + 1, Real(1));
-  for (std::size_t j = 1; j < p; ++j)  // C(p, j) = C(p, j - 1) (p - j + 1) / j, exact
-    row[j] = row[j - 1] * from_int<Real>(p - j + 1) / from_int<Real>(j);
-  return row;
-}
-
-/// Bernstein control points of one ppoly segment (local s in [0, h]) into out[order * dim].
-template <scalar Real>
-void segment_to_bernstein(const ppoly<Real>& pp, std::size_t k, std::span<Real> out) {
-  const std::size_t ord = pp.order(), dim = pp.dim(), p = ord - 1;
-  const auto bx = pp.breakpoints();
-  const Real h = bx[k + 1] - bx[k];
-  std::vector<Real> cp = binomial_row<Real>(p);
-  std::fill(out.begin(), out.end(), Real(0));
-  // P_i = sum_{j <= i} C(i, j) / C(p, j) * a_j h^j
-  for (std::size_t c = 0; c < dim; ++c) {
-    Real hj(1);
-    for (std::size_t j = 0; j <= p; ++j) {
-      const Real b = pp.coefficient(k, j, c) * hj / cp[j];
-      Real cij(1);  // C(i, j), i = j, j + 1, ...
-      for (std::size_t i = j; i <= p; ++i) {
-        out[i * dim + c] += cij * b;
-        cij = cij * from_int<Real>(i + 1) / from_int<Real>(i + 1 - j);
-      }
-      hj *= h;
-    }
-  }
-}
 
 /// Taylor coefficients at the segment's right end x_{k+1} of segment k, for all orders r and
 /// columns: out[r * dim + c] = sum_{j >= r} C(j, r) a_j h^{j - r}.
@@ -81,29 +44,6 @@ void right_end_taylor(const ppoly<Real>& pp, std::size_t k, std::span<Real> out)
 
 }  // namespace detail
 
-/// The Bézier segments of a piecewise polynomial: segment k on [x_k, x_{k+1}] as the Bézier
-/// curve of the same degree with u = (x - x_k) / (x_{k+1} - x_k).
-///
-/// Exact for exact Real (power to Bernstein basis: P_i = sum_{j<=i} C(i,j)/C(p,j) a_j h^j).
-/// O(segments order^2 dim).
-///
-///     auto segs = splinekit::bezier_segments(splinekit::natural_cubic_spline<double>(x, y));
-///
-/// Reference: Farin, "Curves and Surfaces for CAGD", 5th ed., sec. 5.6 (monomial form).
-template <scalar Real>
-[[nodiscard]] bezier_segment_list<Real> bezier_segments(const ppoly<Real>& pp) {
-  const std::size_t ord = pp.order(), dim = pp.dim();
-  const auto bx = pp.breakpoints();
-  bezier_segment_list<Real> out;
-  out.reserve(pp.segments());
-  for (std::size_t k = 0; k < pp.segments(); ++k) {
-    std::vector<Real> cp(ord * dim);
-    detail::segment_to_bernstein(pp, k, std::span<Real>(cp));
-    out.push_back({{bx[k], bx[k + 1]}, std::move(cp)});
-  }
-  return out;
-}
-
 /// The piecewise polynomial of contiguous Bézier segments (Bernstein to power basis).
 ///
 /// Exact for exact Real. O(segments order^2 dim).
@@ -111,27 +51,36 @@ template <scalar Real>
 ///        ends (exactly), each with the same number (>= 1) of points of `dim` finite values
 /// @throws invalid_input  a rule above is broken (the message names the segment)
 template <scalar Real>
-[[nodiscard]] ppoly<Real> to_ppoly(const bezier_segment_list<Real>& segments, std::size_t dim) {
-  if (dim == 0) throw invalid_input("to_ppoly: dim = 0; control points need a coordinate");
+[[nodiscard]] ppoly<Real> to_ppoly(const std::vector<bezier_piece<Real>>& segments) {
   if (segments.empty()) throw invalid_input("to_ppoly: no Bézier segments given");
-  const std::size_t vals = segments[0].second.size();
+  const std::size_t dim = segments[0].dim;
+  detail::require_dim(dim, "segments[0] control points");
+  const std::size_t vals = segments[0].control_points.size();
   if (vals == 0 || vals % dim != 0)
     throw invalid_input(detail::cat("to_ppoly: segments[0] has ", vals,
                                     " control values, not a positive multiple of dim = ", dim));
   const std::size_t ord = vals / dim, p = ord - 1;
-  std::vector<Real> bx{segments[0].first.lo};
+  std::vector<Real> bx{segments[0].range.lo};
   bx.reserve(segments.size() + 1);
   detail::uninit_vector<Real> coef(segments.size() * ord * dim);  // every value written below
   const auto binom = detail::binomial_row<Real>(p);
   for (std::size_t k = 0; k < segments.size(); ++k) {
-    const auto& [iv, cp] = segments[k];
+    const auto& iv = segments[k].range;
+    const auto& cp = segments[k].control_points;
+    if (segments[k].dim != dim)
+      throw invalid_input(detail::cat("to_ppoly: segments[", k, "] has dim = ", segments[k].dim,
+                                      ", but segments[0] has dim = ", dim));
+    if (segments[k].is_rational())
+      throw invalid_input(detail::cat("to_ppoly: segments[", k,
+                                      "] is rational (it has weights); a piecewise polynomial "
+                                      "cannot hold it"));
     if (cp.size() != vals)
       throw invalid_input(detail::cat("to_ppoly: segments[", k, "] has ", cp.size(),
                                       " control values, but segments[0] has ", vals));
-    if (k > 0 && !(iv.lo == segments[k - 1].first.hi))
+    if (k > 0 && !(iv.lo == segments[k - 1].range.hi))
       throw invalid_input(detail::cat("to_ppoly: segments[", k, "] starts at ", iv.lo,
                                       " but segments[", k - 1, "] ends at ",
-                                      segments[k - 1].first.hi, "; segments must be contiguous"));
+                                      segments[k - 1].range.hi, "; segments must be contiguous"));
     if (!(iv.lo < iv.hi))
       throw invalid_input(detail::cat("to_ppoly: segments[", k, "] has the interval [", iv.lo, ", ",
                                       iv.hi, "]; it must have lo < hi"));
@@ -160,16 +109,14 @@ template <scalar Real>
 /// A Bézier curve as a one-segment ppoly on [0, 1]. Exact for exact Real.
 template <scalar Real>
 [[nodiscard]] ppoly<Real> to_ppoly(const bezier<Real>& b) {
-  const auto cp = b.control_points();
-  bezier_segment_list<Real> one{{{Real(0), Real(1)}, std::vector<Real>(cp.begin(), cp.end())}};
-  return to_ppoly(one, b.dim());
+  return to_ppoly(b.bezier_segments());
 }
 
 /// A B-spline as a piecewise polynomial with one segment per non-empty knot span of its domain
 /// (through bspline::bezier_segments()). Exact for exact Real. O(n p^2 dim).
 template <scalar Real>
 [[nodiscard]] ppoly<Real> to_ppoly(const bspline<Real>& s) {
-  return to_ppoly(s.bezier_segments(), s.dim());
+  return to_ppoly(s.bezier_segments());
 }
 
 /// Which knots to_bspline gives the B-spline.

@@ -22,6 +22,7 @@
 #include <splinekit/detail/tridiagonal.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/parameterization.hpp>
 #include <splinekit/point.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
@@ -1033,61 +1034,8 @@ template <scalar Real>
   return natural_cubic_spline(std::span<const Real>(x), std::span<const Real>(y), columns);
 }
 
-/// How a parametric curve assigns parameters to its points: t_0 = 0, t_{i+1} = t_i + d_i.
-enum class cubic_parameterization {
-  uniform,       ///< d_i = 1: segment i runs over [i, i + 1], the scope text's u in [0, 1]
-  chord_length,  ///< d_i = |P_{i+1} - P_i| (floating-point Real only)
-  centripetal    ///< d_i = |P_{i+1} - P_i|^(1/2) (floating-point Real only)
-};
-
-namespace detail {
-
-/// Parameters t_0 = 0 < t_1 < ... of flat points (dim values each), not normalized.
-template <scalar Real>
-[[nodiscard]] std::vector<Real> cubic_curve_parameters(std::span<const Real> points,
-                                                       std::size_t dim,
-                                                       cubic_parameterization kind) {
-  const std::size_t m = points.size() / dim;
-  std::vector<Real> t(m);
-  t[0] = Real(0);
-  for (std::size_t i = 1; i < m; ++i) {
-    if (kind == cubic_parameterization::uniform) {
-      t[i] = from_int<Real>(i);
-      continue;
-    }
-    if constexpr (std::floating_point<Real>) {
-      // Scaled 2-norm, so that huge or tiny coordinates neither overflow nor underflow.
-      Real big(0);
-      for (std::size_t c = 0; c < dim; ++c)
-        big = std::fmax(big, std::fabs(points[i * dim + c] - points[(i - 1) * dim + c]));
-      if (!(big > Real(0)))
-        throw invalid_input(cat("points[", i - 1, "] and points[", i,
-                                "] are the same point; chord-length and centripetal parameters "
-                                "need distinct consecutive points"));
-      Real sum(0);
-      for (std::size_t c = 0; c < dim; ++c) {
-        const Real q = (points[i * dim + c] - points[(i - 1) * dim + c]) / big;
-        sum += q * q;
-      }
-      const Real chord = big * std::sqrt(sum);
-      const Real d = kind == cubic_parameterization::chord_length ? chord : std::sqrt(chord);
-      t[i] = t[i - 1] + d;
-      if (!(t[i] > t[i - 1]) || !std::isfinite(t[i]))
-        throw invalid_input(cat("points[", i - 1, "] and points[", i, "]: the parameter step ", d,
-                                " vanishes or overflows against t = ", t[i - 1]));
-    } else {
-      throw invalid_input(
-          "chord-length and centripetal parameters need square roots: use a floating-point "
-          "scalar, or uniform parameters");
-    }
-  }
-  return t;
-}
-
-}  // namespace detail
-
 /// The C2 cubic spline curve through points P_0..P_n in `dim` dimensions (flat, dim values
-/// each), at parameters chosen by `kind` (t_0 = 0; not normalized).
+/// each), at parameters chosen by `kind` (curve_parameters: over [0, 1]).
 ///
 /// Guarantees: passes through every point at its parameter; C2 in the parameter; affine
 /// invariant for uniform parameters, invariant under rigid motions for chord-length and
@@ -1099,30 +1047,22 @@ template <scalar Real>
 ///
 ///     const std::vector<double> p{0, 0, 1, 1, 2, 0};  // three 2-D points
 ///     auto c = splinekit::cubic_spline_curve<double>(p, 2,
-///         splinekit::cubic_parameterization::centripetal);
+///         splinekit::parameterization::centripetal);
 ///
 /// Reference: Lee, "Choosing nodes in parametric curve interpolation", CAD 21 (1989).
 template <scalar Real>
 [[nodiscard]] ppoly<Real> cubic_spline_curve(std::span<const Real> points, std::size_t dim,
-                                             cubic_parameterization kind,
+                                             parameterization kind,
                                              const cubic_end<Real>& left = {},
                                              const cubic_end<Real>& right = {}) {
-  if (dim == 0) throw invalid_input("cubic_spline_curve: dim = 0; points need a coordinate");
-  if (points.size() % dim != 0)
-    throw invalid_input(detail::cat("cubic_spline_curve: points has ", points.size(),
-                                    " values, not a multiple of dim = ", dim));
-  if (points.size() / dim < 2)
-    throw invalid_input(
-        detail::cat("cubic_spline_curve needs at least 2 points, got ", points.size() / dim));
-  detail::require_finite_points(points, dim, "points");
-  auto t = detail::cubic_curve_parameters(points, dim, kind);
+  auto t = curve_parameters(points, dim, kind);
   const std::span<const Real> tv(t);  // the result's breakpoints: a copy in its own storage
   return detail::cubic_spline_impl(tv, detail::uninit_vector<Real>(t.begin(), t.end()), points, dim,
                                    left, right);
 }
 template <scalar Real>
 [[nodiscard]] ppoly<Real> cubic_spline_curve(const std::vector<Real>& points, std::size_t dim,
-                                             cubic_parameterization kind,
+                                             parameterization kind,
                                              const cubic_end<Real>& left = {},
                                              const cubic_end<Real>& right = {}) {
   return cubic_spline_curve(std::span<const Real>(points), dim, kind, left, right);
@@ -1132,7 +1072,7 @@ template <scalar Real>
 template <point_range R,
           class Real = typename point_traits<std::ranges::range_value_t<R>>::scalar_type>
 requires scalar<Real>
-[[nodiscard]] ppoly<Real> cubic_spline_curve(const R& points, cubic_parameterization kind,
+[[nodiscard]] ppoly<Real> cubic_spline_curve(const R& points, parameterization kind,
                                              const cubic_end<Real>& left = {},
                                              const cubic_end<Real>& right = {}) {
   const auto flat = detail::flatten<Real>(points);

@@ -16,6 +16,7 @@
 #include <splinekit/error.hpp>
 #include <splinekit/interpolate.hpp>
 #include <splinekit/knots.hpp>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -76,9 +77,10 @@ template <scalar Real>
 /// Reference: Piegl & Tiller, "The NURBS Book", 2nd ed., sec. 9.4.1; SciPy
 /// scipy.interpolate.make_lsq_spline; de Boor, "A Practical Guide to Splines", ch. XIV.
 template <std::floating_point Real>
-[[nodiscard]] bspline<Real> fit(std::span<const Real> x, std::span<const Real> y, std::size_t dim,
-                                knot_vector<Real> knots, std::span<const Real> weights = {}) {
-  if (dim == 0) throw invalid_input("dim = 0: values need at least one coordinate");
+[[nodiscard]] bspline<Real> fit(std::span<const Real> x, std::span<const std::type_identity_t<Real>> y,
+                                std::size_t dim, knot_vector<std::type_identity_t<Real>> knots,
+                                std::span<const std::type_identity_t<Real>> weights = {}) {
+  detail::require_dim(dim, "y");
   detail::require_non_decreasing(x, "x");
   if (y.size() != x.size() * dim)
     throw invalid_input(detail::cat("y has ", y.size(), " values; ", x.size(), " abscissas in dim ",
@@ -136,8 +138,9 @@ template <std::floating_point Real>
 
 /// A least-squares fit with `count` control points of degree p, knots by fitting_knots().
 template <std::floating_point Real>
-[[nodiscard]] bspline<Real> fit(std::span<const Real> x, std::span<const Real> y, std::size_t dim,
-                                std::size_t count, int degree, std::span<const Real> weights = {}) {
+[[nodiscard]] bspline<Real> fit(std::span<const Real> x, std::span<const std::type_identity_t<Real>> y,
+                                std::size_t dim, std::size_t count, int degree,
+                                std::span<const std::type_identity_t<Real>> weights = {}) {
   auto knots = fitting_knots(x, count, degree);
   return fit<Real>(x, y, dim, std::move(knots), weights);
 }
@@ -147,10 +150,33 @@ template <std::floating_point Real>
 template <std::floating_point Real>
 [[nodiscard]] bspline<Real> fit_curve(std::span<const Real> points, std::size_t dim,
                                       std::size_t count, int degree,
-                                      parameterization kind = parameterization::chord,
-                                      std::span<const Real> weights = {}) {
+                                      parameterization kind = parameterization::chord_length,
+                                      std::span<const std::type_identity_t<Real>> weights = {}) {
   const auto u = curve_parameters(points, dim, kind);
   return fit<Real>(std::span<const Real>(u), points, dim, count, degree, weights);
+}
+
+/// fit and fit_curve deduce Real from a std::vector as well (docs/vocabulary.md).
+template <std::floating_point Real>
+[[nodiscard]] bspline<Real> fit(const std::vector<Real>& x,
+                                std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+                                knot_vector<std::type_identity_t<Real>> knots,
+                                std::span<const std::type_identity_t<Real>> weights = {}) {
+  return fit(std::span<const Real>(x), y, dim, std::move(knots), weights);
+}
+template <std::floating_point Real>
+[[nodiscard]] bspline<Real> fit(const std::vector<Real>& x,
+                                std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+                                std::size_t count, int degree,
+                                std::span<const std::type_identity_t<Real>> weights = {}) {
+  return fit(std::span<const Real>(x), y, dim, count, degree, weights);
+}
+template <std::floating_point Real>
+[[nodiscard]] bspline<Real> fit_curve(const std::vector<Real>& points, std::size_t dim,
+                                      std::size_t count, int degree,
+                                      parameterization kind = parameterization::chord_length,
+                                      std::span<const std::type_identity_t<Real>> weights = {}) {
+  return fit_curve(std::span<const Real>(points), dim, count, degree, kind, weights);
 }
 
 }  // namespace splinekit

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <span>
 #include <splinekit/detail/cubic_hermite.hpp>
+#include <splinekit/detail/form_verbs.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
@@ -66,8 +67,13 @@ struct hermite_options {
 ///
 /// Reference: the scope text, "Hermite splines"; Foley et al., "Computer Graphics", 11.2.1.
 template <scalar Real>
-class hermite_spline {
+class hermite_spline : public detail::form_verbs<hermite_spline<Real>, Real> {
+  using verbs = detail::form_verbs<hermite_spline<Real>, Real>;
+
  public:
+  using verbs::operator();
+  using verbs::eval;
+
   /// One tangent per key, used on both sides (C1).
   hermite_spline(std::span<const Real> points, std::span<const Real> tangents, std::size_t dim,
                  const hermite_options<Real>& options = {})
@@ -89,17 +95,16 @@ class hermite_spline {
                        std::span<const Real>(detail::flatten<Real>(tangents)),
                        point_traits<std::ranges::range_value_t<R>>::dim, options) {}
 
-  /// The value at u into out[0..dim) (m = 0), or the m-th derivative.
-  void eval(Real u, std::span<Real> out, int m = 0, boundary b = boundary::error) const {
-    pieces_.eval(u, out, m, b);
+  /// The k-th derivative in u (k = 0: the point) into out[0..dim), without allocation; at a
+  /// key the segment to the right is used.
+  void eval(Real u, std::span<Real> out, int k = 0, boundary b = boundary::error) const {
+    pieces_.eval(u, out, k, b);
   }
-  [[nodiscard]] std::vector<Real> operator()(Real u, boundary b = boundary::error) const {
-    return pieces_(u, b);
-  }
-  /// The k-th derivative in u (k >= 0); at a key the segment to the right is used.
-  [[nodiscard]] std::vector<Real> derivative(Real u, int k = 1,
-                                             boundary b = boundary::error) const {
-    return pieces_.derivative(u, k, b);
+  /// The k-th derivative as a piecewise polynomial (of degree 3 - k: not a Hermite spline).
+  [[nodiscard]] ppoly<Real> derivative_curve(int k = 1) const { return pieces_.derivative_curve(k); }
+  /// The cubic segments as Bézier pieces, one per segment.
+  [[nodiscard]] std::vector<bezier_piece<Real>> bezier_segments() const {
+    return pieces_.bezier_segments();
   }
   [[nodiscard]] interval<Real> domain() const noexcept { return pieces_.domain(); }
   [[nodiscard]] int degree() const noexcept { return 3; }
@@ -108,7 +113,9 @@ class hermite_spline {
   /// Number of cubic segments (points - 1 open, points closed).
   [[nodiscard]] std::size_t segments() const noexcept { return pieces_.segments(); }
   /// The key parameters, segments() + 1 values (closed: the last one belongs to P_0 again).
-  [[nodiscard]] std::span<const Real> keys() const noexcept { return pieces_.breakpoints(); }
+  [[nodiscard]] std::span<const Real> breakpoints() const noexcept {
+    return pieces_.breakpoints();
+  }
   /// Point k, k in [0, segments()] (closed: k = segments() is P_0).
   [[nodiscard]] std::span<const Real> point(std::size_t k) const { return slot(p_, k); }
   /// The derivative d/du arriving at key k (from the left), k in [0, segments()].
@@ -117,8 +124,12 @@ class hermite_spline {
   [[nodiscard]] std::span<const Real> outgoing_tangent(std::size_t k) const {
     return slot(out_, k);
   }
-  /// The piecewise-polynomial form (breakpoints = keys, local variable s = u - u_k).
-  [[nodiscard]] const ppoly<Real>& pieces() const noexcept { return pieces_; }
+  /// The piecewise polynomial inside (breakpoints = keys, local variable s = u - u_k): the
+  /// same curve exactly, as a copy (moved out of a temporary).
+  [[nodiscard]] friend ppoly<Real> to_ppoly(const hermite_spline& h) { return h.pieces_; }
+  [[nodiscard]] friend ppoly<Real> to_ppoly(hermite_spline&& h) noexcept {
+    return std::move(h.pieces_);
+  }
 
   /// Segment k in the scope text's form Q(v) = a v^3 + b v^2 + c v + d on the local v in
   /// [0, 1] (v = (u - u_k) / h): end tangents h times the d/du tangents, through the scope
@@ -128,7 +139,7 @@ class hermite_spline {
     if (k >= segments())
       throw invalid_input(detail::cat("segment index ", k, " is out of range: the curve has ",
                                       segments(), " segments (0 to ", segments() - 1, ")"));
-    const auto x = keys();
+    const auto x = breakpoints();
     const Real h = x[k + 1] - x[k];
     std::vector<Real> t0(dim_), t1(dim_);
     for (std::size_t c = 0; c < dim_; ++c) {
@@ -148,7 +159,7 @@ class hermite_spline {
   ppoly<Real> build(std::span<const Real> points, std::span<const Real> incoming,
                     std::span<const Real> outgoing, std::size_t dim,
                     const hermite_options<Real>& options) {
-    if (dim == 0) throw invalid_input("dim = 0: points need at least one coordinate");
+    detail::require_dim(dim, "points");
     if (points.size() % dim != 0)
       throw invalid_input(
           detail::cat("points has ", points.size(), " values, not a multiple of dim = ", dim));

@@ -20,18 +20,13 @@
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/knots.hpp>
+#include <splinekit/parameterization.hpp>
 #include <splinekit/scalar.hpp>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace splinekit {
-
-/// How curve points get their parameters u_0 = 0 < ... < u_{n-1} = 1 (The NURBS Book 9.2.1).
-enum class parameterization {
-  uniform,     ///< u_k = k / (n - 1)
-  chord,       ///< steps proportional to |P_k - P_{k-1}| (eq. 9.5)
-  centripetal  ///< steps proportional to sqrt|P_k - P_{k-1}| (eq. 9.6)
-};
 
 /// Where interpolate() puts the knots.
 enum class knot_placement {
@@ -67,119 +62,6 @@ struct interpolation_options {
   /// Derivative conditions at the first and the last parameter.
   std::vector<end_derivative<Real>> start{}, end{};
 };
-
-namespace detail {
-
-/// chord or centripetal parameters in [0, 1] in three passes that vectorize: the chord
-/// lengths sqrt(sum of squared differences) a block at a time, each block's running sum, then
-/// the division by the total. Unscaled squares are exact enough only where no square
-/// overflows and the largest is far from underflow (a sum of squares in [min / eps^2, max]):
-/// false (u unspecified) when a chord's square falls outside that range, or is not a number,
-/// which covers non-finite and equal consecutive points, or when two parameters coincide
-/// after the division: curve_parameters then takes the careful path, which throws its error.
-template <std::floating_point Real, std::size_t Dim = 0>
-[[nodiscard]] bool chord_parameters(std::span<const Real> points, std::size_t dim,
-                                    parameterization kind, std::vector<Real>& u) {
-  const std::size_t d = Dim != 0 ? Dim : dim;
-  const std::size_t n = points.size() / d;
-  constexpr Real eps = std::numeric_limits<Real>::epsilon();
-  const Real lo = std::numeric_limits<Real>::min() / (eps * eps),
-             hi = std::numeric_limits<Real>::max();
-  const bool chord = kind == parameterization::chord;
-  u.resize(n);
-  Real* v = u.data();
-  const Real* p = points.data();
-  v[0] = Real(0);
-  Real sum(0);
-  unsigned bad = 0;
-  constexpr std::size_t block = 256;
-  for (std::size_t i0 = 1; i0 < n; i0 += block) {
-    const std::size_t i1 = std::min(n, i0 + block);
-    for (std::size_t i = i0; i < i1; ++i) {
-      Real s(0);
-      for (std::size_t c = 0; c < d; ++c) {
-        const Real e = p[i * d + c] - p[(i - 1) * d + c];
-        s += e * e;
-      }
-      bad |= static_cast<unsigned>(!(s >= lo && s <= hi));
-      const Real l = std::sqrt(s);
-      v[i] = chord ? l : std::sqrt(l);
-    }
-    for (std::size_t i = i0; i < i1; ++i) {
-      sum += v[i];
-      v[i] = sum;
-    }
-  }
-  if (bad != 0) return false;
-  const Real total = v[n - 1];
-  for (std::size_t i = 1; i + 1 < n; ++i) v[i] /= total;
-  v[n - 1] = Real(1);
-  for (std::size_t i = 1; i < n; ++i) bad |= static_cast<unsigned>(!(v[i] > v[i - 1]));
-  return bad == 0;
-}
-
-}  // namespace detail
-
-/// Parameters in [0, 1] for curve points (flat, dim values each).
-/// @throws invalid_input  fewer than 2 points, non-finite values, two consecutive equal points
-///         for chord or centripetal (named by index), chord/centripetal with an exact Real.
-template <scalar Real>
-[[nodiscard]] std::vector<Real> curve_parameters(std::span<const Real> points, std::size_t dim,
-                                                 parameterization kind) {
-  if (dim == 0) throw invalid_input("dim = 0: points need at least one coordinate");
-  if (points.size() % dim != 0)
-    throw invalid_input(
-        detail::cat("points has ", points.size(), " values, not a multiple of dim = ", dim));
-  const std::size_t n = points.size() / dim;
-  if (n < 2) throw invalid_input(detail::cat("interpolation needs at least 2 points, got ", n));
-  if constexpr (std::floating_point<Real>) {
-    if (kind != parameterization::uniform) {
-      std::vector<Real> u;
-      const bool done = dim == 3   ? detail::chord_parameters<Real, 3>(points, dim, kind, u)
-                        : dim == 2 ? detail::chord_parameters<Real, 2>(points, dim, kind, u)
-                        : dim == 1 ? detail::chord_parameters<Real, 1>(points, dim, kind, u)
-                                   : detail::chord_parameters<Real>(points, dim, kind, u);
-      if (done) return u;
-    }
-  }
-  detail::require_finite_points(points, dim, "points");
-  std::vector<Real> u(n, Real(0));
-  if (kind == parameterization::uniform) {
-    for (std::size_t i = 0; i < n; ++i)
-      u[i] = detail::from_int<Real>(i) / detail::from_int<Real>(n - 1);
-    return u;
-  }
-  if constexpr (std::floating_point<Real>) {
-    for (std::size_t i = 1; i < n; ++i) {
-      Real big(0), s(0);
-      for (std::size_t c = 0; c < dim; ++c)
-        big = std::max(big, std::abs(points[i * dim + c] - points[(i - 1) * dim + c]));
-      if (!(big > Real(0)))
-        throw invalid_input(detail::cat("points[", i - 1, "] and points[", i,
-                                        "] are equal; chord-length and centripetal parameters "
-                                        "need distinct consecutive points"));
-      for (std::size_t c = 0; c < dim; ++c) {
-        const Real r = (points[i * dim + c] - points[(i - 1) * dim + c]) / big;
-        s += r * r;
-      }
-      const Real d = big * std::sqrt(s);
-      u[i] = u[i - 1] + (kind == parameterization::chord ? d : std::sqrt(d));
-    }
-    const Real total = u[n - 1];
-    for (std::size_t i = 1; i + 1 < n; ++i) u[i] /= total;
-    u[n - 1] = Real(1);
-    for (std::size_t i = 1; i < n; ++i)
-      if (!(u[i] > u[i - 1]))
-        throw numerical_error(detail::cat("points[", i - 1, "] and points[", i,
-                                          "] are too close: their parameters ", u[i - 1], " and ",
-                                          u[i], " coincide"));
-    return u;
-  } else {
-    throw invalid_input(
-        "chord-length and centripetal parameters need square roots: use a "
-        "floating-point type or parameterization::uniform");
-  }
-}
 
 namespace detail {
 
@@ -393,10 +275,12 @@ template <scalar Real>
 /// Reference: Piegl & Tiller, "The NURBS Book", 2nd ed., sec. 9.2; de Boor, "A Practical Guide
 /// to Splines", ch. XIII.
 template <scalar Real>
-[[nodiscard]] bspline<Real> interpolate(std::span<const Real> x, std::span<const Real> y,
+[[nodiscard]] bspline<Real> interpolate(std::span<const Real> x,
+                                        std::span<const std::type_identity_t<Real>> y,
                                         std::size_t dim,
-                                        const interpolation_options<Real>& options = {}) {
-  if (dim == 0) throw invalid_input("dim = 0: values need at least one coordinate");
+                                        const interpolation_options<std::type_identity_t<Real>>&
+                                            options = {}) {
+  detail::require_dim(dim, "y");
   detail::require_increasing(x, "x");
   if (y.size() != x.size() * dim)
     throw invalid_input(detail::cat("y has ", y.size(), " values; ", x.size(), " abscissas in dim ",
@@ -412,13 +296,30 @@ template <scalar Real>
 ///     auto c = splinekit::interpolate_curve<double>(p, 2,
 ///     splinekit::parameterization::centripetal);
 template <scalar Real>
-[[nodiscard]] bspline<Real> interpolate_curve(std::span<const Real> points, std::size_t dim,
-                                              parameterization kind = parameterization::chord,
-                                              const interpolation_options<Real>& options = {}) {
+[[nodiscard]] bspline<Real> interpolate_curve(
+    std::span<const Real> points, std::size_t dim,
+    parameterization kind = parameterization::chord_length,
+    const interpolation_options<std::type_identity_t<Real>>& options = {}) {
   const auto u = curve_parameters(points, dim, kind);
   // curve_parameters has checked the points and made u finite and strictly increasing: the
   // checks interpolate() would repeat cannot fail.
   return detail::interpolate_checked<Real>(std::span<const Real>(u), points, dim, options);
+}
+
+/// interpolate and interpolate_curve deduce Real from a std::vector as well (one rule for
+/// every constructor: docs/vocabulary.md).
+template <scalar Real>
+[[nodiscard]] bspline<Real> interpolate(
+    const std::vector<Real>& x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    const interpolation_options<std::type_identity_t<Real>>& options = {}) {
+  return interpolate(std::span<const Real>(x), y, dim, options);
+}
+template <scalar Real>
+[[nodiscard]] bspline<Real> interpolate_curve(
+    const std::vector<Real>& points, std::size_t dim,
+    parameterization kind = parameterization::chord_length,
+    const interpolation_options<std::type_identity_t<Real>>& options = {}) {
+  return interpolate_curve(std::span<const Real>(points), dim, kind, options);
 }
 
 }  // namespace splinekit

@@ -14,6 +14,7 @@
 #include <splinekit/point.hpp>
 #include <splinekit/scalar.hpp>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace splinekit {
@@ -58,9 +59,10 @@ template <scalar Real>
 /// and bias control", SIGGRAPH 1984, 33-41.
 template <scalar Real>
 [[nodiscard]] hermite_spline<Real> kochanek_bartels(
-    std::span<const Real> points, std::size_t dim, std::span<const Real> tension,
-    std::span<const Real> continuity, std::span<const Real> bias,
-    const point_spline_options<Real>& options = {}) {
+    std::span<const Real> points, std::size_t dim, std::span<const std::type_identity_t<Real>> tension,
+    std::span<const std::type_identity_t<Real>> continuity,
+    std::span<const std::type_identity_t<Real>> bias,
+    const point_spline_options<std::type_identity_t<Real>>& options = {}) {
   detail::check_point_input(points, dim, 2, "Kochanek-Bartels", options.closed, options.ends,
                             options.start_tangent, options.end_tangent);
   const std::size_t n = points.size() / dim;
@@ -93,11 +95,31 @@ template <scalar Real>
 /// One tension, continuity and bias for every key.
 template <scalar Real>
 [[nodiscard]] hermite_spline<Real> kochanek_bartels(
-    std::span<const Real> points, std::size_t dim, const Real& tension, const Real& continuity,
-    const Real& bias, const point_spline_options<Real>& options = {}) {
+    std::span<const Real> points, std::size_t dim, const std::type_identity_t<Real>& tension,
+    const std::type_identity_t<Real>& continuity, const std::type_identity_t<Real>& bias,
+    const point_spline_options<std::type_identity_t<Real>>& options = {}) {
   const Real t[1] = {tension}, c[1] = {continuity}, b[1] = {bias};
   return kochanek_bartels<Real>(points, dim, std::span<const Real>(t), std::span<const Real>(c),
                                 std::span<const Real>(b), options);
+}
+
+/// kochanek_bartels deduces Real from a std::vector of flat points as well
+/// (docs/vocabulary.md).
+template <scalar Real>
+[[nodiscard]] hermite_spline<Real> kochanek_bartels(
+    const std::vector<Real>& points, std::size_t dim,
+    std::span<const std::type_identity_t<Real>> tension,
+    std::span<const std::type_identity_t<Real>> continuity,
+    std::span<const std::type_identity_t<Real>> bias,
+    const point_spline_options<std::type_identity_t<Real>>& options = {}) {
+  return kochanek_bartels(std::span<const Real>(points), dim, tension, continuity, bias, options);
+}
+template <scalar Real>
+[[nodiscard]] hermite_spline<Real> kochanek_bartels(
+    const std::vector<Real>& points, std::size_t dim, const std::type_identity_t<Real>& tension,
+    const std::type_identity_t<Real>& continuity, const std::type_identity_t<Real>& bias,
+    const point_spline_options<std::type_identity_t<Real>>& options = {}) {
+  return kochanek_bartels(std::span<const Real>(points), dim, tension, continuity, bias, options);
 }
 
 }  // namespace splinekit

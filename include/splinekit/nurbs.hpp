@@ -53,8 +53,13 @@ inline void check_rational_order(int n) {
 ///
 /// Reference: Piegl & Tiller, "The NURBS Book", 2nd ed., ch. 4 (A4.1, A4.2) and 7.
 template <scalar Real>
-class nurbs {
+class nurbs : public detail::form_verbs<nurbs<Real>, Real> {
+  using verbs = detail::form_verbs<nurbs<Real>, Real>;
+
  public:
+  using verbs::operator();
+  using verbs::eval;
+
   nurbs(knot_vector<Real> knots, std::vector<Real> control_points, std::vector<Real> weights,
         std::size_t dim)
       : hom_(make_homogeneous(std::move(knots), control_points, weights, dim)),
@@ -104,24 +109,38 @@ class nurbs {
   [[nodiscard]] int degree() const noexcept { return hom_.degree(); }
   [[nodiscard]] std::size_t dim() const noexcept { return dim_; }
   [[nodiscard]] std::size_t size() const noexcept { return hom_.size(); }
-  [[nodiscard]] const knot_vector<Real>& knots() const noexcept { return hom_.knots(); }
+  [[nodiscard]] const knot_vector<Real>& knots() const& noexcept { return hom_.knots(); }
+  /// On a temporary the knots are moved out (a reference would dangle).
+  [[nodiscard]] knot_vector<Real> knots() && noexcept { return std::move(hom_).knots(); }
+  /// The distinct knot values inside the domain, ends included.
+  [[nodiscard]] std::vector<Real> breakpoints() const { return hom_.breakpoints(); }
   [[nodiscard]] std::span<const Real> control_points() const noexcept { return cp_; }
   [[nodiscard]] std::span<const Real> weights() const noexcept { return w_; }
   [[nodiscard]] interval<Real> domain() const noexcept { return hom_.domain(); }
   /// The homogeneous B-spline (w P, w) in dim + 1 dimensions.
-  [[nodiscard]] const bspline<Real>& homogeneous() const noexcept { return hom_; }
+  [[nodiscard]] const bspline<Real>& homogeneous() const& noexcept { return hom_; }
+  /// On a temporary the homogeneous curve is moved out (a reference would dangle).
+  [[nodiscard]] bspline<Real> homogeneous() && noexcept { return std::move(hom_); }
 
-  void eval(Real u, std::span<Real> out, boundary b = boundary::error) const {
-    thread_local std::vector<Real> h;
-    h.resize(dim_ + 1);
-    hom_.eval(u, h, b);
-    const Real w = check_weight(h[dim_], u);
-    for (std::size_t c = 0; c < dim_; ++c) out[c] = h[c] / w;
-  }
-  [[nodiscard]] std::vector<Real> operator()(Real u, boundary b = boundary::error) const {
-    std::vector<Real> out(dim_);
-    eval(u, out, b);
-    return out;
+  /// The k-th derivative (k = 0: the point) at u into out[0..dim). No allocation after the
+  /// first call on a thread (thread-local scratch).
+  /// @throws invalid_input  k < 0 or k > max_rational_derivative_order, out too small
+  /// @throws numerical_error  a derivative overflows
+  void eval(Real u, std::span<Real> out, int k = 0, boundary b = boundary::error) const {
+    detail::check_rational_order(k);
+    detail::require_output(out, 1, dim_);
+    if (k == 0) {
+      thread_local std::vector<Real> h;
+      h.resize(dim_ + 1);
+      hom_.eval(u, h, 0, b);
+      const Real w = check_weight(h[dim_], u);
+      for (std::size_t c = 0; c < dim_; ++c) out[c] = h[c] / w;
+      return;
+    }
+    thread_local std::vector<Real> all;
+    all.resize((static_cast<std::size_t>(k) + 1) * dim_);
+    derivatives(u, k, all, b);
+    std::copy(all.end() - static_cast<std::ptrdiff_t>(dim_), all.end(), out.begin());
   }
 
   /// C(u) and its derivatives up to order n into out[k*dim + c] (A4.2: from the homogeneous
@@ -131,7 +150,9 @@ class nurbs {
   void derivatives(Real u, int n, std::span<Real> out, boundary b = boundary::error) const {
     detail::check_rational_order(n);
     const std::size_t d = dim_ + 1, nn = static_cast<std::size_t>(n);
-    std::vector<Real> h((nn + 1) * d);
+    detail::require_output(out, nn + 1, dim_);
+    thread_local std::vector<Real> h;
+    h.resize((nn + 1) * d);
     hom_.derivatives(u, n, h, b);
     const Real w0 = check_weight(h[dim_], u);
     for (std::size_t k = 0; k <= nn; ++k) {
@@ -149,14 +170,6 @@ class nurbs {
       }
     }
   }
-  [[nodiscard]] std::vector<Real> derivative(Real u, int order = 1,
-                                             boundary b = boundary::error) const {
-    detail::check_rational_order(order);
-    std::vector<Real> all((static_cast<std::size_t>(order) + 1) * dim_);
-    derivatives(u, order, all, b);
-    return std::vector<Real>(all.end() - static_cast<std::ptrdiff_t>(dim_), all.end());
-  }
-
   [[nodiscard]] nurbs insert_knot(Real u, std::size_t times = 1) const {
     return nurbs(hom_.insert_knot(u, times));
   }
@@ -175,14 +188,22 @@ class nurbs {
     auto r = hom_.remove_knot(u, times, tolerance);
     return {nurbs(std::move(r.curve)), r.removed};
   }
-  /// The rational Bézier segments, each as a single-segment nurbs on its knot interval.
-  [[nodiscard]] std::vector<nurbs> bezier_segments() const {
-    std::vector<nurbs> out;
-    const auto p = static_cast<std::size_t>(degree());
-    for (auto& [iv, pts] : hom_.bezier_segments()) {
-      std::vector<Real> t(p + 1, iv.lo);
-      t.insert(t.end(), p + 1, iv.hi);
-      out.emplace_back(bspline<Real>(degree(), std::move(t), std::move(pts), dim_ + 1));
+  /// The rational Bézier segments, one per non-empty knot span: Cartesian control points and
+  /// their weights.
+  [[nodiscard]] std::vector<bezier_piece<Real>> bezier_segments() const {
+    auto out = hom_.bezier_segments();
+    for (auto& piece : out) {
+      const std::vector<Real> hom = std::move(piece.control_points);
+      const std::size_t n = hom.size() / (dim_ + 1);
+      piece.dim = dim_;
+      piece.control_points.resize(n * dim_);
+      piece.weights.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Real w = hom[i * (dim_ + 1) + dim_];
+        piece.weights[i] = w;
+        for (std::size_t c = 0; c < dim_; ++c)
+          piece.control_points[i * dim_ + c] = hom[i * (dim_ + 1) + c] / w;
+      }
     }
     return out;
   }
@@ -190,14 +211,10 @@ class nurbs {
  private:
   static bspline<Real> make_homogeneous(knot_vector<Real> knots, const std::vector<Real>& cp,
                                         const std::vector<Real>& w, std::size_t dim) {
-    if (dim == 0) throw invalid_input("dim = 0: control points need at least one coordinate");
-    if (cp.size() % dim != 0)
-      throw invalid_input(
-          detail::cat("control_points has ", cp.size(), " values, not a multiple of dim = ", dim));
-    if (w.size() != cp.size() / dim)
-      throw invalid_input(detail::cat("weights has ", w.size(), " values for ", cp.size() / dim,
+    const std::size_t n = detail::require_points(std::span<const Real>(cp), dim, "control_points", 0);
+    if (w.size() != n)
+      throw invalid_input(detail::cat("weights has ", w.size(), " values for ", n,
                                       " control points"));
-    detail::require_finite_points(std::span<const Real>(cp), dim, "control_points");
     detail::require_positive(std::span<const Real>(w), "weights");
     std::vector<Real> h;
     h.reserve(w.size() * (dim + 1));

@@ -11,6 +11,8 @@
 #include <limits>
 #include <memory>
 #include <span>
+#include <splinekit/bezier_piece.hpp>
+#include <splinekit/detail/form_verbs.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
@@ -28,6 +30,39 @@ namespace detail {
 struct ppoly_trusted {
   explicit ppoly_trusted() = default;
 };
+
+/// Binomial coefficients C(p, j), j = 0..p, as Real (exact: integers).
+template <scalar Real>
+[[nodiscard]] std::vector<Real> binomial_row(std::size_t p) {
+  std::vector<Real> row(p + 1, Real(1));
+  for (std::size_t j = 1; j < p; ++j)  // C(p, j) = C(p, j - 1) (p - j + 1) / j, exact
+    row[j] = row[j - 1] * from_int<Real>(p - j + 1) / from_int<Real>(j);
+  return row;
+}
+
+/// Bernstein control points of one ppoly segment (local s in [0, h]) into out[order * dim].
+template <scalar Real, class PP>
+void segment_to_bernstein(const PP& pp, std::size_t k, std::span<Real> out) {
+  const std::size_t ord = pp.order(), dim = pp.dim(), p = ord - 1;
+  const auto bx = pp.breakpoints();
+  const Real h = bx[k + 1] - bx[k];
+  std::vector<Real> cp = binomial_row<Real>(p);
+  std::fill(out.begin(), out.end(), Real(0));
+  // P_i = sum_{j <= i} C(i, j) / C(p, j) * a_j h^j
+  for (std::size_t c = 0; c < dim; ++c) {
+    Real hj(1);
+    for (std::size_t j = 0; j <= p; ++j) {
+      const Real b = pp.coefficient(k, j, c) * hj / cp[j];
+      Real cij(1);  // C(i, j), i = j, j + 1, ...
+      for (std::size_t i = j; i <= p; ++i) {
+        out[i * dim + c] += cij * b;
+        cij = cij * from_int<Real>(i + 1) / from_int<Real>(i + 1 - j);
+      }
+      hj *= h;
+    }
+  }
+}
+
 /// out = a * b when the product fits in std::size_t; false (out untouched) when it wraps.
 [[nodiscard]] constexpr bool mul_fits(std::size_t a, std::size_t b, std::size_t& out) noexcept {
   if (b != 0 && a > std::numeric_limits<std::size_t>::max() / b) return false;
@@ -53,7 +88,8 @@ struct ppoly_trusted {
 ///     splinekit::ppoly<double> q({0, 1}, {0, 0, 1, -1, 0, 1}, 3, 2);
 ///     auto p = q(0.5);  // {0.5, -0.25}
 template <scalar Real>
-class ppoly {
+class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
+  using verbs = detail::form_verbs<ppoly<Real>, Real>;
   using storage = detail::uninit_vector<Real>;
   template <class Alloc>
   static storage take(std::vector<Real, Alloc>&& v) {
@@ -64,6 +100,9 @@ class ppoly {
   }
 
  public:
+  using verbs::operator();
+  using verbs::eval;
+
   /// The breakpoints and coefficients are copied once into the object's storage (whose
   /// growth does not zero-fill, and which puts large arrays on huge pages: the library's own
   /// constructors build it in place and move it in through the overloads below).
@@ -121,23 +160,14 @@ class ppoly {
     return std::min(static_cast<std::size_t>(it - x_.begin()) - 1, segments() - 1);
   }
 
-  /// The m-th derivative (m = 0: the value) at u into out[0..dim).
-  void eval(Real u, std::span<Real> out, int m = 0, boundary b = boundary::error) const {
-    if (m < 0) throw invalid_input(detail::cat("derivative order = ", m, " must be >= 0"));
-    u = resolve(u, b);
-    const std::size_t k = find_segment(u);
-    eval_segment(k, u - x_[k], out, static_cast<std::size_t>(m));
-  }
-  [[nodiscard]] std::vector<Real> operator()(Real u, boundary b = boundary::error) const {
-    std::vector<Real> out(dim_);
-    eval(u, out, 0, b);
-    return out;
-  }
-  [[nodiscard]] std::vector<Real> derivative(Real u, int order = 1,
-                                             boundary b = boundary::error) const {
-    std::vector<Real> out(dim_);
-    eval(u, out, order, b);
-    return out;
+  /// The k-th derivative (k = 0: the value) at u into out[0..dim), without allocation. At a
+  /// breakpoint the segment to the right (the last one at the end of the domain).
+  void eval(Real u, std::span<Real> out, int k = 0, boundary b = boundary::error) const {
+    const std::size_t m = detail::derivative_order(k);
+    detail::require_output(out, 1, dim_);
+    u = detail::resolve_parameter(u, domain(), b);
+    const std::size_t seg = find_segment(u);
+    eval_segment(seg, u - x_[seg], out, m);
   }
   /// The m-th derivative of segment k at local s = u - x_k, without any domain check: for
   /// left limits at x_{k+1} (s = x_{k+1} - x_k) and for batch kernels.
@@ -154,40 +184,92 @@ class ppoly {
     }
   }
 
-  /// The derivative as a piecewise polynomial of order - 1 (order 1 gives zeros).
-  [[nodiscard]] ppoly derivative_ppoly(int order = 1) const {
-    if (order < 0) throw invalid_input(detail::cat("derivative order = ", order, " must be >= 0"));
+  /// The k-th derivative as a piecewise polynomial of order - k (at least order 1; orders
+  /// beyond the degree give zeros).
+  [[nodiscard]] ppoly derivative_curve(int k = 1) const {
+    const std::size_t m = detail::derivative_order(k);
     ppoly r = *this;
-    for (int i = 0; i < order; ++i) {
+    for (std::size_t i = 0; i < m; ++i) {
       if (r.order_ == 1) {
         std::fill(r.c_.begin(), r.c_.end(), Real(0));
-        continue;
+        break;
       }
       storage d(r.segments() * (r.order_ - 1) * dim_);  // every value written below
-      for (std::size_t k = 0; k < r.segments(); ++k)
+      for (std::size_t q = 0; q < r.segments(); ++q)
         for (std::size_t j = 1; j < r.order_; ++j)
           for (std::size_t c = 0; c < dim_; ++c)
-            d[(k * (r.order_ - 1) + j - 1) * dim_ + c] =
-                detail::from_int<Real>(j) * r.coefficient(k, j, c);
+            d[(q * (r.order_ - 1) + j - 1) * dim_ + c] =
+                detail::from_int<Real>(j) * r.coefficient(q, j, c);
       r = ppoly(r.x_, std::move(d), r.order_ - 1, dim_);
     }
     return r;
   }
 
-  /// Parameter u checked against the domain and mapped by the boundary policy.
-  [[nodiscard]] Real resolve(const Real& u, boundary b) const {
+  /// Two piecewise polynomials, on [x_0, u] and [u, x_n], that together are this one (u
+  /// strictly inside the domain). The segment containing u is cut there: the right part's
+  /// coefficients are its Taylor expansion at u (repeated synthetic division; exact for exact
+  /// Real).
+  [[nodiscard]] std::pair<ppoly, ppoly> split(Real u) const {
     const auto d = domain();
-    if (d.contains(u)) return u;
-    if (!detail::is_finite(u)) throw out_of_domain(detail::cat("u = ", u, " is not finite"));
-    if (b == boundary::clamp) return u < d.lo ? d.lo : d.hi;
-    if (b == boundary::extrapolate) return u;
-    throw out_of_domain(detail::cat("u = ", u, " is outside the domain [", d.lo, ", ", d.hi, "]"));
+    if (!(d.lo < u && u < d.hi))
+      throw invalid_input(detail::cat("split parameter u = ", u, " must lie strictly inside (",
+                                      d.lo, ", ", d.hi, ")"));
+    const std::size_t k = find_segment(u), w = order_ * dim_;
+    const bool at_break = x_[k] == u;  // then segment k starts the right part as it is
+    std::vector<Real> lx(x_.begin(), x_.begin() + static_cast<std::ptrdiff_t>(k + 1));
+    std::vector<Real> lc(c_.begin(), c_.begin() + static_cast<std::ptrdiff_t>(k * w));
+    if (!at_break) {
+      lx.push_back(u);
+      lc.insert(lc.end(), c_.begin() + static_cast<std::ptrdiff_t>(k * w),
+                c_.begin() + static_cast<std::ptrdiff_t>((k + 1) * w));
+    }
+    std::vector<Real> rx{u};
+    rx.insert(rx.end(), x_.begin() + static_cast<std::ptrdiff_t>(k + 1), x_.end());
+    std::vector<Real> rc(c_.begin() + static_cast<std::ptrdiff_t>(k * w), c_.end());
+    if (!at_break) {
+      const Real s0 = u - x_[k];
+      for (std::size_t c = 0; c < dim_; ++c)  // Taylor shift of segment k by s0
+        for (std::size_t r = 0; r < order_; ++r)
+          for (std::size_t j = order_ - 1; j > r; --j) rc[(j - 1) * dim_ + c] += s0 * rc[j * dim_ + c];
+    }
+    return {ppoly(lx, lc, order_, dim_), ppoly(rx, rc, order_, dim_)};
+  }
+
+  /// The same piecewise polynomial with its order raised by `times` (zero coefficients on
+  /// top): the values and every derivative are unchanged, bit for bit.
+  [[nodiscard]] ppoly elevate(std::size_t times = 1) const {
+    if (times == 0) return *this;
+    if (times > std::numeric_limits<std::size_t>::max() / 2 - order_)
+      throw invalid_input(detail::cat("elevate: times = ", times, " is too large"));
+    const std::size_t o = order_ + times;
+    std::size_t want = 0;
+    if (!detail::mul_fits(segments(), o, want) || !detail::mul_fits(want, dim_, want))
+      throw invalid_input(detail::cat("elevate: ", segments(), " segments of order ", o, " in ",
+                                      dim_, " dimensions need more values than std::size_t counts"));
+    storage c(want, Real(0));
+    for (std::size_t q = 0; q < segments(); ++q)
+      for (std::size_t j = 0; j < order_ * dim_; ++j) c[q * o * dim_ + j] = c_[(q * order_) * dim_ + j];
+    return ppoly(x_, std::move(c), o, dim_);
+  }
+
+  /// Segment k on [x_k, x_{k+1}] as the Bézier curve of the same degree on its own parameter
+  /// t = (u - x_k) / (x_{k+1} - x_k) (P_i = sum_{j<=i} C(i,j)/C(p,j) a_j h^j; exact for exact
+  /// Real). O(segments order^2 dim).
+  [[nodiscard]] std::vector<bezier_piece<Real>> bezier_segments() const {
+    std::vector<bezier_piece<Real>> out;
+    out.reserve(segments());
+    for (std::size_t k = 0; k < segments(); ++k) {
+      std::vector<Real> cp(order_ * dim_);
+      detail::segment_to_bernstein<Real>(*this, k, std::span<Real>(cp));
+      out.push_back({{x_[k], x_[k + 1]}, dim_, std::move(cp), {}});
+    }
+    return out;
   }
 
  private:
   // The checked constructors' tests.
   void validate() const {
-    if (dim_ == 0) throw invalid_input("dim = 0: a polynomial needs at least one coordinate");
+    detail::require_dim(dim_, "coefficients");
     if (order_ == 0) throw invalid_input("order = 0: a polynomial needs at least one coefficient");
     if (x_.size() < 2)
       throw invalid_input(

@@ -14,6 +14,7 @@
 // forms
 #include <splinekit/basis.hpp>
 #include <splinekit/bezier.hpp>
+#include <splinekit/bezier_piece.hpp>
 #include <splinekit/bspline.hpp>
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
@@ -33,6 +34,7 @@
 
 // geometry
 #include <splinekit/arc_length.hpp>
+#include <splinekit/curve_form.hpp>
 #include <splinekit/bounds.hpp>
 #include <splinekit/flatten.hpp>
 #include <splinekit/frames.hpp>

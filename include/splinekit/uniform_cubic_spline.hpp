@@ -11,10 +11,10 @@
 #include <cstddef>
 #include <limits>
 #include <span>
-#include <splinekit/batch.hpp>
 #include <splinekit/bspline.hpp>
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/detail/batch_kernels.hpp>
+#include <splinekit/detail/form_verbs.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/tridiagonal.hpp>
@@ -55,13 +55,23 @@ namespace splinekit {
 ///
 ///     std::vector<double> y{0, 1, 0, -1, 0};
 ///     splinekit::uniform_cubic_spline<double> s(0.0, 0.25, y);  // natural ends
-///     double v = s(0.3), slope = s.derivative(0.3);
+///     double v = s.value(0.3), slope = s.value(0.3, 1);  // 1-D: numbers
+///     std::vector<double> p = s(0.3);                     // any dim: dim() values
 ///
 /// Reference: de Boor, "A Practical Guide to Splines", ch. IX (B-splines on a uniform mesh);
 /// Unser, "Splines: a perfect fit for signal and image processing", IEEE SPM 16 (1999).
+namespace detail {
+struct uniform_batch_access;
+}
+
 template <std::floating_point Real>
-class uniform_cubic_spline {
+class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real>, Real> {
+  using verbs = detail::form_verbs<uniform_cubic_spline<Real>, Real>;
+  friend struct detail::uniform_batch_access;
+
  public:
+  using verbs::operator();
+
   /// From the grid start x0, the spacing h and n = y.size() / columns samples per column.
   uniform_cubic_spline(Real x0, Real h, std::span<const Real> y, std::size_t columns = 1,
                        const cubic_end<Real>& left = cubic_end<Real>::natural(),
@@ -135,81 +145,69 @@ class uniform_cubic_spline {
   [[nodiscard]] Real start() const { return x0_; }
   [[nodiscard]] Real spacing() const { return h_; }
   [[nodiscard]] std::size_t samples() const { return n_; }
-  [[nodiscard]] std::size_t columns() const { return cols_; }
+  /// The number of columns (signals sharing the grid): every point has dim() values.
+  [[nodiscard]] std::size_t dim() const { return cols_; }
   [[nodiscard]] int degree() const { return 3; }
-  /// c_{-1} .. c_n, columns values each: (n + 2) * columns values.
-  [[nodiscard]] std::span<const Real> coefficients() const { return coef_; }
+  /// The B-spline coefficients c_{-1} .. c_n, dim() values each ((n + 2) * dim() values): the
+  /// control points of to_bspline(s).
+  [[nodiscard]] std::span<const Real> control_points() const { return coef_; }
+  /// The grid x0 + k h, k = 0 .. n-1 (the last one the domain's end exactly).
+  [[nodiscard]] std::vector<Real> breakpoints() const {
+    std::vector<Real> x(n_);
+    for (std::size_t k = 0; k < n_; ++k) x[k] = x0_ + static_cast<Real>(k) * h_;
+    x[n_ - 1] = hi_;
+    return x;
+  }
 
-  /// The m-th derivative (m = 0: the value; m >= 4: zero) at u into out[0..columns).
-  void eval(Real u, std::span<Real> out, int m = 0, boundary b = boundary::error) const {
-    if (m < 0) throw invalid_input(detail::cat("derivative order = ", m, " must be >= 0"));
-    if (out.size() < cols_)
-      throw invalid_input(detail::cat("out has ", out.size(), " values, but columns = ", cols_));
-    u = resolve(u, b);
-    std::size_t k;
-    const Real f = local(u, k);
+  /// The k-th derivative (k = 0: the value; k >= 4: zero) at u into out[0..dim()).
+  void eval(Real u, std::span<Real> out, int k = 0, boundary b = boundary::error) const {
+    const auto m = static_cast<unsigned>(detail::derivative_order(k));
+    detail::require_output(out, 1, cols_);
+    u = detail::resolve_parameter(u, domain(), b);
+    std::size_t span;
+    const Real f = local(u, span);
     for (std::size_t c = 0; c < cols_; ++c)
-      out[c] = point(coef_.data() + k * cols_ + c, cols_, f, static_cast<unsigned>(m));
-  }
-  /// The value at u (one column; for more, eval).
-  [[nodiscard]] Real operator()(Real u, boundary b = boundary::error) const {
-    return scalar_at(u, 0, b);
-  }
-  /// The derivative of order `order` at u (one column; for more, eval).
-  [[nodiscard]] Real derivative(Real u, int order = 1, boundary b = boundary::error) const {
-    return scalar_at(u, order, b);
+      out[c] = point(coef_.data() + span * cols_ + c, cols_, f, m);
   }
 
-  /// The m-th derivative at every u[i] into out[i * columns + c] (m in 0..3; higher orders
-  /// are zero), no allocation. Parameters are checked per block of 2048 (NaN throws,
-  /// outside the domain as `o.policy`), the exception naming the index; `o.threads` share a
-  /// large batch. Random parameters: the coefficients of the point 64 ahead are prefetched,
-  /// so that misses overlap. Results equal eval's at the same u bit for bit.
-  /// @throws invalid_input  out.size() != u.size() * columns, m < 0
-  void eval(std::span<const Real> u, std::span<Real> out, int m = 0, batch_options o = {}) const {
-    if (m < 0) throw invalid_input(detail::cat("derivative order = ", m, " must be >= 0"));
-    if (out.size() != u.size() * cols_)
-      throw invalid_input(detail::cat("out has ", out.size(), " values, but ", u.size(),
-                                      " parameters need ", u.size() * cols_));
-    if (u.empty()) return;
-    const unsigned d = static_cast<unsigned>(m);
-    detail::parallel_chunks(u.size(), o.threads, [&](std::size_t begin, std::size_t end) {
-      std::array<Real, detail::batch_block> tmp;
-      for (std::size_t i = begin; i < end; i += detail::batch_block) {
-        const std::size_t cnt = std::min(detail::batch_block, end - i);
-        bool sorted = false;
-        const Real* ub =
-            detail::check_block(u.data() + i, cnt, domain(), o.policy, tmp.data(), i, sorted);
-        if (cols_ == 1)
-          sorted ? block<false>(ub, cnt, out.data() + i, d)
-                 : block<true>(ub, cnt, out.data() + i, d);
-        else
-          for (std::size_t q = 0; q < cnt; ++q) {
-            std::size_t k;
-            const Real f = local(ub[q], k);
-            for (std::size_t c = 0; c < cols_; ++c)
-              out[(i + q) * cols_ + c] = point(coef_.data() + k * cols_ + c, cols_, f, d);
-          }
-      }
-    });
+  /// The k-th derivative at every u[i] into out[i * dim() + c] (k in 0..3; higher orders are
+  /// zero), no allocation, bit for bit eval(u[i], ...). Parameters are checked per block of
+  /// 2048 (NaN throws, outside the domain as `b`), the exception naming the index. Random
+  /// parameters: the coefficients of the point 64 ahead are prefetched, so that misses
+  /// overlap. Threads: eval_batch(s, u, out, k, batch_options) (batch.hpp).
+  /// @throws invalid_input  out.size() < u.size() * dim(), k < 0
+  void eval(std::span<const Real> u, std::span<Real> out, int k = 0,
+            boundary b = boundary::error) const {
+    const auto m = static_cast<unsigned>(detail::derivative_order(k));
+    detail::require_output(out, u.size(), cols_);
+    eval_range(u.data(), 0, u.size(), out.data(), m, b);
   }
-  void eval(const std::vector<Real>& u, std::vector<Real>& out, int m = 0,
-            batch_options o = {}) const {
-    eval(std::span<const Real>(u), std::span<Real>(out), m, o);
+
+  /// The derivative of order k as a B-spline (of degree 3 - k: not a uniform cubic spline).
+  [[nodiscard]] bspline<Real> derivative_curve(int k = 1) const {
+    return to_bspline(*this).derivative_curve(k);
+  }
+  /// The cubic spans as Bézier pieces (one per grid interval).
+  [[nodiscard]] std::vector<bezier_piece<Real>> bezier_segments() const {
+    return to_bspline(*this).bezier_segments();
   }
 
   /// The same spline as a B-spline of degree 3 with the uniform knots x0 + (j - 3) h,
   /// j = 0 .. n + 5 (domain [x0, x0 + (n - 1) h]; the knots as computed in Real).
-  [[nodiscard]] bspline<Real> to_bspline() const {
-    std::vector<Real> knots(n_ + 6);
+  [[nodiscard]] friend bspline<Real> to_bspline(const uniform_cubic_spline& s) {
+    std::vector<Real> knots(s.n_ + 6);
     for (std::size_t j = 0; j < knots.size(); ++j)
-      knots[j] = x0_ + (static_cast<Real>(j) - Real(3)) * h_;
-    knots[n_ + 2] = hi_;  // the domain's end exactly (from abscissas it need not be x0 + (n-1) h)
-    return bspline<Real>(3, std::move(knots), std::vector<Real>(coef_.begin(), coef_.end()), cols_);
+      knots[j] = s.x0_ + (static_cast<Real>(j) - Real(3)) * s.h_;
+    knots[s.n_ + 2] = s.hi_;  // the domain's end exactly (from abscissas: not x0 + (n-1) h)
+    return bspline<Real>(3, std::move(knots), std::vector<Real>(s.coef_.begin(), s.coef_.end()),
+                         s.cols_);
   }
   /// The same spline as piecewise cubics on the breakpoints x0 + k h (the last one the
   /// domain's end), coefficients from the B-spline coefficients in closed form.
-  [[nodiscard]] ppoly<Real> to_ppoly() const {
+  [[nodiscard]] friend ppoly<Real> to_ppoly(const uniform_cubic_spline& s) {
+    const std::size_t n_ = s.n_, cols_ = s.cols_;
+    const Real x0_ = s.x0_, h_ = s.h_, hi_ = s.hi_;
+    const auto& coef_ = s.coef_;
     std::vector<Real> x(n_), a((n_ - 1) * 4 * cols_);
     for (std::size_t k = 0; k < n_; ++k) x[k] = x0_ + static_cast<Real>(k) * h_;
     x[n_ - 1] = hi_;
@@ -229,23 +227,25 @@ class uniform_cubic_spline {
     return ppoly<Real>(std::move(x), std::move(a), 4, cols_);
   }
 
-  /// Parameter u checked against the domain and mapped by the boundary policy.
-  [[nodiscard]] Real resolve(Real u, boundary b) const {
-    if (u >= x0_ && u <= hi_) return u;
-    if (!detail::is_finite(u)) throw out_of_domain(detail::cat("u = ", u, " is not finite"));
-    if (b == boundary::clamp) return u < x0_ ? x0_ : hi_;
-    if (b == boundary::extrapolate) return u;
-    throw out_of_domain(detail::cat("u = ", u, " is outside the domain [", x0_, ", ", hi_, "]"));
-  }
-
  private:
-  [[nodiscard]] Real scalar_at(Real u, int m, boundary b) const {
-    if (cols_ != 1)
-      throw invalid_input(
-          detail::cat("this spline has ", cols_, " columns: evaluate it with eval(u, out)"));
-    Real v;
-    eval(u, std::span<Real>(&v, 1), m, b);
-    return v;
+  // u[begin, end) into out (indices into both; errors name them), one thread.
+  void eval_range(const Real* u, std::size_t begin, std::size_t end, Real* out, unsigned d,
+                  boundary policy) const {
+    std::array<Real, detail::batch_block> tmp;
+    for (std::size_t i = begin; i < end; i += detail::batch_block) {
+      const std::size_t cnt = std::min(detail::batch_block, end - i);
+      bool sorted = false;
+      const Real* ub = detail::check_block(u + i, cnt, domain(), policy, tmp.data(), i, sorted);
+      if (cols_ == 1)
+        sorted ? block<false>(ub, cnt, out + i, d) : block<true>(ub, cnt, out + i, d);
+      else
+        for (std::size_t q = 0; q < cnt; ++q) {
+          std::size_t k;
+          const Real f = local(ub[q], k);
+          for (std::size_t c = 0; c < cols_; ++c)
+            out[(i + q) * cols_ + c] = point(coef_.data() + k * cols_ + c, cols_, f, d);
+        }
+    }
   }
 
   /// The span k (clamped to [0, n-2]) and the local f = t - k of u (f outside [0, 1] only

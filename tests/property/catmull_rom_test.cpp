@@ -20,7 +20,7 @@ namespace {
 
 // The middle segment of a four-point Catmull–Rom curve as a ppoly of its own.
 sk::ppoly<double> middle_segment(const sk::hermite_spline<double>& s) {
-  const auto& p = s.pieces();
+  const auto& p = to_ppoly(s);
   const auto x = p.breakpoints();
   std::vector<double> c;
   for (std::size_t j = 0; j < 4; ++j)

@@ -187,7 +187,7 @@ std::vector<double> affine(const std::vector<double>& p, const std::array<double
 }
 
 TEST(cubic_spline_property, curves_are_affine_invariant) {
-  using kind = splinekit::cubic_parameterization;
+  using kind = splinekit::parameterization;
   for (std::uint32_t seed = 1; seed <= 20; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     std::mt19937 g(seed);

@@ -35,7 +35,7 @@ sample make_sample(std::mt19937& g, std::size_t dim) {
 std::vector<double> left_limit(const splinekit::hermite_spline<double>& s, std::size_t k,
                                std::size_t m) {
   std::vector<double> out(s.dim());
-  s.pieces().eval_segment(k - 1, s.keys()[k] - s.keys()[k - 1], out, m);
+  to_ppoly(s).eval_segment(k - 1, s.breakpoints()[k] - s.breakpoints()[k - 1], out, m);
   return out;
 }
 
@@ -55,7 +55,7 @@ void check(const splinekit::hermite_spline<double>& s, const sample& d, bool clo
   ASSERT_EQ(nk, closed ? d.n + 1 : d.n);
   for (std::size_t k = 0; k < nk; ++k) {
     const std::size_t i = k % d.n;
-    const auto v = s(s.keys()[k]);
+    const auto v = s(s.breakpoints()[k]);
     // Exact at keys evaluated at s = 0 (every key but the last, which is the previous
     // segment's end: checked with the left limits below).
     if (k + 1 < nk) {
@@ -68,7 +68,7 @@ void check(const splinekit::hermite_spline<double>& s, const sample& d, bool clo
       EXPECT_NEAR(lv[c], d.points[i * d.dim + c], 1e-12 * scale_of(d.points)) << "seed " << seed;
     if (k + 1 == nk && !closed) continue;
     const auto ld = left_limit(s, k, 1);
-    const auto rd = s.derivative(s.keys()[k]);
+    const auto rd = s.derivative(s.breakpoints()[k]);
     const double tol = 1e-12 * 100 * scale_of(rd);
     bool same = true;
     for (std::size_t c = 0; c < d.dim; ++c) same = same && std::abs(ld[c] - rd[c]) <= tol;
@@ -78,7 +78,7 @@ void check(const splinekit::hermite_spline<double>& s, const sample& d, bool clo
   }
   if (closed) {  // the seam: derivative leaving key 0 equals the one arriving at key n
     const auto ld = left_limit(s, nk - 1, 1);
-    const auto rd = s.derivative(s.keys()[0]);
+    const auto rd = s.derivative(s.breakpoints()[0]);
     if (c1_at(0)) {
       for (std::size_t c = 0; c < d.dim; ++c)
         EXPECT_NEAR(ld[c], rd[c], 1e-10 * scale_of(rd)) << "seed " << seed;
@@ -129,7 +129,7 @@ TEST(hermite_family, every_family_interpolates_and_is_c1) {
     for (std::size_t k = 1; k + 1 < d.n; ++k) {
       if (c[k] == 0.0 || t[k] > 0.99) continue;
       const auto ld = left_limit(kb, k, 1);
-      const auto rd = kb.derivative(kb.keys()[k]);
+      const auto rd = kb.derivative(kb.breakpoints()[k]);
       double diff = 0;
       for (std::size_t q = 0; q < dim; ++q) diff = std::max(diff, std::abs(ld[q] - rd[q]));
       EXPECT_GT(diff, 1e-9 * scale_of(rd)) << "KB kept C1 with c = " << c[k] << ", seed " << seed;
@@ -155,10 +155,10 @@ TEST(hermite_family, kb_reductions_hold_on_random_data) {
     const auto card = splinekit::cardinal<double>(d.points, 2, tension,
                                                   {.keys = keys, .ends = ends, .closed = closed});
     // Same formula up to the order of operations: a few ulp of |P| <= 10 per tangent.
-    for (std::size_t i = 0; i < kb0.pieces().coefficients().size(); ++i) {
-      EXPECT_NEAR(kb0.pieces().coefficients()[i], cr.pieces().coefficients()[i], 1e-13)
+    for (std::size_t i = 0; i < to_ppoly(kb0).coefficients().size(); ++i) {
+      EXPECT_NEAR(to_ppoly(kb0).coefficients()[i], to_ppoly(cr).coefficients()[i], 1e-13)
           << "seed " << seed;
-      EXPECT_NEAR(kbt.pieces().coefficients()[i], card.pieces().coefficients()[i], 1e-12)
+      EXPECT_NEAR(to_ppoly(kbt).coefficients()[i], to_ppoly(card).coefficients()[i], 1e-12)
           << "seed " << seed;
     }
   }
@@ -183,7 +183,7 @@ TEST(hermite_family, centripetal_near_duplicates_are_finite) {
     }
     // Centripetal: the short segment stays near its two end points (no loop out to the
     // neighbours): within 2 * eps * sqrt(2) of P0 plus rounding.
-    const double h = s.keys()[1];
+    const double h = s.breakpoints()[1];
     for (int i = 0; i <= 20; ++i) {
       const auto v = s(h * i / 20.0);
       EXPECT_LE(std::hypot(v[0] - d.points[0], v[1] - d.points[1]), 4 * eps + 1e-14)

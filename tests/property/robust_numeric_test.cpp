@@ -111,7 +111,7 @@ struct curve_family {
 };
 
 std::vector<curve_family> curve_families() {
-  using P = sk::cubic_parameterization;
+  using P = sk::parameterization;
   return {
       {"cardinal t=0.3", [](const vec& p) { return view(sk::cardinal<double>(p, 2, 0.3)); }},
       {"catmull-rom uniform", [](const vec& p) { return view(sk::catmull_rom<double>(p, 2)); }},

@@ -358,9 +358,9 @@ TEST(robust_regression, K13_knot_range_that_overflows_is_invalid_input) {
   const double big = std::numeric_limits<double>::max();
   EXPECT_THROW((void)sk::knot_vector<double>({-big, -big, big, big}, 1), sk::invalid_input);
   const sk::bezier<double> b({4, 8, 12}, 1);
-  EXPECT_THROW((void)b.to_bspline(-big, big), sk::invalid_input);
+  EXPECT_THROW((void)to_bspline(b, -big, big), sk::invalid_input);
   // The widest accepted range still evaluates finitely at both ends.
-  const auto c = b.to_bspline(-big / 2, big / 2);
+  const auto c = to_bspline(b, -big / 2, big / 2);
   for (const double u : {-big / 2, 0.0, big / 2}) EXPECT_TRUE(std::isfinite(c(u)[0])) << u;
   // ppoly and Hermite (K6) reject the same overflowing widths.
   EXPECT_THROW((void)sk::ppoly<double>({-big, big}, {1, 0}, 2, 1), sk::invalid_input);

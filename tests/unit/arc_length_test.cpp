@@ -154,7 +154,7 @@ TEST(arc_length, every_form_gives_the_same_length) {
   // One cubic, four forms: bezier, its bspline, a nurbs with unit weights, and ppoly.
   const std::vector<double> cp{0, 0, 1, 2, 3, -1, 4, 1};
   const sk::bezier<double> bz(cp, 2);
-  const auto bs = bz.to_bspline();
+  const auto bs = to_bspline(bz);
   const sk::nurbs<double> nb(3, {0, 0, 0, 0, 1, 1, 1, 1}, cp, {1, 1, 1, 1}, 2);
   // Power coefficients of the Bezier: a0 = P0, a1 = 3(P1-P0), a2 = 3(P2-2P1+P0),
   // a3 = P3 - 3P2 + 3P1 - P0.

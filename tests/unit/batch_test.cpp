@@ -276,7 +276,7 @@ TYPED_TEST(batch_typed, BezierMatchesDeCasteljauBitwise) {
       u.push_back(Real(1));
       for (int k = 0; k <= 2; ++k) {
         std::vector<Real> got(u.size() * dim);
-        splinekit::eval_batch(b, std::span<const Real>(u), std::span<Real>(got), {}, k);
+        splinekit::eval_batch(b, std::span<const Real>(u), std::span<Real>(got), k);
         for (std::size_t i = 0; i < u.size(); ++i) {
           const auto want = b.derivative(u[i], k);
           for (std::size_t c = 0; c < dim; ++c) ASSERT_EQ(got[i * dim + c], want[c]);

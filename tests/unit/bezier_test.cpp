@@ -37,7 +37,7 @@ TEST(bezier, de_casteljau_matches_bernstein_and_clamped_bspline_on_random_curves
     SCOPED_TRACE("seed = " + std::to_string(seed));
     const auto cp = random_points(rng, n, dim);
     const splinekit::bezier<double> b(cp, dim);
-    const auto bs = b.to_bspline(-1.0, 3.0);
+    const auto bs = to_bspline(b, -1.0, 3.0);
     EXPECT_EQ(bs.degree(), b.degree());
     for (int k = 0; k <= 32; ++k) {
       const double u = k / 32.0;
@@ -91,7 +91,7 @@ TEST(bezier, split_and_elevate_leave_the_curve_unchanged) {
 TEST(bezier, derivative_curve_matches_the_bspline_derivative) {
   std::mt19937 rng(7);
   const splinekit::bezier<double> b(random_points(rng, 6, 2), 2);
-  const auto bs = b.to_bspline();
+  const auto bs = to_bspline(b);
   for (int order = 0; order <= 6; ++order)
     for (int k = 0; k <= 16; ++k) {
       const double u = k / 16.0;
@@ -113,7 +113,7 @@ TEST(bezier, exact_in_rational) {
   const rational s = rational(1) / rational(3);
   const auto [l, r] = b.split(s);
   const auto e = b.elevate(2);
-  const auto bs = b.to_bspline();
+  const auto bs = to_bspline(b);
   for (int k = 0; k <= 12; ++k) {
     const rational u = rational(k) / rational(12);
     const auto v = b(u);

@@ -83,7 +83,7 @@ TEST(cardinal, given_end_tangents_and_closed_loops) {
   // Tangent at P0 wraps: (P1 - P2) / 2 = (-1/2, 0), on both sides of the seam.
   EXPECT_EQ(c.derivative(rational(0)), (std::vector<rational>{rational(-1, 2), 0}));
   std::vector<rational> left(2);
-  c.pieces().eval_segment(2, rational(1), left, 1);
+  to_ppoly(c).eval_segment(2, rational(1), left, 1);
   EXPECT_EQ(left, (std::vector<rational>{rational(-1, 2), 0}));
 }
 

@@ -32,7 +32,7 @@ TEST(catmull_rom, chordal_tangent_is_barry_goldman) {
   // (1-0)/1 - (4-0)/4 + (4-1)/3 = 1.
   const std::vector<double> p{0, 1, 4};
   const auto s = splinekit::catmull_rom<double>(p, 1, {.alpha = 1.0});
-  EXPECT_EQ(s.keys()[2], 4.0);
+  EXPECT_EQ(s.breakpoints()[2], 4.0);
   EXPECT_DOUBLE_EQ(s.derivative(1.0)[0], 1.0);  // 1 ulp: three divisions and sums
   // reflect end: phantom -1 at key -1: (0+1)/1 - (1+1)/2 + 1/1 = 1.
   EXPECT_DOUBLE_EQ(s.derivative(0.0)[0], 1.0);
@@ -41,9 +41,9 @@ TEST(catmull_rom, chordal_tangent_is_barry_goldman) {
 TEST(catmull_rom, centripetal_keys_are_square_roots_of_chords) {
   const std::vector<double> p{0, 0, 3, 4, 3, 8};  // chords 5 and 4
   const auto s = splinekit::catmull_rom<double>(p, 2, {.alpha = 0.5});
-  EXPECT_DOUBLE_EQ(s.keys()[1], std::sqrt(5.0));
-  EXPECT_DOUBLE_EQ(s.keys()[2], std::sqrt(5.0) + 2.0);
-  EXPECT_EQ(s(s.keys()[2]), (std::vector<double>{3, 8}));
+  EXPECT_DOUBLE_EQ(s.breakpoints()[1], std::sqrt(5.0));
+  EXPECT_DOUBLE_EQ(s.breakpoints()[2], std::sqrt(5.0) + 2.0);
+  EXPECT_EQ(s(s.breakpoints()[2]), (std::vector<double>{3, 8}));
 }
 
 TEST(catmull_rom, duplicate_end_rule_keeps_the_phantom_step) {
@@ -67,7 +67,7 @@ TEST(catmull_rom, near_duplicate_points_stay_finite) {
           for (double v : s.derivative(u)) EXPECT_TRUE(std::isfinite(v));
         }
         for (std::size_t k = 0; k <= s.segments(); ++k) {
-          const auto pt = s(s.keys()[k]);
+          const auto pt = s(s.breakpoints()[k]);
           EXPECT_NEAR(pt[0], p[2 * k], 1e-15 * 2);  // interpolation to rounding at |P| <= 2
         }
       } catch (const splinekit::numerical_error& e) {

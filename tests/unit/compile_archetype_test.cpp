@@ -81,7 +81,7 @@ TEST(compile_archetype, user_point_type_builds_a_bspline_and_a_bezier) {
   EXPECT_EQ(b.degree(), 3);
   // Midpoint (P0 + 3 P1 + 3 P2 + P3) / 8 = (16, 12, 5) / 8: dyadic, exact in float.
   EXPECT_EQ(b(0.5f), (std::vector<float>{2, 1.5f, 0.625f}));
-  EXPECT_EQ(b.to_bspline()(0.5f), b(0.5f));
+  EXPECT_EQ(to_bspline(b)(0.5f), b(0.5f));
 }
 
 TEST(compile_archetype, long_double_curve_evaluates) {

@@ -178,12 +178,12 @@ TEST(CubicLanes, CurvesMoveTheirParameters) {
   for (const auto& t : {detail::cubic_lane_tuning{}, tuned(8, 0, 0)}) {
     splinekit::ppoly<double> want = [&] {
       const knobs k(reference(20000, 3, t));
-      return splinekit::cubic_spline_curve(d.y, 3, splinekit::cubic_parameterization::centripetal,
+      return splinekit::cubic_spline_curve(d.y, 3, splinekit::parameterization::centripetal,
                                            nat, nat);
     }();
     const knobs k(t);
     expect_same(splinekit::cubic_spline_curve(
-                    d.y, 3, splinekit::cubic_parameterization::centripetal, nat, nat),
+                    d.y, 3, splinekit::parameterization::centripetal, nat, nat),
                 want, "curve");
   }
 }

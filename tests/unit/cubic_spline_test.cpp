@@ -131,12 +131,12 @@ TEST(cubic_spline, columns_are_independent) {
 TEST(cubic_spline, curve_parameters) {
   const std::vector<std::array<double, 2>> p{{0, 0}, {3, 4}, {3, 5}, {7, 8}};
   using e = splinekit::cubic_end<double>;
-  const auto u = splinekit::cubic_spline_curve(p, splinekit::cubic_parameterization::uniform);
+  const auto u = splinekit::cubic_spline_curve(p, splinekit::parameterization::uniform);
   EXPECT_EQ(u.breakpoints()[3], 3.0);
-  const auto c = splinekit::cubic_spline_curve(p, splinekit::cubic_parameterization::chord_length,
+  const auto c = splinekit::cubic_spline_curve(p, splinekit::parameterization::chord_length,
                                                e::natural(), e::natural());
   EXPECT_DOUBLE_EQ(c.breakpoints()[3], 11.0);  // chords 5, 1, 5
-  const auto r = splinekit::cubic_spline_curve(p, splinekit::cubic_parameterization::centripetal);
+  const auto r = splinekit::cubic_spline_curve(p, splinekit::parameterization::centripetal);
   EXPECT_DOUBLE_EQ(r.breakpoints()[1], std::sqrt(5.0));
   EXPECT_DOUBLE_EQ(r.breakpoints()[3], 2 * std::sqrt(5.0) + 1);
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -147,7 +147,7 @@ TEST(cubic_spline, curve_parameters) {
   // a closed loop: periodic ends on a curve whose last point repeats the first
   const std::vector<rational> sq = q({0, 0, 1, 0, 1, 1, 0, 1, 0, 0});
   const auto loop = splinekit::cubic_spline_curve<rational>(
-      sq, 2, splinekit::cubic_parameterization::uniform, end::periodic(), end::periodic());
+      sq, 2, splinekit::parameterization::uniform, end::periodic(), end::periodic());
   EXPECT_EQ(loop.derivative(rational(0)), loop.derivative(rational(4)));
   EXPECT_EQ(loop(rational(2)), q({1, 1}));
 }
@@ -191,30 +191,30 @@ TEST(cubic_spline, curve_errors) {
   const std::vector<double> p{0, 0, 1, 1, 1, 1, 2, 0};
   EXPECT_THAT(message_of([&] {
                 (void)splinekit::cubic_spline_curve<double>(
-                    p, 2, splinekit::cubic_parameterization::chord_length);
+                    p, 2, splinekit::parameterization::chord_length);
               }),
               HasSubstr("points[1] and points[2] are the same point"));
   EXPECT_THAT(message_of([&] {
                 (void)splinekit::cubic_spline_curve<double>(
-                    p, 2, splinekit::cubic_parameterization::centripetal);
+                    p, 2, splinekit::parameterization::centripetal);
               }),
               HasSubstr("points[1] and points[2] are the same point"));
   // uniform parameters do not divide by chords: a repeated point is allowed there
   EXPECT_NO_THROW((void)splinekit::cubic_spline_curve<double>(
-      p, 2, splinekit::cubic_parameterization::uniform));
+      p, 2, splinekit::parameterization::uniform));
   EXPECT_THAT(message_of([&] {
                 (void)splinekit::cubic_spline_curve<double>(
-                    std::vector<double>{0, 1, 2}, 2, splinekit::cubic_parameterization::uniform);
+                    std::vector<double>{0, 1, 2}, 2, splinekit::parameterization::uniform);
               }),
               HasSubstr("not a multiple of dim = 2"));
   EXPECT_THAT(message_of([&] {
                 (void)splinekit::cubic_spline_curve<double>(
-                    std::vector<double>{0, 1}, 2, splinekit::cubic_parameterization::uniform);
+                    std::vector<double>{0, 1}, 2, splinekit::parameterization::uniform);
               }),
               HasSubstr("at least 2 points, got 1"));
   EXPECT_THAT(message_of([&] {
                 (void)splinekit::cubic_spline_curve<rational>(
-                    q({0, 0, 1, 1}), 2, splinekit::cubic_parameterization::chord_length);
+                    q({0, 0, 1, 1}), 2, splinekit::parameterization::chord_length);
               }),
               HasSubstr("need square roots"));
 }

@@ -131,7 +131,7 @@ TEST(CubicStream, CurveWithMovedParametersMatchesExplicitParameters) {
   // coefficients as passing the same parameters explicitly.
   const auto d = make_data(50, 3, 7);
   const auto c =
-      splinekit::cubic_spline_curve(d.y, 3, splinekit::cubic_parameterization::uniform,
+      splinekit::cubic_spline_curve(d.y, 3, splinekit::parameterization::uniform,
                                     cubic_end<double>::natural(), cubic_end<double>::natural());
   std::vector<double> t(50);
   for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i);

@@ -169,8 +169,8 @@ TEST(geometry_forms, single_cubic_in_all_four_forms) {
     const sk::bezier<double> z(cp, dim);
     const auto ref = compute(z);
     SCOPED_TRACE("dim " + std::to_string(dim));
-    compare(ref, compute(z.to_bspline()), "bspline");
-    compare(ref, compute(unit_weights(z.to_bspline())), "nurbs");
+    compare(ref, compute(to_bspline(z)), "bspline");
+    compare(ref, compute(unit_weights(to_bspline(z))), "nurbs");
     compare(ref, compute(sk::to_ppoly(z)), "ppoly");
   }
 }

@@ -21,8 +21,8 @@ TEST(hermite, one_segment_is_the_scope_text_basis_matrix) {
   EXPECT_EQ(q.a, (std::vector<rational>{-6, -7}));
   EXPECT_EQ(q.b, (std::vector<rational>{8, 11}));
   // The ppoly form has the same coefficients on the unit interval (ascending powers).
-  EXPECT_EQ(h.pieces().coefficient(0, 3, 0), rational(-6));
-  EXPECT_EQ(h.pieces().coefficient(0, 2, 1), rational(11));
+  EXPECT_EQ(to_ppoly(h).coefficient(0, 3, 0), rational(-6));
+  EXPECT_EQ(to_ppoly(h).coefficient(0, 2, 1), rational(11));
 }
 
 TEST(hermite, tangents_are_derivatives_in_the_key_parameter) {
@@ -45,7 +45,7 @@ TEST(hermite, separate_tangents_break_c1_only_where_they_differ) {
   const std::vector<double> p{0, 1, 0}, in{1, 2, 3}, out{1, -2, 3};
   const splinekit::hermite_spline<double> h(p, in, out, 1);
   std::vector<double> left(1);
-  h.pieces().eval_segment(0, 1.0, left, 1);
+  to_ppoly(h).eval_segment(0, 1.0, left, 1);
   EXPECT_EQ(left[0], 2.0);                // arrives with the incoming tangent
   EXPECT_EQ(h.derivative(1.0)[0], -2.0);  // leaves with the outgoing one
   EXPECT_EQ(h(1.0)[0], 1.0);

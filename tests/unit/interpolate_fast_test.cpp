@@ -123,7 +123,7 @@ TYPED_TEST(interpolate_fast_test, equals_the_generic_path) {
                                 std::size_t{9}, std::size_t{64}, std::size_t{2000}})
       for (const auto placement : {knot_placement::scipy, knot_placement::averaging})
         for (const auto kind :
-             {splinekit::parameterization::chord, splinekit::parameterization::uniform}) {
+             {splinekit::parameterization::chord_length, splinekit::parameterization::uniform}) {
           SCOPED_TRACE(::testing::Message() << "dim " << dim << " n " << n << " placement "
                                             << static_cast<int>(placement));
           const auto pts = random_points<T>(n, dim, static_cast<unsigned>(n * 7 + dim));
@@ -171,7 +171,7 @@ TYPED_TEST(interpolate_fast_test, not_a_knot_path_applies_to_scipy_knots) {
                                 std::size_t{130}, std::size_t{131}, std::size_t{2000}}) {
       SCOPED_TRACE(::testing::Message() << "dim " << dim << " n " << n);
       const auto pts = random_points<T>(n, dim, static_cast<unsigned>(n * 11 + dim));
-      const auto u = splinekit::curve_parameters<T>(pts, dim, splinekit::parameterization::chord);
+      const auto u = splinekit::curve_parameters<T>(pts, dim, splinekit::parameterization::chord_length);
       const auto scipy = splinekit::interpolation_knots<T>(u, 3, knot_placement::scipy);
       const auto avg = splinekit::interpolation_knots<T>(u, 3, knot_placement::averaging);
       EXPECT_EQ(splinekit::detail::is_not_a_knot_cubic<T>(scipy, u), n >= 6);
@@ -208,7 +208,7 @@ TYPED_TEST(interpolate_fast_test, end_derivative_path_equals_the_generic_path) {
                        << "dim " << dim << " n " << n << " orders " << o0 << " " << o1);
           const auto pts = random_points<T>(n, dim, static_cast<unsigned>(n * 13 + dim));
           const auto u =
-              splinekit::curve_parameters<T>(pts, dim, splinekit::parameterization::chord);
+              splinekit::curve_parameters<T>(pts, dim, splinekit::parameterization::chord_length);
           splinekit::interpolation_options<T> o;
           o.placement = knot_placement::scipy;
           std::vector<T> v0(dim), v1(dim);
@@ -227,7 +227,7 @@ TYPED_TEST(interpolate_fast_test, end_derivative_path_equals_the_generic_path) {
                                                                    interpolation_solver::generic);
           expect_as_accurate<T>(cp, g.control_points(), u, pts, dim, o);
           const auto s =
-              splinekit::interpolate_curve<T>(pts, dim, splinekit::parameterization::chord, o);
+              splinekit::interpolate_curve<T>(pts, dim, splinekit::parameterization::chord_length, o);
           expect_as_accurate<T>(s.control_points(), g.control_points(), u, pts, dim, o);
           EXPECT_EQ(s.knots(), g.knots());
           expect_interpolates<T>(s, u, pts);
@@ -258,12 +258,12 @@ TYPED_TEST(interpolate_fast_test, end_derivative_path_equals_the_generic_path) {
 TEST(interpolate_fast, other_end_conditions_take_the_generic_path) {
   // Two conditions at one end: no tridiagonal structure; the fast path must not claim it.
   const auto pts = random_points<double>(50, 2, 5);
-  const auto u = splinekit::curve_parameters<double>(pts, 2, splinekit::parameterization::chord);
+  const auto u = splinekit::curve_parameters<double>(pts, 2, splinekit::parameterization::chord_length);
   splinekit::interpolation_options<double> o;
   o.placement = knot_placement::averaging;
   o.start = {{1, {0.0, 1.0}}, {2, {0.0, 0.0}}};
   const auto s =
-      splinekit::interpolate_curve<double>(pts, 2, splinekit::parameterization::chord, o);
+      splinekit::interpolate_curve<double>(pts, 2, splinekit::parameterization::chord_length, o);
   const auto g =
       splinekit::detail::interpolate_checked<double>(u, pts, 2, o, interpolation_solver::generic);
   expect_same<double>(s.control_points(), g.control_points());

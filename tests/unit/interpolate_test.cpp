@@ -63,7 +63,7 @@ TEST(interpolate, knot_placements) {
 
 TEST(interpolate, curve_through_points) {
   const std::vector<double> p{0, 0, 1, 2, 3, 2, 4, 0, 6, 1};
-  for (auto kind : {splinekit::parameterization::uniform, splinekit::parameterization::chord,
+  for (auto kind : {splinekit::parameterization::uniform, splinekit::parameterization::chord_length,
                     splinekit::parameterization::centripetal}) {
     const auto u = splinekit::curve_parameters<double>(p, 2, kind);
     const auto c = splinekit::interpolate_curve<double>(p, 2, kind);
@@ -122,7 +122,7 @@ TEST(interpolate, errors) {
   }
   try {
     (void)splinekit::curve_parameters<double>(std::vector<double>{0, 0, 1, 1, 1, 1}, 2,
-                                              splinekit::parameterization::chord);
+                                              splinekit::parameterization::chord_length);
     FAIL();
   } catch (const splinekit::invalid_input& e) {
     EXPECT_THAT(e.what(), HasSubstr("points[1] and points[2] are equal"));
@@ -170,7 +170,7 @@ TEST(interpolate, chord_parameters_agree_with_the_scaled_formula_at_any_scale) {
         const auto u = splinekit::curve_parameters<double>(
             p, dim,
             centripetal ? splinekit::parameterization::centripetal
-                        : splinekit::parameterization::chord);
+                        : splinekit::parameterization::chord_length);
         const auto r = scaled_parameters(p, dim, centripetal);
         ASSERT_EQ(u.size(), r.size());
         EXPECT_EQ(u.front(), 0.0);
@@ -185,7 +185,7 @@ TEST(interpolate, chord_parameters_agree_with_the_scaled_formula_at_any_scale) {
 }
 
 TEST(interpolate, chord_parameters_name_bad_points) {
-  const auto chord = splinekit::parameterization::chord;
+  const auto chord = splinekit::parameterization::chord_length;
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const double bad : {inf, -inf, nan}) {

@@ -60,7 +60,7 @@ TEST(ppoly, segments_are_half_open_and_the_last_is_closed) {
 
 TEST(ppoly, derivative_ppoly_matches_derivative) {
   const splinekit::ppoly<double> q({0, 0.5, 2}, {1, -2, 3, 4, 0.5, 0, -1, 2}, 4, 1);
-  const auto d1 = q.derivative_ppoly(1), d2 = q.derivative_ppoly(2), d5 = q.derivative_ppoly(5);
+  const auto d1 = q.derivative_curve(1), d2 = q.derivative_curve(2), d5 = q.derivative_curve(5);
   EXPECT_EQ(d1.order(), 3U);
   for (int k = 0; k <= 16; ++k) {
     const double u = k / 8.0;

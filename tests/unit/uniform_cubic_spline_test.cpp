@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <splinekit/batch.hpp>
 #include <splinekit/uniform_cubic_spline.hpp>
 #include <string>
 #include <vector>
@@ -46,11 +47,11 @@ TEST(uniform_cubic_spline, reproduces_a_cubic_with_its_end_slopes) {
                                          cubic_end<double>::first_derivative({dp(x0 + 3.0)}));
     for (int i = 0; i <= 200; ++i) {
       const double u = x0 + 3.0 * i / 200.0;
-      EXPECT_NEAR(s(u), p(u), 1e-13 * 8) << "n = " << n << " u = " << u;
-      EXPECT_NEAR(s.derivative(u), dp(u), 1e-12 * 8);
-      EXPECT_NEAR(s.derivative(u, 2), 1 - 1.5 * u, 1e-11 * 8);
-      EXPECT_NEAR(s.derivative(u, 3), -1.5, 1e-10 * 8);
-      EXPECT_EQ(s.derivative(u, 4), 0.0);
+      EXPECT_NEAR(s.value(u), p(u), 1e-13 * 8) << "n = " << n << " u = " << u;
+      EXPECT_NEAR(s.value(u, 1), dp(u), 1e-12 * 8);
+      EXPECT_NEAR(s.value(u, 2), 1 - 1.5 * u, 1e-11 * 8);
+      EXPECT_NEAR(s.value(u, 3), -1.5, 1e-10 * 8);
+      EXPECT_EQ(s.value(u, 4), 0.0);
     }
   }
 }
@@ -61,9 +62,9 @@ TEST(uniform_cubic_spline, natural_ends_reproduce_a_line) {
   const uniform_cubic_spline<double> s(10.0, 0.5, y);
   for (int i = 0; i <= 300; ++i) {
     const double u = 10.0 + 19.5 * i / 300.0;
-    EXPECT_NEAR(s(u), 3.0 - 2.0 * u, 1e-13 * 40);
-    EXPECT_NEAR(s.derivative(u), -2.0, 1e-12);
-    EXPECT_NEAR(s.derivative(u, 2), 0.0, 1e-11);
+    EXPECT_NEAR(s.value(u), 3.0 - 2.0 * u, 1e-13 * 40);
+    EXPECT_NEAR(s.value(u, 1), -2.0, 1e-12);
+    EXPECT_NEAR(s.value(u, 2), 0.0, 1e-11);
   }
 }
 
@@ -73,7 +74,7 @@ TEST(uniform_cubic_spline, interpolates_its_samples) {
   const auto y = random_values<double>(1001, 5, -1.0, 1.0);
   const uniform_cubic_spline<double> s(-10.0, 0.25, y);
   for (std::size_t k = 0; k < y.size(); ++k)
-    EXPECT_NEAR(s(-10.0 + static_cast<double>(k) * 0.25), y[k],
+    EXPECT_NEAR(s.value(-10.0 + static_cast<double>(k) * 0.25), y[k],
                 16 * std::numeric_limits<double>::epsilon())
         << "k = " << k;
 }
@@ -158,15 +159,15 @@ TEST(uniform_cubic_spline, batch_equals_scalar_bit_for_bit) {
     for (int m = 0; m <= 4; ++m)
       for (unsigned threads : {1u, 2u}) {
         out.assign(u->size(), -7.0);
-        s.eval(*u, out, m, {.threads = threads});
+        eval_batch(s, *u, out, m, {.threads = threads});
         for (std::size_t i = 0; i < u->size(); ++i)
-          ASSERT_EQ(out[i], s.derivative((*u)[i], m)) << "m = " << m << " i = " << i;
+          ASSERT_EQ(out[i], s.value((*u)[i], m)) << "m = " << m << " i = " << i;
       }
   for (boundary b : {boundary::clamp, boundary::extrapolate}) {
     std::vector<double> u = random_values<double>(9000, 23, dom.lo - 2.0, dom.hi + 2.0);
     out.assign(u.size(), 0.0);
-    s.eval(u, out, 0, {.policy = b});
-    for (std::size_t i = 0; i < u.size(); ++i) ASSERT_EQ(out[i], s(u[i], b)) << "u = " << u[i];
+    s.eval(u, out, 0, b);
+    for (std::size_t i = 0; i < u.size(); ++i) ASSERT_EQ(out[i], s.value(u[i], 0, b)) << "u = " << u[i];
   }
 }
 
@@ -191,23 +192,23 @@ TEST(uniform_cubic_spline, conversions_are_the_same_spline) {
   const auto y = random_values<double>(64, 41, -3.0, 3.0);
   const uniform_cubic_spline<double> s(-1.0, 0.25, y, 1, cubic_end<double>::not_a_knot(),
                                        cubic_end<double>::first_derivative({2.0}));
-  const auto b = s.to_bspline();
-  const auto p = s.to_ppoly();
+  const auto b = to_bspline(s);
+  const auto p = to_ppoly(s);
   EXPECT_EQ(b.degree(), 3);
   EXPECT_EQ(b.domain().lo, s.domain().lo);
   EXPECT_EQ(b.domain().hi, s.domain().hi);
   EXPECT_EQ(p.domain().hi, s.domain().hi);
   for (int i = 0; i <= 1000; ++i) {
     const double u = s.domain().lo + (s.domain().hi - s.domain().lo) * i / 1000.0;
-    EXPECT_NEAR(b(u)[0], s(u), 1e-13 * 3);
-    EXPECT_NEAR(b.derivative(u)[0], s.derivative(u), 1e-12 * 3 * 4);
-    EXPECT_NEAR(p(u)[0], s(u), 1e-13 * 3);
-    EXPECT_NEAR(p.derivative(u, 2)[0], s.derivative(u, 2), 1e-11 * 3 * 16);
+    EXPECT_NEAR(b(u)[0], s.value(u), 1e-13 * 3);
+    EXPECT_NEAR(b.derivative(u)[0], s.value(u, 1), 1e-12 * 3 * 4);
+    EXPECT_NEAR(p(u)[0], s.value(u), 1e-13 * 3);
+    EXPECT_NEAR(p.derivative(u, 2)[0], s.value(u, 2), 1e-11 * 3 * 16);
   }
   // extrapolation continues the end pieces, as the ppoly form does
   for (double u : {-3.0, -1.1, 15.0, 16.5})
-    EXPECT_NEAR(s(u, boundary::extrapolate), p(u, boundary::extrapolate)[0], 1e-11);
-  EXPECT_EQ(s(-3.0, boundary::clamp), s(-1.0));
+    EXPECT_NEAR(s.value(u, 0, boundary::extrapolate), p(u, boundary::extrapolate)[0], 1e-11);
+  EXPECT_EQ(s.value(-3.0, 0, boundary::clamp), s.value(-1.0));
 }
 
 TEST(uniform_cubic_spline, equally_spaced_abscissas_and_the_tolerance) {
@@ -220,7 +221,7 @@ TEST(uniform_cubic_spline, equally_spaced_abscissas_and_the_tolerance) {
   const uniform_cubic_spline<double> s(x, y);
   EXPECT_EQ(s.domain().lo, 0.0);
   EXPECT_EQ(s.domain().hi, x.back());
-  EXPECT_NEAR(s(50.0005), std::sin(50.0005), 1e-12);
+  EXPECT_NEAR(s.value(50.0005), std::sin(50.0005), 1e-12);
   // one abscissa 1e-9 off: rejected by default (naming it), accepted with a tolerance
   x[777] += 1e-9;
   EXPECT_THAT(message_of([&] { (void)uniform_cubic_spline<double>(x, y); }),
@@ -278,10 +279,10 @@ TEST(uniform_cubic_spline, bad_input_is_named) {
               }),
               HasSubstr("not increasing"));
   const uniform_cubic_spline<double> s(0.0, 1.0, y);
-  EXPECT_THAT(msg([&] { (void)s(3.5); }), HasSubstr("u = 3.5 is outside the domain [0, 3]"));
-  EXPECT_THROW((void)s(std::nan("")), out_of_domain);
-  EXPECT_THROW((void)s(std::nan(""), boundary::clamp), out_of_domain);
-  EXPECT_THAT(msg([&] { (void)s.derivative(1.0, -1); }), HasSubstr("derivative order = -1"));
+  EXPECT_THAT(msg([&] { (void)s.value(3.5); }), HasSubstr("u = 3.5 is outside the domain [0, 3]"));
+  EXPECT_THROW((void)s.value(std::nan("")), out_of_domain);
+  EXPECT_THROW((void)s.value(std::nan(""), 0, boundary::clamp), out_of_domain);
+  EXPECT_THAT(msg([&] { (void)s.value(1.0, -1); }), HasSubstr("derivative order = -1"));
   std::vector<double> u{0.5, 1.0, std::nan(""), 2.0}, out(4);
   EXPECT_THAT(msg([&] { s.eval(u, out); }), HasSubstr("u[2] = nan"));
   u[2] = 7.0;
@@ -289,7 +290,8 @@ TEST(uniform_cubic_spline, bad_input_is_named) {
   out.resize(3);
   EXPECT_THAT(msg([&] { s.eval(u, out); }), HasSubstr("out has 3 values"));
   const uniform_cubic_spline<double> two(0.0, 1.0, y, 2);
-  EXPECT_THAT(msg([&] { (void)two(0.5); }), HasSubstr("2 columns"));
+  EXPECT_THAT(msg([&] { (void)two.value(0.5); }), HasSubstr("dim = 2"));
+  EXPECT_EQ(two(0.5).size(), 2u);
 }
 
 }  // namespace

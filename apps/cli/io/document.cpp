@@ -327,11 +327,11 @@ document read_document(const input& in) {
   return doc;
 }
 
-json_t bezier_segments_json(const std::vector<bezier_piece>& segments, std::size_t dim) {
+json_t bezier_segments_json(const std::vector<bezier_piece<double>>& segments, std::size_t dim) {
   json_t j;
   j["version"] = document_version;
   j["type"] = "bezier";
-  if (segments.size() == 1 && segments[0].lo == 0 && segments[0].hi == 1) {
+  if (segments.size() == 1 && segments[0].range.lo == 0 && segments[0].range.hi == 1) {
     j["control_points"] = points_json(segments[0].control_points, dim);
     if (!segments[0].weights.empty()) j["weights"] = points_json(segments[0].weights, 1);
     return j;
@@ -339,7 +339,7 @@ json_t bezier_segments_json(const std::vector<bezier_piece>& segments, std::size
   json_t a = json_t::array();
   for (const auto& s : segments) {
     json_t e;
-    e["interval"] = json_numbers(std::vector<double>{s.lo, s.hi});
+    e["interval"] = json_numbers(std::vector<double>{s.range.lo, s.range.hi});
     e["control_points"] = points_json(s.control_points, dim);
     if (!s.weights.empty()) e["weights"] = points_json(s.weights, 1);
     a.push_back(std::move(e));

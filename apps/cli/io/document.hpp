@@ -5,6 +5,7 @@
 // rational) and piecewise polynomial. Reading validates every field and names the bad one.
 
 #include <splinekit/bezier.hpp>
+#include <splinekit/bezier_piece.hpp>
 #include <splinekit/bspline.hpp>
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
@@ -37,16 +38,9 @@ struct document {
 /// The document of a curve (with "version" first).
 [[nodiscard]] json_t document_json(const curve& c, const json_t& meta = nullptr);
 
-/// One Bézier segment of a piecewise curve on [lo, hi] (weights empty: polynomial).
-struct bezier_piece {
-  double lo = 0, hi = 1;
-  std::vector<double> control_points;
-  std::vector<double> weights;
-};
-
 /// A Bézier document: a single curve ("control_points") when there is one segment on [0, 1],
 /// else "segments".
-[[nodiscard]] json_t bezier_segments_json(const std::vector<bezier_piece>& segments,
+[[nodiscard]] json_t bezier_segments_json(const std::vector<bezier_piece<double>>& segments,
                                           std::size_t dim);
 
 /// Layout used for every JSON output: objects one key per line (`"key":value`, no blank, so a

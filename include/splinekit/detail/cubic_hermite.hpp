@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The step every C1 piecewise cubic shares: values y_i and slopes s_i at strictly increasing
-// x_i give, on each segment, the Hermite cubic in s = u - x_i (ascending powers). Also the
-// input checks that the function-data constructors (cubic spline, PCHIP, Akima) share.
+// x_i give, on each segment, the Hermite cubic in s = u - x_i (ascending powers). (The input
+// checks of the function-data constructors live in validate.hpp.)
 
 #include <algorithm>
 #include <array>
@@ -20,21 +20,6 @@
 #include <vector>
 
 namespace splinekit::detail {
-
-/// Checks function data: x finite and strictly increasing with at least `min_points` values,
-/// columns >= 1, y finite with x.size() * columns values (point-major: y[i * columns + c]).
-template <scalar Real>
-void require_function_data(std::span<const Real> x, std::span<const Real> y, std::size_t columns,
-                           std::size_t min_points, std::string_view method) {
-  if (columns == 0) throw invalid_input(cat(method, ": columns = 0; y needs at least one column"));
-  if (x.size() < min_points)
-    throw invalid_input(cat(method, " needs at least ", min_points, " points, got ", x.size()));
-  require_increasing(x, "x");
-  if (y.size() != x.size() * columns)
-    throw invalid_input(cat(method, ": y has ", y.size(), " values, but ", x.size(), " points of ",
-                            columns, " columns need ", x.size() * columns));
-  require_finite_points(y, columns, "y");
-}
 
 /// Appends the four Hermite coefficients a_0..a_3 of one column of one segment of width h
 /// (values y0, y1, end slopes s0, s1) to a[0], a[stride], a[2 stride], a[3 stride]. The one

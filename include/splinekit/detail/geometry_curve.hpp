@@ -13,6 +13,7 @@
 #include <span>
 #include <splinekit/bezier.hpp>
 #include <splinekit/bspline.hpp>
+#include <splinekit/curve_form.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
@@ -23,36 +24,6 @@
 #include <vector>
 
 namespace splinekit {
-
-namespace detail {
-template <class C>
-struct curve_form_traits : std::false_type {};
-template <std::floating_point R>
-struct curve_form_traits<bspline<R>> : std::true_type {
-  using real = R;
-};
-template <std::floating_point R>
-struct curve_form_traits<nurbs<R>> : std::true_type {
-  using real = R;
-};
-template <std::floating_point R>
-struct curve_form_traits<ppoly<R>> : std::true_type {
-  using real = R;
-};
-template <std::floating_point R>
-struct curve_form_traits<bezier<R>> : std::true_type {
-  using real = R;
-};
-}  // namespace detail
-
-/// A curve form the geometry functions accept: bspline, nurbs, ppoly or bezier over a
-/// floating-point type (geometry needs sqrt, so exact scalars are not accepted).
-template <class C>
-concept curve_form = detail::curve_form_traits<C>::value;
-
-/// The scalar type of a curve form.
-template <curve_form C>
-using curve_real_t = typename detail::curve_form_traits<C>::real;
 
 namespace detail {
 
@@ -164,18 +135,18 @@ class curve_view {
       pieces_.push_back(std::move(p));
     } else if constexpr (std::is_same_v<Curve, bspline<Real>>) {
       const auto deg = static_cast<std::size_t>(c.degree());
-      for (auto& [iv, pts] : c.bezier_segments()) {
-        bezier_piece<Real> p{iv, deg, dim_, {}};
+      for (auto& seg : c.bezier_segments()) {
+        bezier_piece<Real> p{seg.range, deg, dim_, {}};
         for (std::size_t i = 0; i <= deg; ++i) {
-          for (std::size_t k = 0; k < dim_; ++k) p.hom.push_back(pts[i * dim_ + k]);
+          for (std::size_t k = 0; k < dim_; ++k) p.hom.push_back(seg.control_points[i * dim_ + k]);
           p.hom.push_back(Real(1));
         }
         pieces_.push_back(std::move(p));
       }
     } else if constexpr (std::is_same_v<Curve, nurbs<Real>>) {
       const auto deg = static_cast<std::size_t>(c.degree());
-      for (auto& [iv, pts] : c.homogeneous().bezier_segments())
-        pieces_.push_back(bezier_piece<Real>{iv, deg, dim_, std::move(pts)});
+      for (auto& seg : c.homogeneous().bezier_segments())
+        pieces_.push_back(bezier_piece<Real>{seg.range, deg, dim_, std::move(seg.control_points)});
     } else {
       // ppoly: segment k is sum_j a_j s^j with s = u - x_k in [0, h]; in t = s / h the
       // coefficients are a_j h^j, then power -> Bernstein.
@@ -209,7 +180,7 @@ class curve_view {
 
   static engine_type make_engine(const Curve& c) {
     if constexpr (std::is_same_v<Curve, bezier<Real>>) {
-      return c.to_bspline();
+      return to_bspline(c);
     } else {
       return c;
     }

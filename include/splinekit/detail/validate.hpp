@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Input checks shared by every constructor. Each check is written as the positive condition,
-// negated, so that NaN fails it; each message names the argument, the index and the value.
+// Input checks shared by every constructor and every evaluation: each rule written once, in
+// one wording. Each check is written as the positive condition, negated, so that NaN fails it;
+// each message names the argument, the index and the value.
 
 #include <cstddef>
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/interval.hpp>
 #include <splinekit/scalar.hpp>
 #include <string_view>
 
@@ -54,6 +56,69 @@ void require_positive(std::span<const Real> x, std::string_view name) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (!(x[i] > Real(0)))
       throw invalid_input(cat(name, "[", i, "] = ", x[i], " must be positive"));
+}
+
+/// dim >= 1 (the one wording of the "dim = 0" rule); `name` is the argument holding the points.
+inline void require_dim(std::size_t dim, std::string_view name) {
+  if (dim == 0) throw invalid_input(cat("dim = 0: ", name, " need at least one coordinate"));
+}
+
+/// Flat points: dim >= 1, a positive multiple of dim values (at least `min_points` points),
+/// all finite. Returns the number of points.
+template <scalar Real>
+std::size_t require_points(std::span<const Real> flat, std::size_t dim, std::string_view name,
+                           std::size_t min_points = 1) {
+  require_dim(dim, name);
+  if (flat.size() % dim != 0)
+    throw invalid_input(
+        cat(name, " has ", flat.size(), " values, not a multiple of dim = ", dim));
+  const std::size_t n = flat.size() / dim;
+  if (n < min_points)
+    throw invalid_input(cat(name, " has ", n, " points; at least ", min_points, " are needed"));
+  require_finite_points(flat, dim, name);
+  return n;
+}
+
+/// A derivative order k >= 0 (the one copy of that check), as an unsigned count.
+inline std::size_t derivative_order(int k) {
+  if (k < 0) throw invalid_input(cat("derivative order = ", k, " must be >= 0"));
+  return static_cast<std::size_t>(k);
+}
+
+/// A parameter u checked against a form's domain and mapped by the boundary policy: inside
+/// it is returned as is; NaN and infinities throw; outside, clamp maps to the nearer end,
+/// extrapolate returns u, error throws out_of_domain naming u and the domain.
+template <scalar Real>
+[[nodiscard]] Real resolve_parameter(const Real& u, const interval<Real>& d, boundary b) {
+  if (d.lo <= u && u <= d.hi) return u;
+  if (!is_finite(u)) throw out_of_domain(cat("u = ", u, " is not finite"));
+  if (b == boundary::clamp) return u < d.lo ? d.lo : d.hi;
+  if (b == boundary::extrapolate) return u;
+  throw out_of_domain(cat("u = ", u, " is outside the domain [", d.lo, ", ", d.hi, "]"));
+}
+
+/// An output buffer for `points` points of `dim` values: out.size() >= points * dim.
+template <scalar Real>
+void require_output(std::span<Real> out, std::size_t points, std::size_t dim) {
+  if (out.size() / dim < points)
+    throw invalid_input(cat("out has ", out.size(), " values; ", points, " points in ", dim,
+                            " dimensions need ", points * dim));
+}
+
+/// Function data: x finite and strictly increasing with at least `min_points` values,
+/// columns >= 1, y finite with x.size() * columns values (point-major: y[i * columns + c]).
+/// Shared by cubic_spline, pchip, akima, makima and uniform_cubic_spline.
+template <scalar Real>
+void require_function_data(std::span<const Real> x, std::span<const Real> y, std::size_t columns,
+                           std::size_t min_points, std::string_view method) {
+  if (columns == 0) throw invalid_input(cat(method, ": columns = 0; y needs at least one column"));
+  if (x.size() < min_points)
+    throw invalid_input(cat(method, " needs at least ", min_points, " points, got ", x.size()));
+  require_increasing(x, "x");
+  if (y.size() != x.size() * columns)
+    throw invalid_input(cat(method, ": y has ", y.size(), " values, but ", x.size(), " points of ",
+                            columns, " columns need ", x.size() * columns));
+  require_finite_points(y, columns, "y");
 }
 
 }  // namespace splinekit::detail
