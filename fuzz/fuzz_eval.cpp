@@ -115,10 +115,10 @@ template <class C>
 std::span<const double> knots_of(const C& c) {
   if constexpr (requires { c.knots(); }) {
     return c.knots().values();
-  } else if constexpr (requires { c.breakpoints(); }) {
-    return c.breakpoints();
-  } else if constexpr (requires { c.breakpoints(); }) {
-    return c.breakpoints();
+  } else if constexpr (requires {
+                         { c.breakpoints() } -> std::same_as<std::span<const double>>;
+                       }) {
+    return c.breakpoints();  // stored (ppoly, hermite_spline); computed ones would dangle
   } else {
     return {};
   }

@@ -275,7 +275,8 @@ void check_operations(const random_case& rc, double tol_factor, worst_seen* w) {
     same(u < s ? left(u) : right(u), v, "split", u);
     // Bezier extraction: the segment whose half-open interval holds u (the last at the end).
     for (std::size_t j = 0; j < segs.size(); ++j) {
-      const auto& [iv, pts] = segs[j];
+      const auto& iv = segs[j].range;
+      const auto& pts = segs[j].control_points;
       if (!(iv.lo <= u && (u < iv.hi || j + 1 == segs.size()))) continue;
       const splinekit::bezier<Real> b(pts, rc.dim);
       same(b((u - iv.lo) / (iv.hi - iv.lo)), v, "bezier segment", u);
@@ -283,8 +284,8 @@ void check_operations(const random_case& rc, double tol_factor, worst_seen* w) {
     }
   }
   // The Bezier segments tile the domain.
-  EXPECT_EQ(segs.front().first.lo, d.lo);
-  EXPECT_EQ(segs.back().first.hi, d.hi);
+  EXPECT_EQ(segs.front().range.lo, d.lo);
+  EXPECT_EQ(segs.back().range.hi, d.hi);
   // Removing what was inserted gives back the curve.
   const std::size_t inserted = ins.size() - c.size();
   if (inserted > 0) {

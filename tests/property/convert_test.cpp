@@ -28,7 +28,7 @@ TEST(convert_property, ppoly_bezier_round_trip_is_exact) {
     for (std::size_t k = 0; k < segs; ++k) x.push_back(x.back() + rational(small(g), small(g)));
     for (std::size_t i = 0; i < segs * order * dim; ++i) c.emplace_back(val(g), small(g));
     const splinekit::ppoly<rational> p(x, c, order, dim);
-    const auto back = splinekit::to_ppoly(splinekit::bezier_segments(p), dim);
+    const auto back = splinekit::to_ppoly(p.bezier_segments());
     EXPECT_TRUE(std::equal(back.coefficients().begin(), back.coefficients().end(), c.begin()));
     EXPECT_TRUE(std::equal(back.breakpoints().begin(), back.breakpoints().end(), x.begin()));
     // and through a B-spline (jumps where the random pieces disagree)
@@ -90,7 +90,7 @@ TEST(convert_property, double_round_trips_to_rounding) {
     EXPECT_EQ(b.knots().multiplicity(x[n - 2]), 0u);  // not-a-knot: one cubic across x_{n-2}
     const auto c0 = splinekit::to_bspline(s, splinekit::bspline_knots::bezier);
     const auto back = splinekit::to_ppoly(c0);
-    const auto bez = splinekit::to_ppoly(splinekit::bezier_segments(s), cols);
+    const auto bez = splinekit::to_ppoly(s.bezier_segments());
     double ymax = 0;
     for (const double v : y) ymax = std::max(ymax, std::fabs(v));
     for (double t = x.front(); t <= x.back(); t += 0.01) {

@@ -208,13 +208,14 @@ TEST(cubic_spline_property, curves_are_affine_invariant) {
           splinekit::cubic_spline_curve<double>(p, 3, k, dend::natural(), dend::natural());
       const auto t = splinekit::cubic_spline_curve<double>(affine(p, m, b), 3, k, dend::natural(),
                                                            dend::natural());
-      const double len = s.domain().hi, len2 = t.domain().hi;
-      EXPECT_NEAR(len, len2, 1e-13 * len);  // lengths are invariant under rotations
+      // one normalization: both run over [0, 1] (curve_parameters)
+      EXPECT_EQ(s.domain().hi, 1.0);
+      EXPECT_EQ(t.domain().hi, 1.0);
       double big = 0;
       for (const double v : p) big = std::max(big, std::fabs(v));
       for (double u = 0; u <= 1; u += 1.0 / 64) {
-        const auto want = affine(s(u * len), m, b);
-        const auto got = t(std::min(u * len2, len2));
+        const auto want = affine(s(u), m, b);
+        const auto got = t(std::min(u, 1.0));
         // The transform scales by at most |a| ~ 15, the data by 5: 1e-12 of 100 covers the
         // rounding of both splines and of the transform.
         for (std::size_t r = 0; r < 3; ++r) EXPECT_NEAR(got[r], want[r], 1e-12 * 100 * big) << u;

@@ -146,9 +146,15 @@ void check_nurbs_operations(const random_case& rc) {
     same(el(u), v, "elevate");
     same(u < s ? l(u) : r(u), v, "split");
     for (std::size_t j = 0; j < segs.size(); ++j) {
-      const auto iv = segs[j].domain();
+      const auto iv = segs[j].range;
       if (iv.lo <= u && (u < iv.hi || j + 1 == segs.size())) {
-        same(segs[j](u), v, "bezier segment");
+        // the rational Bézier piece as a one-span NURBS on its interval
+        const int deg = segs[j].degree();
+        std::vector<Real> t(static_cast<std::size_t>(deg) + 1, iv.lo);
+        t.insert(t.end(), static_cast<std::size_t>(deg) + 1, iv.hi);
+        const splinekit::nurbs<Real> one(deg, t, segs[j].control_points, segs[j].weights,
+                                         segs[j].dim);
+        same(one(u), v, "bezier segment");
         break;
       }
     }

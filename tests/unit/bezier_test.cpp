@@ -137,11 +137,11 @@ TEST(bezier, errors_and_boundary_policies) {
     return "nothing thrown";
   };
   EXPECT_THAT(msg([] { splinekit::bezier<double>({}, 2); }),
-              HasSubstr("control_points has 0 values"));
+              HasSubstr("control_points has 0 points"));
   EXPECT_THAT(msg([] {
                 splinekit::bezier<double>({1, 2, 3}, 2);
               }),
-              HasSubstr("need a positive multiple of dim = 2"));
+              HasSubstr("not a multiple of dim = 2"));
   EXPECT_THAT(msg([] { splinekit::bezier<double>({1, 2}, 0); }), HasSubstr("dim = 0"));
   EXPECT_THAT(msg([] {
                 splinekit::bezier<double>({1, 2, std::numeric_limits<double>::infinity(), 0}, 2);

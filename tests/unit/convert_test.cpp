@@ -28,13 +28,13 @@ std::vector<rational> q(std::initializer_list<long long> v) {
 TEST(convert, bernstein_points_by_hand) {
   // s^3 on [2, 4] (h = 2): b_3 = 8, P = (0, 0, 0, 8); plus 1 + s: P_i += 1 + 2 i / 3.
   const pp p(q({2, 4}), q({1, 1, 0, 1}), 4, 1);
-  const auto segs = splinekit::bezier_segments(p);
+  const auto segs = p.bezier_segments();
   ASSERT_EQ(segs.size(), 1u);
-  EXPECT_EQ(segs[0].first.lo, rational(2));
-  EXPECT_EQ(segs[0].first.hi, rational(4));
+  EXPECT_EQ(segs[0].range.lo, rational(2));
+  EXPECT_EQ(segs[0].range.hi, rational(4));
   const std::vector<rational> want{rational(1), rational(5, 3), rational(7, 3), rational(11)};
-  EXPECT_EQ(segs[0].second, want);
-  const auto back = splinekit::to_ppoly(segs, 1);
+  EXPECT_EQ(segs[0].control_points, want);
+  const auto back = splinekit::to_ppoly(segs);
   EXPECT_EQ(std::vector<rational>(back.coefficients().begin(), back.coefficients().end()),
             q({1, 1, 0, 1}));
 }
@@ -42,11 +42,11 @@ TEST(convert, bernstein_points_by_hand) {
 TEST(convert, scope_text_segment_as_bezier) {
   // Q(u) = (u, u^2 - u) on [0, 1]: the quadratic Bézier points (0,0), (1/2,-1/2), (1,0).
   const pp p(q({0, 1}), q({0, 0, 1, -1, 0, 1}), 3, 2);
-  const auto segs = splinekit::bezier_segments(p);
+  const auto segs = p.bezier_segments();
   const std::vector<rational> want{rational(0),     rational(0), rational(1, 2),
                                    rational(-1, 2), rational(1), rational(0)};
-  EXPECT_EQ(segs[0].second, want);
-  const splinekit::bezier<rational> b(segs[0].second, 2);
+  EXPECT_EQ(segs[0].control_points, want);
+  const splinekit::bezier<rational> b(segs[0].control_points, 2);
   EXPECT_EQ(splinekit::to_ppoly(b).coefficients()[5], rational(1));
 }
 
@@ -65,9 +65,9 @@ TEST(convert, knot_multiplicity_follows_continuity) {
     EXPECT_EQ(c0(t), s(t)) << t;
   }
   // the C0 form's control points are the Bézier points
-  const auto segs = splinekit::bezier_segments(s);
-  EXPECT_EQ(c0.control_point(3)[0], segs[1].second[0]);
-  EXPECT_EQ(c0.control_point(4)[0], segs[1].second[1]);
+  const auto segs = s.bezier_segments();
+  EXPECT_EQ(c0.control_point(3)[0], segs[1].control_points[0]);
+  EXPECT_EQ(c0.control_point(4)[0], segs[1].control_points[1]);
 }
 
 TEST(convert, jumps_kinks_and_removable_breakpoints) {
@@ -107,28 +107,36 @@ std::string message_of(F&& f) {
 }
 
 TEST(convert, errors) {
-  using list = splinekit::bezier_segment_list<double>;
-  EXPECT_THAT(message_of([] { (void)splinekit::to_ppoly(list{}, 1); }), HasSubstr("no Bézier"));
-  EXPECT_THAT(message_of([] {
-                (void)splinekit::to_ppoly(list{{{0, 1}, {1, 2}}}, 0);
-              }),
+  using list = std::vector<splinekit::bezier_piece<double>>;
+  using piece = splinekit::bezier_piece<double>;
+  const auto one = [](double lo, double hi, std::vector<double> cp, std::size_t dim) {
+    return piece{{lo, hi}, dim, std::move(cp), {}};
+  };
+  EXPECT_THAT(message_of([] { (void)splinekit::to_ppoly(list{}); }), HasSubstr("no Bézier"));
+  EXPECT_THAT(message_of([&] { (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 0)}); }),
               HasSubstr("dim = 0"));
-  EXPECT_THAT(message_of([] {
-                (void)splinekit::to_ppoly(list{{{0, 1}, {1, 2, 3}}}, 2);
-              }),
+  EXPECT_THAT(message_of([&] { (void)splinekit::to_ppoly(list{one(0, 1, {1, 2, 3}, 2)}); }),
               HasSubstr("not a positive multiple of dim = 2"));
-  EXPECT_THAT(message_of([] {
-                (void)splinekit::to_ppoly(list{{{0, 1}, {1, 2}}, {{1.5, 2}, {2, 3}}}, 1);
+  EXPECT_THAT(message_of([&] {
+                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1.5, 2, {2, 3}, 1)});
               }),
               HasSubstr("segments[1] starts at 1.5 but segments[0] ends at 1"));
-  EXPECT_THAT(message_of([] {
-                (void)splinekit::to_ppoly(list{{{0, 1}, {1, 2}}, {{1, 2}, {2, 3, 4}}}, 1);
+  EXPECT_THAT(message_of([&] {
+                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1, 2, {2, 3, 4}, 1)});
               }),
               HasSubstr("segments[1] has 3 control values, but segments[0] has 2"));
-  EXPECT_THAT(message_of([] {
-                (void)splinekit::to_ppoly(list{{{1, 1}, {1, 2}}}, 1);
-              }),
+  EXPECT_THAT(message_of([&] { (void)splinekit::to_ppoly(list{one(1, 1, {1, 2}, 1)}); }),
               HasSubstr("it must have lo < hi"));
+  EXPECT_THAT(message_of([&] {
+                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1, 2, {2, 3}, 2)});
+              }),
+              HasSubstr("segments[1] has dim = 2"));
+  EXPECT_THAT(message_of([&] {
+                auto r = one(0, 1, {1, 2}, 1);
+                r.weights = {1, 2};
+                (void)splinekit::to_ppoly(list{r});
+              }),
+              HasSubstr("is rational"));
   const splinekit::ppoly<double> p({0, 1}, {0, 1}, 2, 1);
   EXPECT_THAT(
       message_of([&] { (void)splinekit::to_bspline(p, splinekit::bspline_knots::minimal, -1.0); }),

@@ -131,14 +131,17 @@ TEST(cubic_spline, columns_are_independent) {
 TEST(cubic_spline, curve_parameters) {
   const std::vector<std::array<double, 2>> p{{0, 0}, {3, 4}, {3, 5}, {7, 8}};
   using e = splinekit::cubic_end<double>;
+  // one normalization (curve_parameters): the parameters run over [0, 1]
   const auto u = splinekit::cubic_spline_curve(p, splinekit::parameterization::uniform);
-  EXPECT_EQ(u.breakpoints()[3], 3.0);
+  EXPECT_EQ(u.breakpoints()[1], 1.0 / 3);
+  EXPECT_EQ(u.breakpoints()[3], 1.0);
   const auto c = splinekit::cubic_spline_curve(p, splinekit::parameterization::chord_length,
                                                e::natural(), e::natural());
-  EXPECT_DOUBLE_EQ(c.breakpoints()[3], 11.0);  // chords 5, 1, 5
+  EXPECT_DOUBLE_EQ(c.breakpoints()[1], 5.0 / 11);  // chords 5, 1, 5
+  EXPECT_EQ(c.breakpoints()[3], 1.0);
   const auto r = splinekit::cubic_spline_curve(p, splinekit::parameterization::centripetal);
-  EXPECT_DOUBLE_EQ(r.breakpoints()[1], std::sqrt(5.0));
-  EXPECT_DOUBLE_EQ(r.breakpoints()[3], 2 * std::sqrt(5.0) + 1);
+  EXPECT_DOUBLE_EQ(r.breakpoints()[1], std::sqrt(5.0) / (2 * std::sqrt(5.0) + 1));
+  EXPECT_EQ(r.breakpoints()[3], 1.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto v = c(c.breakpoints()[i]);
     EXPECT_NEAR(v[0], p[i][0], 1e-14 * 8);  // a few ulps of the largest coordinate
@@ -148,8 +151,8 @@ TEST(cubic_spline, curve_parameters) {
   const std::vector<rational> sq = q({0, 0, 1, 0, 1, 1, 0, 1, 0, 0});
   const auto loop = splinekit::cubic_spline_curve<rational>(
       sq, 2, splinekit::parameterization::uniform, end::periodic(), end::periodic());
-  EXPECT_EQ(loop.derivative(rational(0)), loop.derivative(rational(4)));
-  EXPECT_EQ(loop(rational(2)), q({1, 1}));
+  EXPECT_EQ(loop.derivative(rational(0)), loop.derivative(rational(1)));
+  EXPECT_EQ(loop(rational(1, 2)), q({1, 1}));
 }
 
 template <class F>
@@ -193,12 +196,12 @@ TEST(cubic_spline, curve_errors) {
                 (void)splinekit::cubic_spline_curve<double>(
                     p, 2, splinekit::parameterization::chord_length);
               }),
-              HasSubstr("points[1] and points[2] are the same point"));
+              HasSubstr("points[1] and points[2] are equal"));
   EXPECT_THAT(message_of([&] {
                 (void)splinekit::cubic_spline_curve<double>(
                     p, 2, splinekit::parameterization::centripetal);
               }),
-              HasSubstr("points[1] and points[2] are the same point"));
+              HasSubstr("points[1] and points[2] are equal"));
   // uniform parameters do not divide by chords: a repeated point is allowed there
   EXPECT_NO_THROW((void)splinekit::cubic_spline_curve<double>(
       p, 2, splinekit::parameterization::uniform));

@@ -134,7 +134,7 @@ TEST(CubicStream, CurveWithMovedParametersMatchesExplicitParameters) {
       splinekit::cubic_spline_curve(d.y, 3, splinekit::parameterization::uniform,
                                     cubic_end<double>::natural(), cubic_end<double>::natural());
   std::vector<double> t(50);
-  for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i);
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) / 49.0;  // [0, 1]
   const auto s = splinekit::cubic_spline(t, d.y, 3, cubic_end<double>::natural(),
                                          cubic_end<double>::natural());
   EXPECT_EQ(std::vector<double>(c.breakpoints().begin(), c.breakpoints().end()), t);

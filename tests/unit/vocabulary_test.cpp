@@ -138,8 +138,8 @@ TEST(Vocabulary, DerivativesAllOrders) {
 TEST(Vocabulary, CommonAccessors) {
   const forms f;
   for_each_form(f, [](const auto& s, const std::string& name) {
-    EXPECT_EQ(s.degree(), std::is_same_v<std::decay_t<decltype(s)>, sk::nurbs<double>> ? 2 : 3)
-        << name;
+    const bool is_nurbs = std::is_same_v<std::decay_t<decltype(s)>, sk::nurbs<double>>;
+    EXPECT_EQ(s.degree(), is_nurbs ? 2 : 3) << name;
     const auto b = s.breakpoints();
     ASSERT_GE(b.size(), 2u) << name;
     EXPECT_EQ(b.front(), s.domain().lo) << name;
@@ -202,11 +202,11 @@ TEST(Vocabulary, PpolySplitAndElevateExactly) {
                               {rational(1), rational(-2), rational(3), rational(-1), rational(5),
                                rational(1), rational(0), rational(0)},
                               4, 1);
-  for (const rational at : {rational(1, 3), rational(2), rational(5, 2)}) {
+  for (const rational& at : {rational(1, 3), rational(2), rational(5, 2)}) {
     const auto [l, r] = p.split(at);
     EXPECT_EQ(l.domain().hi, at);
     EXPECT_EQ(r.domain().lo, at);
-    for (const rational u : {rational(0), rational(1, 7), rational(1, 3), rational(1),
+    for (const rational& u : {rational(0), rational(1, 7), rational(1, 3), rational(1),
                              rational(2), rational(9, 4), rational(5, 2), rational(3)}) {
       const auto& half = u < at ? l : r;
       for (int k = 0; k <= 3; ++k)
@@ -219,7 +219,7 @@ TEST(Vocabulary, PpolySplitAndElevateExactly) {
   const auto e = p.elevate(2);
   EXPECT_EQ(e.order(), 6u);
   EXPECT_EQ(e.degree(), 5);
-  for (const rational u : {rational(0), rational(1, 3), rational(2), rational(3)})
+  for (const rational& u : {rational(0), rational(1, 3), rational(2), rational(3)})
     for (int k = 0; k <= 5; ++k) EXPECT_EQ(e.derivative(u, k)[0], p.derivative(u, k)[0]);
 }
 
@@ -320,9 +320,12 @@ TEST(Vocabulary, CurveFormIsPublic) {
   static_assert(!sk::curve_form<sk::hermite_spline<double>>);
   static_assert(std::is_same_v<sk::curve_real_t<sk::nurbs<float>>, float>);
   const forms f;
-  // the non-curve_form forms reach geometry through to_ppoly, the same curve
-  EXPECT_NEAR(sk::arc_length(to_ppoly(f.he), 1e-10).value,
-              sk::arc_length(to_ppoly(f.he), 1e-10).value, 0.0);
+  // the non-curve_form forms reach geometry through to_ppoly, the same curve: the arc length
+  // of a straight Hermite segment from (0, 0) to (3, 4) is 5
+  const sk::hermite_spline<double> line(std::vector<double>{0, 0, 3, 4},
+                                        std::vector<double>{3, 4, 3, 4}, 2);
+  EXPECT_NEAR(sk::arc_length(to_ppoly(line), 1e-12).length, 5.0, 1e-11);
+  (void)f;
 }
 
 TEST(Vocabulary, PolynomialPieceEvaluatesItself) {
