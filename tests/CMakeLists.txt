@@ -9,7 +9,7 @@ add_subdirectory(support)
 # wrapped in a namespace of its own (cmake/test_groups.cmake), so file-local helpers of the
 # same name do not collide. A new *_test.cpp joins its area by its name (the lists below) or,
 # when it is in none, the area "<dir>_misc": adding a file is still all it takes.
-set(SPLINEKIT_TEST_GROUP_SIZE 6 CACHE STRING
+set(SPLINEKIT_TEST_GROUP_SIZE 10 CACHE STRING
     "Test files per translation unit (1: every file on its own, as a developer may prefer)")
 
 set(unit_forms basis bezier bspline convert exercises knots nurbs ppoly rational segment)
@@ -64,16 +64,27 @@ foreach(area IN LISTS splinekit_test_areas splinekit_test_extra_areas)
                             SOURCES ${${area}_sources})
 endforeach()
 
+# Group sources of an earlier configuration (another SPLINEKIT_TEST_GROUP_SIZE) go.
+file(GLOB stale_groups ${CMAKE_CURRENT_BINARY_DIR}/groups/*.cpp)
+
 # The batch paths again with -march=native, so that the AVX-512 kernels (compiled only where
 # the target has them) are tested on machines that do; the build machine runs them.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native splinekit_has_march_native)
 if(splinekit_has_march_native)
-  splinekit_test_executable(unit_native GROUP_SIZE ${SPLINEKIT_TEST_GROUP_SIZE} TEST_PREFIX native.
-                            LABELS unit unit_native
+  splinekit_test_executable(unit_native OWN_PCH GROUP_SIZE ${SPLINEKIT_TEST_GROUP_SIZE}
+                            TEST_PREFIX native. LABELS unit unit_native
                             SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/unit/batch_stores_test.cpp
                                     ${CMAKE_CURRENT_SOURCE_DIR}/unit/uniform_cubic_spline_test.cpp)
   target_compile_options(unit_native PRIVATE -march=native)
+endif()
+
+get_property(current_groups GLOBAL PROPERTY splinekit_test_group_files)
+if(current_groups)
+  list(REMOVE_ITEM stale_groups ${current_groups})
+endif()
+if(stale_groups)
+  file(REMOVE ${stale_groups})
 endif()
 
 # Each public header compiles on its own.

@@ -14,24 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "reference_data.hpp"
+
 namespace {
 
 using table = std::multimap<std::string, std::vector<double>>;
 
 table load(const std::string& name) {
-  std::ifstream in(std::string(SPLINEKIT_REFERENCE_DIR) + "/" + name + ".txt");
-  EXPECT_TRUE(in.good()) << "missing reference file " << name;
   table t;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ss(line);
-    std::string key;
-    ss >> key;
-    std::vector<double> v;
-    for (double d; ss >> d;) v.push_back(d);
-    t.emplace(key, std::move(v));
-  }
+  for (auto& [tag, v] : splinekit_test::read_reference(name + ".txt")) t.emplace(tag, std::move(v));
   return t;
 }
 const std::vector<double>& get(const table& t, const std::string& k) { return t.find(k)->second; }

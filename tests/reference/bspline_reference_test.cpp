@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "reference_data.hpp"
+
 namespace {
 
 struct sample {
@@ -32,24 +34,17 @@ struct reference_case {
 };
 
 std::vector<reference_case> load() {
-  std::ifstream in(std::string(SPLINEKIT_REFERENCE_DIR) + "/bspline_scipy.txt");
   std::vector<reference_case> cases;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "case") {
-      std::size_t nk = 0, np = 0;
+  for (const auto& [tag, v] : splinekit_test::read_reference("bspline_scipy.txt")) {
+    if (tag == "case") {  // case id degree dim #knots #coefficients
       cases.emplace_back();
-      s >> cases.back().id >> cases.back().degree >> cases.back().dim >> nk >> np;
+      cases.back().id = static_cast<int>(v.at(0));
+      cases.back().degree = static_cast<int>(v.at(1));
+      cases.back().dim = static_cast<std::size_t>(v.at(2));
     } else if (tag == "knots" || tag == "coefs") {
-      auto& v = tag == "knots" ? cases.back().knots : cases.back().coefs;
-      for (double x; s >> x;) v.push_back(x);
-    } else if (tag == "eval" || tag == "quirk") {
-      sample e;
-      s >> e.u >> e.order;
-      for (double x; s >> x;) e.value.push_back(x);
+      (tag == "knots" ? cases.back().knots : cases.back().coefs) = v;
+    } else if (tag == "eval" || tag == "quirk") {  // eval u order value...
+      sample e{v.at(0), static_cast<int>(v.at(1)), std::vector<double>(v.begin() + 2, v.end())};
       (tag == "eval" ? cases.back().samples : cases.back().quirks).push_back(std::move(e));
     }
   }

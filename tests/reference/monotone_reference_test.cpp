@@ -17,38 +17,13 @@
 #include <string>
 #include <vector>
 
+#include "reference_data.hpp"
+
 namespace {
 
-using records = std::map<std::string, std::vector<double>>;
-
-records read_records(const std::filesystem::path& path) {
-  records r;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    std::string name;
-    std::size_t count = 0;
-    ls >> name >> count;
-    std::vector<double> v(count);
-    for (auto& e : v) {
-      std::string tok;
-      ls >> tok;
-      e = std::strtod(tok.c_str(), nullptr);
-    }
-    r[name] = std::move(v);
-  }
-  return r;
-}
-
-std::vector<std::string> files_with_prefix(const std::string& prefix) {
-  std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(SPLINEKIT_REFERENCE_DIR))
-    if (e.path().filename().string().rfind(prefix, 0) == 0) out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using splinekit_test::files_with_prefix;
+using splinekit_test::read_records;
+using splinekit_test::records;
 
 class monotone_reference : public ::testing::TestWithParam<std::string> {};
 

@@ -1,6 +1,8 @@
-# Shared helpers of the test executables (headers in tests/support/, included as
-# "support/NAME.hpp" is not needed: the directory is on the include path).
-add_library(splinekit_test_support INTERFACE)
-target_include_directories(splinekit_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(splinekit_test_support INTERFACE
+# Shared helpers of the test executables (splinekit_test_support): the reference-data reader
+# (reference_data.hpp). The directory is on the test executables' include path.
+add_library(splinekit_test_support STATIC reference_data.cpp)
+target_include_directories(splinekit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(splinekit_test_support PUBLIC
                            SPLINEKIT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference/data")
+target_compile_features(splinekit_test_support PUBLIC cxx_std_20)
+splinekit_warnings(splinekit_test_support)
