@@ -183,8 +183,8 @@ void add_exercises(gallery& g) {
   {
     const auto p = exact_list({0, 0, 0, 2, 1, 3, 3, 4});
     const auto s = cubic_spline_curve<rational>(
-        std::span<const rational>(p), 2, parameterization::uniform,
-        cubic_end<rational>::natural(), cubic_end<rational>::natural());
+        std::span<const rational>(p), 2, parameterization::uniform, cubic_end<rational>::natural(),
+        cubic_end<rational>::natural());
     std::string body = "Q''= 0 at both ends; segment k on u in [0, 1]:\n";
     for (std::size_t k = 0; k < s.segments(); ++k) {
       std::vector<std::string> parts;
@@ -232,8 +232,8 @@ void run(const gallery_options& o) {
   const std::span<const double> cp(cur.values);
   {
     const auto s =
-        cubic_spline_curve<double>(cp, 2, parameterization::uniform,
-                                   cubic_end<double>::natural(), cubic_end<double>::natural());
+        cubic_spline_curve<double>(cp, 2, parameterization::uniform, cubic_end<double>::natural(),
+                                   cubic_end<double>::natural());
     g.figure("natural_cubic.svg", "Natural cubic spline: C2, Q'' = 0 at both ends",
              one("Natural cubic spline", "uniform parameters, 7 points", s, false));
   }

@@ -204,11 +204,10 @@ void run(const interpolate_options& o) {
     } else {
       std::vector<double> q = pts;
       if (o.closed) q.insert(q.end(), pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(dim));
-      const std::vector<double> t = curve_parameters(std::span<const double>(q), dim,
-                                                     parameterization::uniform);
-      result = to_bspline(uniform_cubic_spline<double>(std::span<const double>(t),
-                                                       std::span<const double>(q), dim, left,
-                                                       right));
+      const std::vector<double> t =
+          curve_parameters(std::span<const double>(q), dim, parameterization::uniform);
+      result = to_bspline(uniform_cubic_spline<double>(
+          std::span<const double>(t), std::span<const double>(q), dim, left, right));
     }
     if (!o.bc_start.empty()) meta["bc_start"] = o.bc_start[0];
     if (!o.bc_end.empty()) meta["bc_end"] = o.bc_end[0];

@@ -76,8 +76,8 @@ class bspline : public detail::form_verbs<bspline<Real>, Real> {
   /// C^{p-1} everywhere, including where it closes. Needs m >= max(2, p) points.
   [[nodiscard]] static bspline closed(int degree, std::vector<Real> control_points, std::size_t dim,
                                       Real a = Real(0), Real b = Real(1)) {
-    const std::size_t m = detail::require_points(std::span<const Real>(control_points), dim,
-                                                 "control_points", 0);
+    const std::size_t m =
+        detail::require_points(std::span<const Real>(control_points), dim, "control_points", 0);
     auto t = knot_vector<Real>::periodic(m, degree, a, b);
     for (std::size_t i = 0; i < static_cast<std::size_t>(degree) * dim; ++i)
       control_points.push_back(control_points[i]);
@@ -224,8 +224,8 @@ class bspline : public detail::form_verbs<bspline<Real>, Real> {
     std::vector<Real> knots, cp;
     for (std::size_t i = 0; i <= q; ++i) knots.push_back(segments.front().range.lo);
     for (std::size_t s = 0; s < segments.size(); ++s) {
-      auto e = detail::elevate_bezier(std::span<const Real>(segments[s].control_points), dim_, p,
-                                      times);
+      auto e =
+          detail::elevate_bezier(std::span<const Real>(segments[s].control_points), dim_, p, times);
       const bool joined =
           s > 0 && std::equal(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(dim_),
                               cp.end() - static_cast<std::ptrdiff_t>(dim_));

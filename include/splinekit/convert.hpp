@@ -15,6 +15,7 @@
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/hermite.hpp>
 #include <splinekit/interval.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
@@ -117,6 +118,19 @@ template <scalar Real>
 template <scalar Real>
 [[nodiscard]] ppoly<Real> to_ppoly(const bspline<Real>& s) {
   return to_ppoly(s.bezier_segments());
+}
+
+/// A piecewise polynomial is its own piecewise polynomial (a copy), so that to_ppoly(s) works
+/// on every form (docs/vocabulary.md).
+template <scalar Real>
+[[nodiscard]] ppoly<Real> to_ppoly(const ppoly<Real>& p) {
+  return p;
+}
+
+/// A B-spline is its own B-spline (a copy), so that to_bspline(s) works on every form.
+template <scalar Real>
+[[nodiscard]] bspline<Real> to_bspline(const bspline<Real>& b) {
+  return b;
 }
 
 /// Which knots to_bspline gives the B-spline.
@@ -231,6 +245,15 @@ template <scalar Real>
     }
   }
   return bspline<Real>(static_cast<int>(p), std::move(t), std::move(cp), dim);
+}
+
+/// A Hermite spline as a B-spline: to_bspline(to_ppoly(h)) (cubic; double knots where the
+/// incoming and outgoing tangents differ).
+template <scalar Real>
+[[nodiscard]] bspline<Real> to_bspline(const hermite_spline<Real>& h,
+                                       bspline_knots knots = bspline_knots::minimal,
+                                       Real tolerance = default_conversion_tolerance<Real>()) {
+  return to_bspline(to_ppoly(h), knots, tolerance);
 }
 
 }  // namespace splinekit

@@ -77,8 +77,9 @@ template <scalar Real>
 /// Reference: Piegl & Tiller, "The NURBS Book", 2nd ed., sec. 9.4.1; SciPy
 /// scipy.interpolate.make_lsq_spline; de Boor, "A Practical Guide to Splines", ch. XIV.
 template <std::floating_point Real>
-[[nodiscard]] bspline<Real> fit(std::span<const Real> x, std::span<const std::type_identity_t<Real>> y,
-                                std::size_t dim, knot_vector<std::type_identity_t<Real>> knots,
+[[nodiscard]] bspline<Real> fit(std::span<const Real> x,
+                                std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+                                knot_vector<std::type_identity_t<Real>> knots,
                                 std::span<const std::type_identity_t<Real>> weights = {}) {
   detail::require_dim(dim, "y");
   detail::require_non_decreasing(x, "x");
@@ -138,8 +139,9 @@ template <std::floating_point Real>
 
 /// A least-squares fit with `count` control points of degree p, knots by fitting_knots().
 template <std::floating_point Real>
-[[nodiscard]] bspline<Real> fit(std::span<const Real> x, std::span<const std::type_identity_t<Real>> y,
-                                std::size_t dim, std::size_t count, int degree,
+[[nodiscard]] bspline<Real> fit(std::span<const Real> x,
+                                std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+                                std::size_t count, int degree,
                                 std::span<const std::type_identity_t<Real>> weights = {}) {
   auto knots = fitting_knots(x, count, degree);
   return fit<Real>(x, y, dim, std::move(knots), weights);

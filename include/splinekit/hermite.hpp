@@ -101,7 +101,9 @@ class hermite_spline : public detail::form_verbs<hermite_spline<Real>, Real> {
     pieces_.eval(u, out, k, b);
   }
   /// The k-th derivative as a piecewise polynomial (of degree 3 - k: not a Hermite spline).
-  [[nodiscard]] ppoly<Real> derivative_curve(int k = 1) const { return pieces_.derivative_curve(k); }
+  [[nodiscard]] ppoly<Real> derivative_curve(int k = 1) const {
+    return pieces_.derivative_curve(k);
+  }
   /// The cubic segments as Bézier pieces, one per segment.
   [[nodiscard]] std::vector<bezier_piece<Real>> bezier_segments() const {
     return pieces_.bezier_segments();
@@ -113,9 +115,7 @@ class hermite_spline : public detail::form_verbs<hermite_spline<Real>, Real> {
   /// Number of cubic segments (points - 1 open, points closed).
   [[nodiscard]] std::size_t segments() const noexcept { return pieces_.segments(); }
   /// The key parameters, segments() + 1 values (closed: the last one belongs to P_0 again).
-  [[nodiscard]] std::span<const Real> breakpoints() const noexcept {
-    return pieces_.breakpoints();
-  }
+  [[nodiscard]] std::span<const Real> breakpoints() const noexcept { return pieces_.breakpoints(); }
   /// Point k, k in [0, segments()] (closed: k = segments() is P_0).
   [[nodiscard]] std::span<const Real> point(std::size_t k) const { return slot(p_, k); }
   /// The derivative d/du arriving at key k (from the left), k in [0, segments()].

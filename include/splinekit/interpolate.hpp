@@ -275,11 +275,9 @@ template <scalar Real>
 /// Reference: Piegl & Tiller, "The NURBS Book", 2nd ed., sec. 9.2; de Boor, "A Practical Guide
 /// to Splines", ch. XIII.
 template <scalar Real>
-[[nodiscard]] bspline<Real> interpolate(std::span<const Real> x,
-                                        std::span<const std::type_identity_t<Real>> y,
-                                        std::size_t dim,
-                                        const interpolation_options<std::type_identity_t<Real>>&
-                                            options = {}) {
+[[nodiscard]] bspline<Real> interpolate(
+    std::span<const Real> x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    const interpolation_options<std::type_identity_t<Real>>& options = {}) {
   detail::require_dim(dim, "y");
   detail::require_increasing(x, "x");
   if (y.size() != x.size() * dim)

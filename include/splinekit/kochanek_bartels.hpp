@@ -59,7 +59,8 @@ template <scalar Real>
 /// and bias control", SIGGRAPH 1984, 33-41.
 template <scalar Real>
 [[nodiscard]] hermite_spline<Real> kochanek_bartels(
-    std::span<const Real> points, std::size_t dim, std::span<const std::type_identity_t<Real>> tension,
+    std::span<const Real> points, std::size_t dim,
+    std::span<const std::type_identity_t<Real>> tension,
     std::span<const std::type_identity_t<Real>> continuity,
     std::span<const std::type_identity_t<Real>> bias,
     const point_spline_options<std::type_identity_t<Real>>& options = {}) {

@@ -211,10 +211,11 @@ class nurbs : public detail::form_verbs<nurbs<Real>, Real> {
  private:
   static bspline<Real> make_homogeneous(knot_vector<Real> knots, const std::vector<Real>& cp,
                                         const std::vector<Real>& w, std::size_t dim) {
-    const std::size_t n = detail::require_points(std::span<const Real>(cp), dim, "control_points", 0);
+    const std::size_t n =
+        detail::require_points(std::span<const Real>(cp), dim, "control_points", 0);
     if (w.size() != n)
-      throw invalid_input(detail::cat("weights has ", w.size(), " values for ", n,
-                                      " control points"));
+      throw invalid_input(
+          detail::cat("weights has ", w.size(), " values for ", n, " control points"));
     detail::require_positive(std::span<const Real>(w), "weights");
     std::vector<Real> h;
     h.reserve(w.size() * (dim + 1));

@@ -140,5 +140,4 @@ template <scalar Real>
   }
 }
 
-
 }  // namespace splinekit

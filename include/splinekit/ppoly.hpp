@@ -230,7 +230,8 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
       const Real s0 = u - x_[k];
       for (std::size_t c = 0; c < dim_; ++c)  // Taylor shift of segment k by s0
         for (std::size_t r = 0; r < order_; ++r)
-          for (std::size_t j = order_ - 1; j > r; --j) rc[(j - 1) * dim_ + c] += s0 * rc[j * dim_ + c];
+          for (std::size_t j = order_ - 1; j > r; --j)
+            rc[(j - 1) * dim_ + c] += s0 * rc[j * dim_ + c];
     }
     return {ppoly(lx, lc, order_, dim_), ppoly(rx, rc, order_, dim_)};
   }
@@ -245,10 +246,12 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
     std::size_t want = 0;
     if (!detail::mul_fits(segments(), o, want) || !detail::mul_fits(want, dim_, want))
       throw invalid_input(detail::cat("elevate: ", segments(), " segments of order ", o, " in ",
-                                      dim_, " dimensions need more values than std::size_t counts"));
+                                      dim_,
+                                      " dimensions need more values than std::size_t counts"));
     storage c(want, Real(0));
     for (std::size_t q = 0; q < segments(); ++q)
-      for (std::size_t j = 0; j < order_ * dim_; ++j) c[q * o * dim_ + j] = c_[(q * order_) * dim_ + j];
+      for (std::size_t j = 0; j < order_ * dim_; ++j)
+        c[q * o * dim_ + j] = c_[(q * order_) * dim_ + j];
     return ppoly(x_, std::move(c), o, dim_);
   }
 

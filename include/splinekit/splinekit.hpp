@@ -34,8 +34,8 @@
 
 // geometry
 #include <splinekit/arc_length.hpp>
-#include <splinekit/curve_form.hpp>
 #include <splinekit/bounds.hpp>
+#include <splinekit/curve_form.hpp>
 #include <splinekit/flatten.hpp>
 #include <splinekit/frames.hpp>
 #include <splinekit/intersect.hpp>

@@ -19,7 +19,8 @@ namespace {
 
 std::vector<double> grid(double lo, double hi, std::size_t n) {
   std::vector<double> u(n);
-  for (std::size_t i = 0; i < n; ++i) u[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    u[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
   return u;
 }
 

@@ -113,9 +113,13 @@ TEST(convert, errors) {
     return piece{{lo, hi}, dim, std::move(cp), {}};
   };
   EXPECT_THAT(message_of([] { (void)splinekit::to_ppoly(list{}); }), HasSubstr("no Bézier"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 0)}); }),
+  EXPECT_THAT(message_of([&] {
+                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 0)});
+              }),
               HasSubstr("dim = 0"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::to_ppoly(list{one(0, 1, {1, 2, 3}, 2)}); }),
+  EXPECT_THAT(message_of([&] {
+                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2, 3}, 2)});
+              }),
               HasSubstr("not a positive multiple of dim = 2"));
   EXPECT_THAT(message_of([&] {
                 (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1.5, 2, {2, 3}, 1)});
@@ -125,7 +129,9 @@ TEST(convert, errors) {
                 (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1, 2, {2, 3, 4}, 1)});
               }),
               HasSubstr("segments[1] has 3 control values, but segments[0] has 2"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::to_ppoly(list{one(1, 1, {1, 2}, 1)}); }),
+  EXPECT_THAT(message_of([&] {
+                (void)splinekit::to_ppoly(list{one(1, 1, {1, 2}, 1)});
+              }),
               HasSubstr("it must have lo < hi"));
   EXPECT_THAT(message_of([&] {
                 (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1, 2, {2, 3}, 2)});

@@ -177,8 +177,7 @@ TEST(CubicLanes, CurvesMoveTheirParameters) {
   for (const auto& t : {detail::cubic_lane_tuning{}, tuned(8, 0, 0)}) {
     const auto curve = [&](const detail::cubic_lane_tuning& k) {
       return detail::cubic_spline_curve_impl(std::span<const double>(d.y), 3,
-                                             splinekit::parameterization::centripetal, nat,
-                                             nat, k);
+                                             splinekit::parameterization::centripetal, nat, nat, k);
     };
     expect_same(curve(t), curve(reference(20000, 3, t)), "curve");
   }

@@ -203,16 +203,16 @@ TEST(cubic_spline, curve_errors) {
               }),
               HasSubstr("points[1] and points[2] are equal"));
   // uniform parameters do not divide by chords: a repeated point is allowed there
-  EXPECT_NO_THROW((void)splinekit::cubic_spline_curve<double>(
-      p, 2, splinekit::parameterization::uniform));
+  EXPECT_NO_THROW(
+      (void)splinekit::cubic_spline_curve<double>(p, 2, splinekit::parameterization::uniform));
   EXPECT_THAT(message_of([&] {
-                (void)splinekit::cubic_spline_curve<double>(
-                    std::vector<double>{0, 1, 2}, 2, splinekit::parameterization::uniform);
+                (void)splinekit::cubic_spline_curve<double>(std::vector<double>{0, 1, 2}, 2,
+                                                            splinekit::parameterization::uniform);
               }),
               HasSubstr("not a multiple of dim = 2"));
   EXPECT_THAT(message_of([&] {
-                (void)splinekit::cubic_spline_curve<double>(
-                    std::vector<double>{0, 1}, 2, splinekit::parameterization::uniform);
+                (void)splinekit::cubic_spline_curve<double>(std::vector<double>{0, 1}, 2,
+                                                            splinekit::parameterization::uniform);
               }),
               HasSubstr("at least 2 points, got 1"));
   EXPECT_THAT(message_of([&] {

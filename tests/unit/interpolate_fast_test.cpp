@@ -171,7 +171,8 @@ TYPED_TEST(interpolate_fast_test, not_a_knot_path_applies_to_scipy_knots) {
                                 std::size_t{130}, std::size_t{131}, std::size_t{2000}}) {
       SCOPED_TRACE(::testing::Message() << "dim " << dim << " n " << n);
       const auto pts = random_points<T>(n, dim, static_cast<unsigned>(n * 11 + dim));
-      const auto u = splinekit::curve_parameters<T>(pts, dim, splinekit::parameterization::chord_length);
+      const auto u =
+          splinekit::curve_parameters<T>(pts, dim, splinekit::parameterization::chord_length);
       const auto scipy = splinekit::interpolation_knots<T>(u, 3, knot_placement::scipy);
       const auto avg = splinekit::interpolation_knots<T>(u, 3, knot_placement::averaging);
       EXPECT_EQ(splinekit::detail::is_not_a_knot_cubic<T>(scipy, u), n >= 6);
@@ -226,8 +227,8 @@ TYPED_TEST(interpolate_fast_test, end_derivative_path_equals_the_generic_path) {
           const auto g = splinekit::detail::interpolate_checked<T>(u, pts, dim, o,
                                                                    interpolation_solver::generic);
           expect_as_accurate<T>(cp, g.control_points(), u, pts, dim, o);
-          const auto s =
-              splinekit::interpolate_curve<T>(pts, dim, splinekit::parameterization::chord_length, o);
+          const auto s = splinekit::interpolate_curve<T>(
+              pts, dim, splinekit::parameterization::chord_length, o);
           expect_as_accurate<T>(s.control_points(), g.control_points(), u, pts, dim, o);
           EXPECT_EQ(s.knots(), g.knots());
           expect_interpolates<T>(s, u, pts);
@@ -258,7 +259,8 @@ TYPED_TEST(interpolate_fast_test, end_derivative_path_equals_the_generic_path) {
 TEST(interpolate_fast, other_end_conditions_take_the_generic_path) {
   // Two conditions at one end: no tridiagonal structure; the fast path must not claim it.
   const auto pts = random_points<double>(50, 2, 5);
-  const auto u = splinekit::curve_parameters<double>(pts, 2, splinekit::parameterization::chord_length);
+  const auto u =
+      splinekit::curve_parameters<double>(pts, 2, splinekit::parameterization::chord_length);
   splinekit::interpolation_options<double> o;
   o.placement = knot_placement::averaging;
   o.start = {{1, {0.0, 1.0}}, {2, {0.0, 0.0}}};

@@ -167,7 +167,8 @@ TEST(uniform_cubic_spline, batch_equals_scalar_bit_for_bit) {
     std::vector<double> u = random_values<double>(9000, 23, dom.lo - 2.0, dom.hi + 2.0);
     out.assign(u.size(), 0.0);
     s.eval(u, out, 0, b);
-    for (std::size_t i = 0; i < u.size(); ++i) ASSERT_EQ(out[i], s.value(u[i], 0, b)) << "u = " << u[i];
+    for (std::size_t i = 0; i < u.size(); ++i)
+      ASSERT_EQ(out[i], s.value(u[i], 0, b)) << "u = " << u[i];
   }
 }
 

@@ -24,8 +24,8 @@ struct forms {
                          std::vector<double>{0, 0, 1, 2, 3, 1, 4, 4, 5, 0, 6, 2}, 2};
   sk::nurbs<double> nu = sk::nurbs<double>::circle({1, -1}, 2.0);
   sk::bezier<double> bz{std::vector<double>{0, 0, 1, 3, 3, 3, 4, 0}, 2};
-  sk::ppoly<double> pp = sk::natural_cubic_spline(std::vector<double>{0, 1, 2.5, 4},
-                                                  std::vector<double>{1, -1, 2, 0});
+  sk::ppoly<double> pp =
+      sk::natural_cubic_spline(std::vector<double>{0, 1, 2.5, 4}, std::vector<double>{1, -1, 2, 0});
   sk::hermite_spline<double> he = sk::catmull_rom(std::vector<double>{0, 0, 1, 2, 3, 1, 5, 2}, 2);
   sk::uniform_cubic_spline<double> un{0.0, 0.5, std::vector<double>{0, 1, 0, -1, 0, 2}};
 };
@@ -60,7 +60,8 @@ TEST(Vocabulary, PointShapesAgreeBitForBit) {
         ASSERT_EQ(v.size(), d) << name;
         std::vector<double> out(d + 1, 7.0);  // larger than needed: the tail stays
         s.eval(u, std::span<double>(out), k);
-        for (std::size_t c = 0; c < d; ++c) EXPECT_EQ(out[c], v[c]) << name << " u=" << u << " k=" << k;
+        for (std::size_t c = 0; c < d; ++c)
+          EXPECT_EQ(out[c], v[c]) << name << " u=" << u << " k=" << k;
         EXPECT_EQ(out[d], 7.0) << name;
         if (d == 1) {
           EXPECT_EQ(s.value(u, k), v[0]) << name;
@@ -206,8 +207,8 @@ TEST(Vocabulary, PpolySplitAndElevateExactly) {
     const auto [l, r] = p.split(at);
     EXPECT_EQ(l.domain().hi, at);
     EXPECT_EQ(r.domain().lo, at);
-    for (const rational& u : {rational(0), rational(1, 7), rational(1, 3), rational(1),
-                             rational(2), rational(9, 4), rational(5, 2), rational(3)}) {
+    for (const rational& u : {rational(0), rational(1, 7), rational(1, 3), rational(1), rational(2),
+                              rational(9, 4), rational(5, 2), rational(3)}) {
       const auto& half = u < at ? l : r;
       for (int k = 0; k <= 3; ++k)
         EXPECT_EQ(half.derivative(u, k)[0], p.derivative(u, k)[0])
@@ -291,8 +292,8 @@ TEST(Vocabulary, DeductionFromVectorsOneRuleForAll) {
 
 TEST(Vocabulary, OneParameterizationOneNormalization) {
   const std::vector<double> pts{0, 0, 3, 4, 3, 5, 3, 14};  // chords 5, 1, 9
-  const auto chord = sk::curve_parameters(std::span<const double>(pts), 2,
-                                          sk::parameterization::chord_length);
+  const auto chord =
+      sk::curve_parameters(std::span<const double>(pts), 2, sk::parameterization::chord_length);
   EXPECT_EQ(chord, (std::vector<double>{0, 5.0 / 15, 6.0 / 15, 1}));
   const auto uni =
       sk::curve_parameters(std::span<const double>(pts), 2, sk::parameterization::uniform);
@@ -354,17 +355,23 @@ TEST(Vocabulary, OneWordingPerRule) {
     return std::string("no exception");
   };
   const std::vector<std::string> dims{
-      message([] { (void)sk::bezier<double>(std::vector<double>{1, 2}, 0); }),
-      message([] { (void)sk::ppoly<double>({0, 1}, {1}, 1, 0); }),
       message([] {
-        (void)sk::bspline<double>(sk::knot_vector<double>::clamped(2, 1), std::vector<double>{1, 2}, 0);
+        (void)sk::bezier<double>(std::vector<double>{1, 2}, 0);
+      }),
+      message([] {
+        (void)sk::ppoly<double>({0, 1}, {1}, 1, 0);
+      }),
+      message([] {
+        (void)sk::bspline<double>(sk::knot_vector<double>::clamped(2, 1), std::vector<double>{1, 2},
+                                  0);
       }),
       message([] {
         (void)sk::hermite_spline<double>(std::span<const double>(), std::span<const double>(), 0);
       }),
   };
   for (const auto& m : dims) EXPECT_NE(m.find("dim = 0: "), std::string::npos) << m;
-  for (const auto& m : dims) EXPECT_NE(m.find(" need at least one coordinate"), std::string::npos) << m;
+  for (const auto& m : dims)
+    EXPECT_NE(m.find(" need at least one coordinate"), std::string::npos) << m;
   const forms f;
   for_each_form(f, [&](const auto& s, const std::string& name) {
     EXPECT_EQ(message([&] { (void)s.derivative(s.domain().lo, -2); }),

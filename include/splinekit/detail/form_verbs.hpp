@@ -74,8 +74,8 @@ class form_verbs {
       } catch (const out_of_domain&) {
         if (!is_finite(us[i])) throw out_of_domain(cat("u[", i, "] = ", us[i], " is not finite"));
         const interval<Real> dom = self().domain();
-        throw out_of_domain(cat("u[", i, "] = ", us[i], " is outside the domain [", dom.lo, ", ",
-                                dom.hi, "]"));
+        throw out_of_domain(
+            cat("u[", i, "] = ", us[i], " is outside the domain [", dom.lo, ", ", dom.hi, "]"));
       }
     }
   }

@@ -70,8 +70,7 @@ std::size_t require_points(std::span<const Real> flat, std::size_t dim, std::str
                            std::size_t min_points = 1) {
   require_dim(dim, name);
   if (flat.size() % dim != 0)
-    throw invalid_input(
-        cat(name, " has ", flat.size(), " values, not a multiple of dim = ", dim));
+    throw invalid_input(cat(name, " has ", flat.size(), " values, not a multiple of dim = ", dim));
   const std::size_t n = flat.size() / dim;
   if (n < min_points)
     throw invalid_input(cat(name, " has ", n, " points; at least ", min_points, " are needed"));
