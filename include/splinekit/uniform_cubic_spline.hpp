@@ -208,26 +208,27 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
   /// The same spline as piecewise cubics on the breakpoints x0 + k h (the last one the
   /// domain's end), coefficients from the B-spline coefficients in closed form.
   [[nodiscard]] friend ppoly<Real> to_ppoly(const uniform_cubic_spline& s) {
-    const std::size_t n_ = s.n_, cols_ = s.cols_;
-    const Real x0_ = s.x0_, h_ = s.h_, hi_ = s.hi_;
-    const auto& coef_ = s.coef_;
-    std::vector<Real> x(n_), a((n_ - 1) * 4 * cols_);
-    for (std::size_t k = 0; k < n_; ++k) x[k] = x0_ + static_cast<Real>(k) * h_;
-    x[n_ - 1] = hi_;
-    for (std::size_t k = 0; k + 1 < n_; ++k) {
+    // locals without the members' trailing _ (Clang's -Wshadow counts a friend's locals)
+    const std::size_t n = s.n_, cols = s.cols_;
+    const Real x0 = s.x0_, h = s.h_, hi = s.hi_;
+    const auto& coef = s.coef_;
+    std::vector<Real> x(n), a((n - 1) * 4 * cols);
+    for (std::size_t k = 0; k < n; ++k) x[k] = x0 + static_cast<Real>(k) * h;
+    x[n - 1] = hi;
+    for (std::size_t k = 0; k + 1 < n; ++k) {
       // the local variable is s = u - x_k, f = s / h
-      const Real hk = h_;
-      for (std::size_t c = 0; c < cols_; ++c) {
-        const Real* p = coef_.data() + k * cols_ + c;
-        const Real p0 = p[0], p1 = p[cols_], p2 = p[2 * cols_], p3 = p[3 * cols_];
-        Real* r = a.data() + k * 4 * cols_ + c;
+      const Real hk = h;
+      for (std::size_t c = 0; c < cols; ++c) {
+        const Real* p = coef.data() + k * cols + c;
+        const Real p0 = p[0], p1 = p[cols], p2 = p[2 * cols], p3 = p[3 * cols];
+        Real* r = a.data() + k * 4 * cols + c;
         r[0] = (p0 + Real(4) * p1 + p2) / Real(6);
-        r[cols_] = (p2 - p0) / (Real(2) * hk);
-        r[2 * cols_] = (p0 - Real(2) * p1 + p2) / (Real(2) * hk * hk);
-        r[3 * cols_] = (p3 - p0 + Real(3) * (p1 - p2)) / (Real(6) * hk * hk * hk);
+        r[cols] = (p2 - p0) / (Real(2) * hk);
+        r[2 * cols] = (p0 - Real(2) * p1 + p2) / (Real(2) * hk * hk);
+        r[3 * cols] = (p3 - p0 + Real(3) * (p1 - p2)) / (Real(6) * hk * hk * hk);
       }
     }
-    return ppoly<Real>(std::move(x), std::move(a), 4, cols_);
+    return ppoly<Real>(std::move(x), std::move(a), 4, cols);
   }
 
  private:
