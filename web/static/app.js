@@ -105,10 +105,23 @@
     if ($('show-comb').checked) loadComb();
     timing.build = t1 - t0;
     timing.sample = t2 - t1;
+    // The length (an adaptive quadrature to 1e-9) follows a moment later, off the drag path.
+    good.length = null;
+    clearTimeout(lengthTimer);
+    lengthTimer = setTimeout(measureLength, drag ? 150 : 0);
     showErrors();
     updateUrl();
     draw();
     return true;
+  }
+
+  let lengthTimer = null;
+  function measureLength() {
+    if (!good || isFunction() || good.dim !== 2) return;
+    const t0 = performance.now();
+    good.length = parse(M.arcLength('[]'));
+    timing.length = performance.now() - t0;
+    drawInfo();
   }
 
   function restoreGood() {
@@ -323,17 +336,18 @@
     if (!xs.length) return;
     const lo = [Math.min(...xs), Math.min(...ys)], hi = [Math.max(...xs), Math.max(...ys)];
     const w = c.clientWidth || 800, h = c.clientHeight || 500;
+    curveHeight = c.clientHeight;
     const span = [Math.max(hi[0] - lo[0], 1e-9), Math.max(hi[1] - lo[1], 1e-9)];
     const scale = 0.7 * Math.min(w / span[0], h / span[1]);
     view = { scale, x0: (lo[0] + hi[0]) / 2 - w / 2 / scale, y0: (lo[1] + hi[1]) / 2 - h / 2 / scale };
   }
+  // The canvas height is read once per frame (prep), not once per point.
+  let curveHeight = 0;
   function toScreen(x, y) {
-    const c = curveCanvas();
-    return [(x - view.x0) * view.scale, c.clientHeight - (y - view.y0) * view.scale];
+    return [(x - view.x0) * view.scale, curveHeight - (y - view.y0) * view.scale];
   }
   function toWorld(px, py) {
-    const c = curveCanvas();
-    return [px / view.scale + view.x0, (c.clientHeight - py) / view.scale + view.y0];
+    return [px / view.scale + view.x0, (curveHeight - py) / view.scale + view.y0];
   }
   function handleOf(i) {
     if (spec.family === 'hermite') {
@@ -488,7 +502,9 @@
 
   // ------------------------------------------------------------------ basis panel -----------
   const knotAxisHeight = 34;
+  let basisFrame = null; // [lo, hi, width] of the knot axis, fixed while a frame is drawn
   function basisRange() {
+    if (basisFrame) return basisFrame;
     const t = spec.knots && spec.knots.length ? spec.knots : (good ? good.summary.knots : []);
     if (!t.length) return [0, 1];
     const finite = t.filter(Number.isFinite);
@@ -497,8 +513,9 @@
     return [lo, hi];
   }
   function basisX(u) {
-    const b = $('basis'), [lo, hi] = basisRange();
-    return 30 + (u - lo) / (hi - lo) * (b.clientWidth - 60);
+    const [lo, hi] = basisRange();
+    const w = basisFrame ? basisFrame[2] : $('basis').clientWidth;
+    return 30 + (u - lo) / (hi - lo) * (w - 60);
   }
   function basisU(px) {
     const b = $('basis'), [lo, hi] = basisRange();
@@ -517,7 +534,7 @@
   }
 
   // ------------------------------------------------------------------ drawing ---------------
-  const timing = { build: 0, sample: 0, draw: 0 };
+  const timing = { build: 0, sample: 0, length: 0, draw: 0 };
   function prep(canvas) {
     const dpr = window.devicePixelRatio || 1;
     const w = canvas.clientWidth, h = canvas.clientHeight;
@@ -526,6 +543,7 @@
       canvas.height = Math.round(h * dpr);
     }
     const g = canvas.getContext('2d');
+    if (canvas.id === 'curve') curveHeight = h;
     g.setTransform(dpr, 0, 0, dpr, 0, 0);
     g.clearRect(0, 0, w, h);
     return g;
@@ -663,6 +681,16 @@
     const b = $('basis');
     const g = prep(b);
     const w = b.clientWidth, h = b.clientHeight;
+    basisFrame = null;
+    basisFrame = basisRange().concat([w]);
+    try {
+      drawBasisPanel(b, g, w, h);
+    } finally {
+      basisFrame = null;
+    }
+  }
+
+  function drawBasisPanel(b, g, w, h) {
     const top = 14, bottom = h - knotAxisHeight;
     g.fillStyle = '#555';
     if (!good || !isBSplineForm()) {
@@ -743,11 +771,11 @@
     if (!good) return;
     const s = good.summary;
     let html = `<b>${s.form}</b>, degree ${s.degree}, domain [${fmt(s.domain[0])}, ${fmt(s.domain[1])}]`;
-    if (!isFunction() && good.dim === 2) {
-      const a = parse(M.arcLength('[]'));
+    if (good.length) {
+      const a = good.length;
       if (a.ok) html += `<br>length ${a.length.toPrecision(10)} (± ${a.error.toExponential(1)})`;
     }
-    html += `<br>update: build ${timing.build.toFixed(2)} ms, sample ${timing.sample.toFixed(2)} ms, draw ${timing.draw.toFixed(2)} ms`;
+    html += `<br>update: build ${timing.build.toFixed(2)} ms, sample ${timing.sample.toFixed(2)} ms, length ${timing.length.toFixed(2)} ms, draw ${timing.draw.toFixed(2)} ms`;
     $('readout').innerHTML = html;
     const info = good.inspect;
     let act = '';
@@ -852,16 +880,24 @@
     exercises: showExercises,
     // The update path of a drag, timed: move point i by a little, rebuild, sample, draw.
     benchmark(frames, i) {
-      const times = [];
+      const parts = { total: [], build: [], sample: [], draw: [] };
       for (let f = 0; f < frames; ++f) {
         const t0 = performance.now();
         const p = spec.points[i];
         spec.points[i] = [p[0] + (f % 2 ? -0.01 : 0.01), p[1]];
         rebuild();
-        times.push(performance.now() - t0);
+        parts.total.push(performance.now() - t0);
+        for (const k of ['build', 'sample', 'draw']) parts[k].push(timing[k]);
       }
-      times.sort((a, b) => a - b);
-      return { frames, median: times[frames >> 1], p95: times[Math.floor(frames * 0.95)], max: times[frames - 1], last: Object.assign({}, timing) };
+      const median = (v) => { const w = v.slice().sort((a, b) => a - b); return w[w.length >> 1]; };
+      const r = { frames, samples: good.u.length };
+      for (const k in parts) r[k] = median(parts[k]);
+      r.p95 = parts.total.slice().sort((a, b) => a - b)[Math.floor(frames * 0.95)];
+      // the length readout, measured once (it runs after the drag, not in every frame)
+      const t0 = performance.now();
+      parse(M.arcLength('[]'));
+      r.length_once = performance.now() - t0;
+      return r;
     },
     ready: false,
   };

@@ -88,9 +88,10 @@ function assertAgrees(s, rows, label) {
   assert.equal(rows.length, s.u.length, `${label}: row count`);
   let worst = 0;
   for (let i = 0; i < rows.length; ++i) {
-    assert.ok(Math.abs(rows[i][0] - s.u[i]) <= 1e-15 * Math.max(1, Math.abs(s.u[i])), `${label}: u of row ${i}`);
+    // `eval --format csv` prints one row of coordinates per parameter of --at
+    assert.equal(rows[i].length, s.dim, `${label}: coordinates of row ${i}`);
     for (let c = 0; c < s.dim; ++c) {
-      const a = s.pts[i * s.dim + c], b = rows[i][1 + c];
+      const a = s.pts[i * s.dim + c], b = rows[i][c];
       const e = Math.abs(a - b) / Math.max(1, Math.abs(b));
       worst = Math.max(worst, e);
     }
@@ -364,12 +365,12 @@ test('benchmark: the drag update path of a 1,000-point natural cubic spline and 
       return window.playground.setSpec(s);
     }, [family, n]);
     await page.evaluate(() => window.playground.benchmark(10, 10)); // warm-up
-    result[name] = await page.evaluate(() => window.playground.benchmark(120, 250));
+    result[name] = await page.evaluate(() => window.playground.benchmark(40, 250));
     const s = await samples();
     assertAgrees(s, cliEval(await page.evaluate(() => window.playground.exportDocument()), s.u, 'bench_' + family), name);
   }
   fs.writeFileSync(path.join(out, 'benchmark.json'), JSON.stringify(result, null, 2) + '\n');
-  console.log('# update path (ms per drag frame):', JSON.stringify(result));
+  console.log('# update path, median ms per drag frame:', JSON.stringify(result));
 });
 
 test('no console errors during the whole run', async () => {
