@@ -31,15 +31,15 @@ mkdir -p "$out" "$obj/inc"
 ln -sfn /usr/include/nlohmann "$obj/inc/nlohmann"
 ln -sfn /usr/include/fmt "$obj/inc/fmt"
 
-flags=(-std=c++20 -O2 -fexceptions -DFMT_HEADER_ONLY -include web/src/compat.hpp -Iinclude -Iapps/cli -isystem "$obj/inc")
+flags=(-std=c++20 -O2 -fwasm-exceptions -DFMT_HEADER_ONLY -include web/src/compat.hpp -Iinclude -Iapps/cli -isystem "$obj/inc")
 sources=(web/src/bindings.cpp apps/cli/io/input.cpp apps/cli/io/numbers.cpp
   apps/cli/io/points.cpp apps/cli/io/document.cpp)
 objects=()
 for src in "${sources[@]}"; do
   o="$obj/$(echo "$src" | tr / _).o"
   objects+=("$o")
-  # rebuild when the source, a library header or the CLI's io headers are newer
-  if [ ! -f "$o" ] || [ -n "$(find "$src" include apps/cli/io web/src/compat.hpp -newer "$o" -print -quit)" ]; then
+  # rebuild when the source, a library header, the CLI's io headers or this script are newer
+  if [ ! -f "$o" ] || [ -n "$(find "$src" include apps/cli/io web/src/compat.hpp scripts/web.sh -newer "$o" -print -quit)" ]; then
     echo "web.sh: em++ $src"
     nice -n 5 em++ "${flags[@]}" -c "$src" -o "$o" &
   fi
@@ -49,7 +49,7 @@ js="$out/splinekit.js"
 if [ ! -f "$js" ] || [ -n "$(find "${objects[@]}" -newer "$js" -print -quit)" ]; then
   echo "web.sh: linking $js"
   # One file (the wasm inlined) and a classic script: the page also works from file://.
-  nice -n 5 em++ -O2 -fexceptions --bind "${objects[@]}" -o "$js" \
+  nice -n 5 em++ -O2 -fwasm-exceptions --bind "${objects[@]}" -o "$js" \
     -sMODULARIZE=1 -sEXPORT_NAME=createSplinekit -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 \
     -sENVIRONMENT=web,node --closure=0
 fi

@@ -284,7 +284,11 @@ json summary(state& s) {
       const auto x = c.breakpoints();
       r["breakpoints"] = std::vector<double>(x.begin(), x.end());
     }
-    r["continuity"] = continuity_of(c);
+    // the page lists the continuity of curves with few knots; large ones skip the work
+    if (t.size() <= 256 && (!r.contains("breakpoints") || r["breakpoints"].size() <= 256))
+      r["continuity"] = continuity_of(c);
+    else
+      r["continuity"] = json::array();
     if (s.hermite) r["segments"] = s.hermite->segments();
     return r;
   });

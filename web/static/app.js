@@ -290,6 +290,7 @@
   function exportDocument() {
     const r = parse(M.exportDocument());
     if (!r.ok) throw new Error(r.error);
+    $('document').textContent = r.document;
     return r.document;
   }
 
