@@ -127,7 +127,17 @@ std::vector<double> family_knots(const json& spec, std::size_t n, int p) {
   return {kv.values().begin(), kv.values().end()};
 }
 
-curve build_curve(const json& spec, state& s) {
+// The points: from the JSON description, or (when it has none) the flat array passed beside
+// it, two numbers per point ((x, y) for function data too).
+std::vector<double> points_of(const json& spec, std::vector<double> flat) {
+  if (spec.contains("points")) return flat_points(spec, "points", 2);
+  if (flat.size() % 2 != 0)
+    throw splinekit::invalid_input("points: " + std::to_string(flat.size()) +
+                                   " numbers given, not (x, y) pairs");
+  return flat;
+}
+
+curve build_curve(const json& spec, std::vector<double> flat, state& s) {
   const std::string family = spec.at("family").get<std::string>();
   const bool closed = spec.value("closed", false);
   const bool function = family == "pchip" || family == "akima" || family == "makima";
@@ -137,7 +147,7 @@ curve build_curve(const json& spec, state& s) {
   if (closed) s.meta["closed"] = true;
   if (function) {
     // function data: points are (x, y); the curve is y(x), a 1-D piecewise polynomial
-    const auto xy = flat_points(spec, "points", 2);
+    const auto xy = points_of(spec, std::move(flat));
     std::vector<double> x, y;
     for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {
       x.push_back(xy[i]);
@@ -150,7 +160,7 @@ curve build_curve(const json& spec, state& s) {
     return splinekit::makima<double>(xs, ys, 1);
   }
   const std::size_t dim = 2;
-  const auto p = flat_points(spec, "points", dim);
+  const auto p = points_of(spec, std::move(flat));
   const std::span<const double> ps(p);
   const std::size_t n = p.size() / dim;
   if (family == "bspline" || family == "nurbs") {
@@ -297,12 +307,12 @@ json summary(state& s) {
 // ---------------------------------------------------------------- entry points --------------
 
 /// Builds the curve described by `spec_text`; on error the previous curve stays current.
-std::string build(const std::string& spec_text) {
+std::string build_from(const std::string& spec_text, std::vector<double> flat) {
   return guarded([&] {
     auto& s = current();
     state next;
     const json spec = json::parse(spec_text);
-    curve c = build_curve(spec, next);
+    curve c = build_curve(spec, std::move(flat), next);
     s.meta = std::move(next.meta);
     s.hermite = std::move(next.hermite);
     s.dim = std::visit([](const auto& x) { return x.dim(); }, c);
@@ -310,6 +320,14 @@ std::string build(const std::string& spec_text) {
     s.arc.reset();
     return summary(s);
   });
+}
+
+std::string build(const std::string& spec_text) { return build_from(spec_text, {}); }
+
+/// build() with the points as a Float64Array (x0, y0, x1, y1, ...) beside a description
+/// without "points": no JSON for the bulk of the data while dragging.
+std::string build_points(const std::string& spec_text, const emscripten::val& points) {
+  return build_from(spec_text, emscripten::convertJSArrayToNumberVector<double>(points));
 }
 
 /// Samples the current curve at n + 1 equally spaced parameters of its domain into a
@@ -790,6 +808,7 @@ std::string version() { return splinekit::version_string; }
 
 EMSCRIPTEN_BINDINGS(splinekit_playground) {
   emscripten::function("build", &build);
+  emscripten::function("buildPoints", &build_points);
   emscripten::function("sample", &sample);
   emscripten::function("samplePoints", &sample_points);
   emscripten::function("sampleParameters", &sample_parameters);

@@ -74,7 +74,10 @@
     if (spec.family === 'document') {
       r = parse(M.importDocument(importedDocument));
     } else {
-      r = parse(M.build(JSON.stringify(spec)));
+      // the points travel as one Float64Array, the rest as JSON
+      const flat = new Float64Array(2 * spec.points.length);
+      spec.points.forEach((p, i) => { flat[2 * i] = p[0]; flat[2 * i + 1] = p[1]; });
+      r = parse(M.buildPoints(JSON.stringify(spec, (k, v) => (k === 'points' ? undefined : v)), flat));
     }
     const t1 = performance.now();
     if (!r.ok) {
