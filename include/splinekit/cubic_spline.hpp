@@ -9,6 +9,7 @@
 #include <ranges>
 #include <span>
 #include <splinekit/error.hpp>
+#include <splinekit/parameterization.hpp>
 #include <splinekit/point.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
@@ -49,16 +50,9 @@ struct cubic_end {
   }
 };
 
-/// How a parametric curve assigns parameters to its points: t_0 = 0, t_{i+1} = t_i + d_i.
-enum class cubic_parameterization {
-  uniform,       ///< d_i = 1: segment i runs over [i, i + 1], the scope text's u in [0, 1]
-  chord_length,  ///< d_i = |P_{i+1} - P_i| (floating-point Real only)
-  centripetal    ///< d_i = |P_{i+1} - P_i|^(1/2) (floating-point Real only)
-};
-
 }  // namespace splinekit
 
-// The construction (it uses cubic_end and cubic_parameterization above).
+// The construction (it uses cubic_end above and parameterization).
 #include <splinekit/detail/cubic_spline.hpp>  // IWYU pragma: export
 
 namespace splinekit {
@@ -115,7 +109,7 @@ template <scalar Real>
 }
 
 /// The C2 cubic spline curve through points P_0..P_n in `dim` dimensions (flat, dim values
-/// each), at parameters chosen by `kind` (t_0 = 0; not normalized).
+/// each), at parameters chosen by `kind` (curve_parameters: over [0, 1]).
 ///
 /// Guarantees: passes through every point at its parameter; C2 in the parameter; affine
 /// invariant for uniform parameters, invariant under rigid motions for chord-length and
@@ -127,19 +121,19 @@ template <scalar Real>
 ///
 ///     const std::vector<double> p{0, 0, 1, 1, 2, 0};  // three 2-D points
 ///     auto c = splinekit::cubic_spline_curve<double>(p, 2,
-///         splinekit::cubic_parameterization::centripetal);
+///         splinekit::parameterization::centripetal);
 ///
 /// Reference: Lee, "Choosing nodes in parametric curve interpolation", CAD 21 (1989).
 template <scalar Real>
 [[nodiscard]] ppoly<Real> cubic_spline_curve(std::span<const Real> points, std::size_t dim,
-                                             cubic_parameterization kind,
+                                             parameterization kind,
                                              const cubic_end<Real>& left = {},
                                              const cubic_end<Real>& right = {}) {
   return detail::cubic_spline_curve_impl(points, dim, kind, left, right);
 }
 template <scalar Real>
 [[nodiscard]] ppoly<Real> cubic_spline_curve(const std::vector<Real>& points, std::size_t dim,
-                                             cubic_parameterization kind,
+                                             parameterization kind,
                                              const cubic_end<Real>& left = {},
                                              const cubic_end<Real>& right = {}) {
   return cubic_spline_curve(std::span<const Real>(points), dim, kind, left, right);
@@ -149,7 +143,7 @@ template <scalar Real>
 template <point_range R,
           class Real = typename point_traits<std::ranges::range_value_t<R>>::scalar_type>
 requires scalar<Real>
-[[nodiscard]] ppoly<Real> cubic_spline_curve(const R& points, cubic_parameterization kind,
+[[nodiscard]] ppoly<Real> cubic_spline_curve(const R& points, parameterization kind,
                                              const cubic_end<Real>& left = {},
                                              const cubic_end<Real>& right = {}) {
   const auto flat = detail::flatten<Real>(points);

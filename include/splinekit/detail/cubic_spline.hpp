@@ -3,7 +3,7 @@
 // The construction of cubic_spline.hpp: the end-condition checks, the streaming two-pass
 // solve of the non-periodic spline (and, for long inputs, its lanes: cubic_lanes.hpp), the
 // periodic solve, and the parameters of curves. Included by <splinekit/cubic_spline.hpp>
-// after cubic_end and cubic_parameterization, which it uses; not on its own. Not API.
+// after cubic_end, which it uses; not on its own. Not API.
 
 #include <algorithm>
 #include <array>
@@ -20,6 +20,7 @@
 #include <splinekit/detail/tridiagonal.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/parameterization.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
 #include <string_view>
@@ -413,65 +414,15 @@ template <scalar Real>
   return hermite_ppoly(std::move(owned_x), y, std::span<const Real>(s), cols, "cubic_spline");
 }
 
-/// Parameters t_0 = 0 < t_1 < ... of flat points (dim values each), not normalized.
-template <scalar Real>
-[[nodiscard]] std::vector<Real> cubic_curve_parameters(std::span<const Real> points,
-                                                       std::size_t dim,
-                                                       cubic_parameterization kind) {
-  const std::size_t m = points.size() / dim;
-  std::vector<Real> t(m);
-  t[0] = Real(0);
-  for (std::size_t i = 1; i < m; ++i) {
-    if (kind == cubic_parameterization::uniform) {
-      t[i] = from_int<Real>(i);
-      continue;
-    }
-    if constexpr (std::floating_point<Real>) {
-      // Scaled 2-norm, so that huge or tiny coordinates neither overflow nor underflow.
-      Real big(0);
-      for (std::size_t c = 0; c < dim; ++c)
-        big = std::fmax(big, std::fabs(points[i * dim + c] - points[(i - 1) * dim + c]));
-      if (!(big > Real(0)))
-        throw invalid_input(cat("points[", i - 1, "] and points[", i,
-                                "] are the same point; chord-length and centripetal parameters "
-                                "need distinct consecutive points"));
-      Real sum(0);
-      for (std::size_t c = 0; c < dim; ++c) {
-        const Real q = (points[i * dim + c] - points[(i - 1) * dim + c]) / big;
-        sum += q * q;
-      }
-      const Real chord = big * std::sqrt(sum);
-      const Real d = kind == cubic_parameterization::chord_length ? chord : std::sqrt(chord);
-      t[i] = t[i - 1] + d;
-      if (!(t[i] > t[i - 1]) || !std::isfinite(t[i]))
-        throw invalid_input(cat("points[", i - 1, "] and points[", i, "]: the parameter step ", d,
-                                " vanishes or overflows against t = ", t[i - 1]));
-    } else {
-      throw invalid_input(
-          "chord-length and centripetal parameters need square roots: use a floating-point "
-          "scalar, or uniform parameters");
-    }
-  }
-  return t;
-}
-
 /// cubic_spline_curve: the points checked, their parameters, and the spline through them
 /// (`tuning`: the lanes' knobs, as in cubic_spline_impl).
 template <scalar Real>
 [[nodiscard]] ppoly<Real> cubic_spline_curve_impl(std::span<const Real> points, std::size_t dim,
-                                                  cubic_parameterization kind,
+                                                  parameterization kind,
                                                   const cubic_end<Real>& left,
                                                   const cubic_end<Real>& right,
                                                   const cubic_lane_tuning& tuning = {}) {
-  if (dim == 0) throw invalid_input("cubic_spline_curve: dim = 0; points need a coordinate");
-  if (points.size() % dim != 0)
-    throw invalid_input(cat("cubic_spline_curve: points has ", points.size(),
-                            " values, not a multiple of dim = ", dim));
-  if (points.size() / dim < 2)
-    throw invalid_input(
-        cat("cubic_spline_curve needs at least 2 points, got ", points.size() / dim));
-  require_finite_points(points, dim, "points");
-  auto t = cubic_curve_parameters(points, dim, kind);
+  auto t = curve_parameters(points, dim, kind);  // checks the points; over [0, 1]
   const std::span<const Real> tv(t);  // the result's breakpoints: a copy in its own storage
   return cubic_spline_impl(tv, uninit_vector<Real>(t.begin(), t.end()), points, dim, left, right,
                            tuning);
