@@ -178,11 +178,11 @@ curve build_curve(const json& spec, std::vector<double> flat, state& s) {
     s.meta["bc_end"] = bc;
     std::vector<double> q = p;
     if (closed && n > 0) q.insert(q.end(), p.begin(), p.begin() + dim);
-    const std::string k = spec.value("parameterization", std::string("chord"));
+    const std::string k = spec.value("parameterization", std::string("chord_length"));
     s.meta["parameterization"] = k;
-    const auto kind = k == "uniform"       ? splinekit::cubic_parameterization::uniform
-                      : k == "centripetal" ? splinekit::cubic_parameterization::centripetal
-                                           : splinekit::cubic_parameterization::chord_length;
+    const auto kind = k == "uniform"       ? splinekit::parameterization::uniform
+                      : k == "centripetal" ? splinekit::parameterization::centripetal
+                                           : splinekit::parameterization::chord_length;
     return splinekit::cubic_spline_curve<double>(std::span<const double>(q), dim, kind,
                                                  cubic_condition(bc, numbers(spec, "startSlope")),
                                                  cubic_condition(bc, numbers(spec, "endSlope")));
@@ -214,7 +214,7 @@ curve build_curve(const json& spec, std::vector<double> flat, state& s) {
   } else {
     throw splinekit::invalid_input("unknown family '" + family + "'");
   }
-  return s.hermite->pieces();
+  return to_ppoly(*s.hermite);  // found by ADL (a friend of hermite_spline)
 }
 
 // ---------------------------------------------------------------- summaries -----------------
@@ -589,7 +589,7 @@ std::string inspect(double u) {
           levels.push_back(level);
         }
       } else if (s.hermite) {
-        const auto keys = s.hermite->keys();
+        const auto keys = s.hermite->breakpoints();
         std::size_t k =
             static_cast<std::size_t>(std::upper_bound(keys.begin(), keys.end(), u) - keys.begin());
         k = std::clamp<std::size_t>(k, 1, keys.size() - 1) - 1;
@@ -623,7 +623,7 @@ std::string hermite_segment(int k) {
     r["b"] = seg.b;
     r["c"] = seg.c;
     r["d"] = seg.d;
-    const auto keys = h.keys();
+    const auto keys = h.breakpoints();
     r["interval"] = {keys[k], keys[k + 1]};
     using condition = splinekit::segment_condition<rational>;
     json m = json::array();

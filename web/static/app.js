@@ -32,7 +32,7 @@
     }
     if (family === 'cubic') {
       s.bc = 'natural';
-      s.parameterization = 'chord';
+      s.parameterization = 'chord_length';
       s.startSlope = [1, 1];
       s.endSlope = [1, 1];
     }
