@@ -17,11 +17,21 @@ fi
 
 bash scripts/web.sh
 
-if [ ! -x build/release/bin/splinekit ]; then
-  command -v ccache >/dev/null && export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR="$(pwd)"
-  cmake --preset release >/dev/null
-  cmake --build --preset release -j2 --target splinekit_cli
+# The CLI the page is compared with: $SPLINEKIT_CLI, else the ci preset's (built earlier in
+# scripts/test.sh), else the release preset's, built here when missing.
+if [ -z "${SPLINEKIT_CLI:-}" ]; then
+  if [ -x build/ci/bin/splinekit ]; then
+    SPLINEKIT_CLI=$PWD/build/ci/bin/splinekit
+  else
+    if [ ! -x build/release/bin/splinekit ]; then
+      command -v ccache >/dev/null && export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR="$(pwd)"
+      cmake --preset release >/dev/null
+      cmake --build --preset release -j2 --target splinekit_cli
+    fi
+    SPLINEKIT_CLI=$PWD/build/release/bin/splinekit
+  fi
 fi
+export SPLINEKIT_CLI
 
 # playwright-core only (no browser download: the tests drive /usr/bin/chromium)
 if [ ! -f web/node_modules/playwright-core/package.json ] ||
