@@ -36,30 +36,11 @@ std::vector<Real> differentiate(std::vector<Real> c, int k) {
   for (int r = 0; r < k; ++r) {
     if (c.size() <= 1) return {Real(0)};
     std::vector<Real> d(c.size() - 1);
-    for (std::size_t j = 1; j < c.size(); ++j) d[j - 1] = c[j] * detail::from_int<Real>(j);
+    for (std::size_t j = 1; j < c.size(); ++j) d[j - 1] = c[j] * Real(static_cast<int>(j));
     c = std::move(d);
   }
   while (c.size() > 1 && c.back() == Real(0)) c.pop_back();
   return c;
-}
-
-template <class Real>
-Real horner(const std::vector<Real>& c, const Real& u) {
-  Real v(0);
-  for (std::size_t j = c.size(); j-- > 0;) v = v * u + c[j];
-  return v;
-}
-
-/// The knot interval k holding u: t_k <= u < t_{k+1}, the last non-empty one closed at its
-/// right end; npos outside [t_0, t_m].
-template <class Real>
-std::size_t knot_interval(const std::vector<Real>& t, const Real& u) {
-  const std::size_t last = detail::last_nonempty(std::span<const Real>(t));
-  if (last >= t.size()) return std::string::npos;  // all knots equal
-  if (u < t.front() || u > t[last + 1]) return std::string::npos;
-  if (u == t[last + 1]) return last;
-  const auto it = std::upper_bound(t.begin(), t.end(), u);
-  return static_cast<std::size_t>(it - t.begin()) - 1;
 }
 
 template <class Real>
@@ -72,7 +53,6 @@ std::string number_list(const std::vector<Real>& v) {
 template <class Real>
 std::string run_typed(const basis_options& o, int p) {
   const auto knots = parse_option_list<Real>(o.knots, "--knots");
-  detail::require_non_decreasing(std::span<const Real>(knots), "knots");
   if (p < 0) throw usage_error(fmt::format("--degree {} must be >= 0", p));
   if (knots.size() < static_cast<std::size_t>(p) + 2)
     throw data_error(
@@ -101,7 +81,6 @@ std::string run_typed(const basis_options& o, int p) {
           i, p, p + 1, i, i + static_cast<std::size_t>(p) + 1, format_number(a), format_number(a),
           format_number(a), mult, p + 1);
     }
-    const std::size_t last = detail::last_nonempty(std::span<const Real>(knots));
     std::string out;
     if (o.format == output_format::json) {
       json_t j;
@@ -141,11 +120,18 @@ std::string run_typed(const basis_options& o, int p) {
           f.push_back(polynomial_text(piece.coefficients));
           width = std::max(width, f.back().size());
         }
+        // Each piece holds the parameters knot_interval() assigns to its interval: [lo, hi)
+        // mostly, closed at the domain's right end t_n and at the last knot, and open at its
+        // left end when it starts at t_n.
+        const std::span<const Real> t(knots);
         for (std::size_t k = 0; k < pieces.size(); ++k) {
-          const bool closed = knots.size() > last && pieces[k].lo == knots[last];
-          out +=
-              fmt::format("  {:<{}}  for {} <= u {} {}\n", f[k], width, format_number(pieces[k].lo),
-                          closed ? "<=" : "<", format_number(pieces[k].hi));
+          const std::size_t own =
+              knot_interval(t, p, (pieces[k].lo + pieces[k].hi) / Real(2));  // inside: its own
+          const bool open_lo = knot_interval(t, p, pieces[k].lo) != own;
+          const bool closed_hi = knot_interval(t, p, pieces[k].hi) == own;
+          out += fmt::format(
+              "  {:<{}}  for {} {} u {} {}\n", f[k], width, format_number(pieces[k].lo),
+              open_lo ? "<" : "<=", closed_hi ? "<=" : "<", format_number(pieces[k].hi));
         }
         out += fmt::format("  {:<{}}  otherwise\n", "0", width);
       }
@@ -154,21 +140,9 @@ std::string run_typed(const basis_options& o, int p) {
   }
   if (o.at.empty()) return {};  // only a plot was asked for
   const auto us = parse_option_list<Real>(o.at, "--at");
-  std::vector<std::vector<polynomial_piece<Real>>> all(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    all[i] = basis_polynomial(std::span<const Real>(knots), p, i);
-    for (auto& piece : all[i]) piece.coefficients = differentiate(piece.coefficients, o.derivative);
-  }
   std::vector<std::vector<Real>> values;
-  for (const auto& u : us) {
-    std::vector<Real> row(count, Real(0));
-    const std::size_t k = knot_interval(knots, u);
-    if (k != std::string::npos)
-      for (std::size_t i = 0; i < count; ++i)
-        for (const auto& piece : all[i])
-          if (piece.lo == knots[k]) row[i] = horner(piece.coefficients, u);
-    values.push_back(std::move(row));
-  }
+  for (const auto& u : us)
+    values.push_back(basis_values(std::span<const Real>(knots), p, u, o.derivative));
   std::string out;
   if (o.format == output_format::json) {
     json_t j;
@@ -212,9 +186,9 @@ void run(const basis_options& o) {
   std::vector<std::pair<std::string, std::string>> outputs;
   if (!o.plot.empty()) {
     const auto knots = parse_option_list<double>(o.knots, "--knots");
-    detail::require_non_decreasing(std::span<const double>(knots), "knots");
-    detail::check_basis_index(knots.size(), p,
-                              o.index >= 0 ? static_cast<std::size_t>(o.index) : 0);
+    // Validates the knots, the degree and the index, as run_typed did for the other outputs.
+    (void)basis_polynomial(std::span<const double>(knots), p,
+                           o.index >= 0 ? static_cast<std::size_t>(o.index) : 0);
     outputs.emplace_back(o.plot, plot_basis_svg(knots, p, o.index, ""));
   }
   if (o.index >= 0 || !o.at.empty()) outputs.emplace_back(o.output, out);

@@ -263,43 +263,18 @@ std::vector<pt> control_points_2d(const curve& c, bool graph) {
   return out;
 }
 
-/// All basis functions of degree p on t as exact-recursion polynomial pieces (polynomial in p,
-/// unlike the Cox-de Boor recursion at each u).
-struct basis_table {
-  std::vector<double> t;
-  std::vector<std::vector<polynomial_piece<double>>> pieces;
-  basis_table(const std::vector<double>& knots, int p) : t(knots) {
-    const std::size_t n = t.size() - static_cast<std::size_t>(p) - 1;
-    for (std::size_t i = 0; i < n; ++i)
-      pieces.push_back(basis_polynomial(std::span<const double>(t), p, i));
-  }
-  /// Values of all functions at u (rational with weights): half-open spans, the last
-  /// non-empty one closed.
-  [[nodiscard]] std::vector<double> row(double u, const std::vector<double>& weights) const {
-    std::vector<double> v(pieces.size(), 0.0);
-    const std::size_t last = detail::last_nonempty(std::span<const double>(t));
-    if (last >= t.size() || u < t.front() || u > t[last + 1]) return v;
-    const std::size_t k =
-        u == t[last + 1]
-            ? last
-            : static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), u) - t.begin()) - 1;
-    double sum = 0;
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      for (const auto& piece : pieces[i])
-        if (piece.lo == t[k]) {
-          double y = 0;
-          for (std::size_t j = piece.coefficients.size(); j-- > 0;)
-            y = y * u + piece.coefficients[j];
-          v[i] = y;
-        }
-      if (!weights.empty()) v[i] *= weights[i];
-      sum += v[i];
-    }
-    if (!weights.empty() && sum > 0)
-      for (auto& x : v) x /= sum;
-    return v;
-  }
-};
+/// Values of all basis functions of degree p on t at u (rational with weights), by the
+/// library's recursion and span rule.
+std::vector<double> basis_row(const std::vector<double>& t, int p, double u,
+                              const std::vector<double>& weights) {
+  auto v = basis_values(std::span<const double>(t), p, u);
+  if (weights.empty()) return v;
+  double sum = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) sum += v[i] *= weights[i];
+  if (sum > 0)
+    for (auto& x : v) x /= sum;
+  return v;
+}
 
 void draw_basis(svg& out, frame f, const std::vector<double>& t, int p, int highlight,
                 const std::vector<double>& weights, double lo, double hi, bool shade_domain) {
@@ -319,10 +294,9 @@ void draw_basis(svg& out, frame f, const std::vector<double>& t, int p, int high
   axes(out, f, true, "u", "");
   constexpr int samples = 400;
   std::vector<std::vector<pt>> curves(n);
-  const basis_table table(t, p);
   for (int s = 0; s <= samples; ++s) {
     const double u = lo + (hi - lo) * s / samples;
-    const auto row = table.row(u, weights);
+    const auto row = basis_row(t, p, u, weights);
     for (std::size_t i = 0; i < n; ++i) curves[i].push_back({u, row[i]});
   }
   for (std::size_t i = 0; i < n; ++i) {

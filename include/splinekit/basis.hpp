@@ -32,43 +32,32 @@ inline void check_basis_index(std::size_t knot_count, int degree, std::size_t i)
                             " knots of degree ", degree, " give functions 0..", count - 1));
 }
 
-/// Index of the last non-empty knot interval [t_k, t_{k+1}) of the whole sequence.
-template <scalar Real>
-[[nodiscard]] std::size_t last_nonempty(std::span<const Real> t) {
-  std::size_t k = t.size() - 1;
-  while (k > 0 && !(t[k - 1] < t[k])) --k;
-  return k == 0 ? t.size() : k - 1;
-}
-
 template <scalar Real>
 [[nodiscard]] Real cox_de_boor(std::span<const Real> t, int p, std::size_t i, const Real& u,
-                               std::size_t closed_span) {
-  if (p == 0) {
-    if (t[i] <= u && u < t[i + 1]) return Real(1);
-    // The last non-empty span is closed at its right end: that is the end of the domain.
-    return (i == closed_span && u == t[i + 1]) ? Real(1) : Real(0);
-  }
+                               std::size_t interval) {
+  // B_{i,0} is the indicator of the knot interval knot_interval() assigns to u.
+  if (p == 0) return i == interval ? Real(1) : Real(0);
   const auto q = static_cast<std::size_t>(p);
   Real value(0);
   // 0/0 := 0: a term whose knot difference is zero multiplies a function that is zero.
   const Real left_den = t[i + q] - t[i];
-  if (left_den != Real(0))
-    value += (u - t[i]) / left_den * cox_de_boor(t, p - 1, i, u, closed_span);
+  if (left_den != Real(0)) value += (u - t[i]) / left_den * cox_de_boor(t, p - 1, i, u, interval);
   const Real right_den = t[i + q + 1] - t[i + 1];
   if (right_den != Real(0))
-    value += (t[i + q + 1] - u) / right_den * cox_de_boor(t, p - 1, i + 1, u, closed_span);
+    value += (t[i + q + 1] - u) / right_den * cox_de_boor(t, p - 1, i + 1, u, interval);
   return value;
 }
 
 }  // namespace detail
 
 /// B_{i,p}(u) by the Cox–de Boor recursion on the raw knot sequence t (the scope text's
-/// formula with order d = p + 1), with 0/0 := 0 and half-open spans [t_k, t_{k+1}). The first
+/// formula with order d = p + 1), with 0/0 := 0 and the spans of knot_interval(). The first
 /// denominator is t_{i+p} - t_i = u_{i+d-1} - u_i as in the standard recursion and in the
-/// scope text's own worked solution; its printed formula's u_{i+d} - u_i is a typo. The last
-/// non-empty span of t is closed on the right. Any finite non-decreasing t is accepted, even
-/// with multiplicities above p + 1 (then functions over the repeated knot are identically 0).
-/// Exponential in p: for curves use basis_functions(). Exact for exact Real.
+/// scope text's own worked solution; its printed formula's u_{i+d} - u_i is a typo. Spans are
+/// half-open [t_k, t_{k+1}) except at the right end of the domain t_n, where the curve's span
+/// to the left is used, and at t_m, the end of the sequence. Any finite non-decreasing t is
+/// accepted, even with multiplicities above p + 1 (then functions over the repeated knot are
+/// identically 0). Exponential in p: for curves use basis_functions(). Exact for exact Real.
 /// @throws invalid_input  for a decreasing or non-finite t, a bad degree or index.
 ///
 ///     std::vector<double> t{0, 1, 2, 3, 4};
@@ -79,7 +68,70 @@ template <scalar Real>
   detail::require_non_decreasing(knots, "knots");
   detail::check_basis_index(knots.size(), degree, index);
   if (!detail::is_finite(u)) throw out_of_domain(detail::cat("u = ", u, " is not finite"));
-  return detail::cox_de_boor(knots, degree, index, u, detail::last_nonempty(knots));
+  return detail::cox_de_boor(knots, degree, index, u, knot_interval(knots, degree, u));
+}
+
+/// The values (or k-th derivatives) of all m - p basis functions B_{0,p}, ..., B_{m-p-1,p} of
+/// a raw knot sequence t_0..t_m at u: out[i] = d^k/du^k B_{i,p}(u). Any finite non-decreasing
+/// t is accepted, as for basis(). The span is knot_interval()'s, the curve's: inside the
+/// domain, sum_i P_i out[i] is the k-th derivative of the B-spline curve at u, t_n included.
+/// Zero outside [t_0, t_m] and for k > p. Computed bottom-up by the Cox–de Boor recursion
+/// on the p + 1 functions that can be non-zero (0/0 := 0), then, for k > 0, by
+/// B'_{i,q} = q (B_{i,q-1} / (t_{i+q} - t_i) - B_{i+1,q-1} / (t_{i+q+1} - t_{i+1})).
+/// No power form is involved, so knots far from zero lose nothing. Exact for exact Real.
+/// O(p^2) after the O(log m) span lookup.
+/// @throws invalid_input  for a decreasing or non-finite t, a bad degree or a negative k.
+/// @throws out_of_domain  for a non-finite u.
+///
+///     std::vector<double> t{0, 0, 0, 1, 1, 1};
+///     auto b = splinekit::basis_values(std::span<const double>(t), 2, 0.5);  // {.25, .5, .25}
+template <scalar Real>
+[[nodiscard]] std::vector<Real> basis_values(std::span<const Real> knots, int degree, const Real& u,
+                                             int derivative = 0) {
+  detail::require_non_decreasing(knots, "knots");
+  detail::check_basis_index(knots.size(), degree, 0);
+  if (derivative < 0)
+    throw invalid_input(detail::cat("derivative order ", derivative, " must be >= 0"));
+  if (!detail::is_finite(u)) throw out_of_domain(detail::cat("u = ", u, " is not finite"));
+  const auto p = static_cast<std::size_t>(degree);
+  const std::size_t count = knots.size() - p - 1;
+  std::vector<Real> out(count, Real(0));
+  const std::size_t k = knot_interval(knots, degree, u);
+  const auto order = static_cast<std::size_t>(derivative);
+  if (k == static_cast<std::size_t>(-1) || order > p) return out;
+  const std::span<const Real> t = knots;
+  // b[j] holds B_{k-q+j,q} (j = 0..q) while q rises; indices below 0 or above m - q - 1 name
+  // functions that do not exist and stay 0.
+  std::vector<Real> b(p + 1, Real(0)), next(p + 1, Real(0));
+  b[0] = Real(1);
+  const auto exists = [&](std::size_t q, std::size_t j) {  // B_{k-q+j,q} is a function of t
+    return k + j >= q && k + j + 1 < t.size();
+  };
+  for (std::size_t q = 1; q <= p; ++q) {
+    const bool values = q + order <= p;  // value recursion, then derivative recursion
+    for (std::size_t j = 0; j <= q; ++j) {
+      next[j] = Real(0);
+      if (!exists(q, j)) continue;
+      const std::size_t i = k + j - q;
+      // B_{i,q-1} is b[j - 1], B_{i+1,q-1} is b[j] (in the previous level's numbering).
+      if (j >= 1) {
+        const Real den = t[i + q] - t[i];
+        if (den != Real(0))
+          next[j] +=
+              values ? (u - t[i]) / den * b[j - 1] : detail::from_int<Real>(q) * b[j - 1] / den;
+      }
+      if (j < q) {
+        const Real den = t[i + q + 1] - t[i + 1];
+        if (den != Real(0))
+          next[j] +=
+              values ? (t[i + q + 1] - u) / den * b[j] : -(detail::from_int<Real>(q) * b[j] / den);
+      }
+    }
+    std::swap(b, next);
+  }
+  for (std::size_t j = 0; j <= p; ++j)
+    if (k + j >= p && k + j - p < count) out[k + j - p] = b[j];
+  return out;
 }
 
 /// All p + 1 basis functions that can be non-zero on span k = t.find_span(u):

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <span>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/knot_span.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
@@ -34,16 +35,16 @@ inline void check_elevation(std::size_t p, std::size_t times) {
             " exceeds the largest elevated degree, max_elevated_degree = ", max_elevated_degree));
 }
 
-/// "inserting knot u N time(s) gives multiplicity M, above degree + 1 = P", for a knot of
-/// multiplicity `have` (the sum have + times is not formed where it would wrap around).
+/// "inserting knot u N time(s) exceeds ...: it has multiplicity H, so at most M more fit", for
+/// a knot of multiplicity `have` and at most `most` = p + 1 (no sum have + times is formed: for
+/// huge counts it wraps around or means nothing).
 template <scalar Real>
 [[nodiscard]] std::string insertion_message(const Real& u, std::size_t times, std::size_t have,
                                             std::size_t most) {
-  if (times > static_cast<std::size_t>(-1) - have)
-    return cat("inserting knot ", u, " ", times,
-               " time(s) gives a multiplicity above degree + 1 = ", most);
-  return cat("inserting knot ", u, " ", times, " time(s) gives multiplicity ", have + times,
-             ", above degree + 1 = ", most);
+  return cat("inserting knot ", u, " ", times,
+             " time(s) exceeds the largest multiplicity, degree + 1 = ", most,
+             ": it has multiplicity ", have, ", so at most ", most - have,
+             " more insertion(s) fit");
 }
 }  // namespace detail
 
@@ -175,12 +176,7 @@ class knot_vector {
   /// non-empty span is returned; below or above the domain the first or last span (for
   /// extrapolation). Callers decide beforehand whether u may lie outside. O(log n).
   [[nodiscard]] std::size_t find_span(const Real& u) const {
-    if (!(u < t_[count()])) return last_span_;
-    const auto first = t_.begin() + static_cast<std::ptrdiff_t>(deg());
-    const auto last = t_.begin() + static_cast<std::ptrdiff_t>(count()) + 1;
-    const auto it = std::upper_bound(first, last, u);
-    if (it == first) return first_span_;
-    return std::max(first_span_, static_cast<std::size_t>(it - t_.begin()) - 1);
+    return detail::span_between(std::span<const Real>(t_), first_span_, last_span_, u);
   }
 
   /// The knot vector with u inserted `times` times.
@@ -244,10 +240,8 @@ class knot_vector {
       throw invalid_input(detail::cat("the knot range knots[0] = ", t_.front(), " to knots[",
                                       t_.size() - 1, "] = ", t_.back(),
                                       " is wider than the largest finite value"));
-    first_span_ = p;
-    while (!(t_[first_span_] < t_[first_span_ + 1])) ++first_span_;
-    last_span_ = n - 1;
-    while (!(t_[last_span_] < t_[last_span_ + 1])) --last_span_;
+    first_span_ = detail::first_nonempty_from(std::span<const Real>(t_), p);
+    last_span_ = detail::last_nonempty_to(std::span<const Real>(t_), n);
   }
 
   std::vector<Real> t_;
@@ -255,5 +249,33 @@ class knot_vector {
   std::size_t first_span_ = 0;
   std::size_t last_span_ = 0;
 };
+
+/// The knot interval k of a raw knot sequence t (any finite non-decreasing values) on which
+/// the basis functions of degree p are evaluated at u: the one rule that basis functions and
+/// curves share. Inside the domain [t_p, t_n] (n = t.size() - p - 1, when t_p < t_n) it is the
+/// curve's span, find_span: t_k <= u < t_{k+1} with p <= k < n, and at u = t_n the last
+/// non-empty span of the domain, so that sum_i P_i B_i(u) is the curve's value there.
+/// Outside the domain, in [t_0, t_m]: the half-open interval holding u, the last non-empty one
+/// closed at t_m. npos (std::size_t(-1)) below t_0, above t_m, for NaN or when all knots are
+/// equal. Only B_{k-p,p}, ..., B_{k,p} can be non-zero at u. O(log m + p); no validation.
+///
+///     std::vector<double> t{0, 1, 2, 3, 4, 5, 6, 7};
+///     splinekit::knot_interval(std::span<const double>(t), 3, 4.0);  // 3: the domain is [3, 4]
+///     splinekit::knot_interval(std::span<const double>(t), 3, 4.5);  // 4
+template <scalar Real>
+[[nodiscard]] std::size_t knot_interval(std::span<const Real> t, int degree, const Real& u) {
+  constexpr auto npos = static_cast<std::size_t>(-1);
+  const std::size_t first = detail::first_nonempty_from(t, 0);
+  const std::size_t last = detail::last_nonempty_to(t, t.size() - 1);
+  if (first >= t.size() || !(u >= t[first]) || !(u <= t[last + 1])) return npos;
+  const auto p = degree < 0 ? std::size_t{0} : static_cast<std::size_t>(degree);
+  if (t.size() > 2 * p + 1) {
+    const std::size_t n = t.size() - p - 1;
+    if (t[p] < t[n] && t[p] <= u && u <= t[n])
+      return detail::span_between(t, detail::first_nonempty_from(t, p),
+                                  detail::last_nonempty_to(t, n), u);
+  }
+  return detail::span_between(t, first, last, u);
+}
 
 }  // namespace splinekit

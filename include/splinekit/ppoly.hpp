@@ -12,6 +12,7 @@
 #include <memory>
 #include <span>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/knot_span.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -116,9 +117,7 @@ class ppoly {
   /// The segment k with x_k <= u < x_{k+1} (the last one at u = x_n; the first or last for
   /// parameters outside, for extrapolation). O(log n).
   [[nodiscard]] std::size_t find_segment(const Real& u) const {
-    const auto it = std::upper_bound(x_.begin(), x_.end(), u);
-    if (it == x_.begin()) return 0;
-    return std::min(static_cast<std::size_t>(it - x_.begin()) - 1, segments() - 1);
+    return detail::span_between(std::span<const Real>(x_), 0, segments() - 1, u);
   }
 
   /// The m-th derivative (m = 0: the value) at u into out[0..dim).

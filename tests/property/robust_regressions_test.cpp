@@ -81,13 +81,16 @@ TEST(robust_regression, remove_knot_within_its_multiplicity) {
 TEST(robust_regression, K3_insert_knot_with_a_huge_count_is_invalid_input) {
   const sk::bspline<double> c(3, {0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4}, {0, 1, 2, 3, 4, 5, 6}, 1);
   EXPECT_THAT(message_of([&] { (void)c.insert_knot(1.5, SIZE_MAX); }),
-              ::testing::HasSubstr("inserting knot 1.5 18446744073709551615 time(s) gives "
-                                   "multiplicity 18446744073709551615, above degree + 1 = 4"));
-  // Knot 1 has multiplicity 1: 1 + SIZE_MAX would wrap to 0.
-  EXPECT_THAT(message_of([&] { (void)c.insert_knot(1.0, SIZE_MAX); }),
-              ::testing::HasSubstr("time(s) gives a multiplicity above degree + 1 = 4"));
+              ::testing::HasSubstr("inserting knot 1.5 18446744073709551615 time(s) exceeds the "
+                                   "largest multiplicity, degree + 1 = 4: it has multiplicity "
+                                   "0, so at most 4 more insertion(s) fit"));
+  // Knot 1 has multiplicity 1: 1 + SIZE_MAX would wrap to 0; no sum appears in the message.
+  const auto wrapped = message_of([&] { (void)c.insert_knot(1.0, SIZE_MAX); });
+  EXPECT_THAT(wrapped, ::testing::HasSubstr("it has multiplicity 1, so at most 3 more"));
+  EXPECT_THAT(wrapped, ::testing::Not(::testing::HasSubstr("multiplicity 0")));
   EXPECT_THAT(message_of([&] { (void)c.insert_knot(1.0, 4); }),
-              ::testing::HasSubstr("gives multiplicity 5, above degree + 1 = 4"));
+              ::testing::HasSubstr("4 time(s) exceeds the largest multiplicity, degree + 1 = 4: "
+                                   "it has multiplicity 1, so at most 3 more insertion(s) fit"));
   EXPECT_THROW((void)c.knots().inserted(1.5, SIZE_MAX), sk::invalid_input);
   const sk::nurbs<double> n(c.knots(), {0, 1, 2, 3, 4, 5, 6}, {1, 2, 1, 2, 1, 2, 1}, 1);
   EXPECT_THROW((void)n.insert_knot(1.5, SIZE_MAX), sk::invalid_input);

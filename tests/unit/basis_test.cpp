@@ -10,6 +10,7 @@
 #include <limits>
 #include <span>
 #include <splinekit/basis.hpp>
+#include <splinekit/bspline.hpp>
 #include <splinekit/knots.hpp>
 #include <splinekit/rational.hpp>
 #include <string>
@@ -123,6 +124,107 @@ TEST(basis_exact, efficient_form_matches_recursion_exactly) {
     EXPECT_EQ(sum, rational(1)) << u.to_string();
     EXPECT_EQ(d[3] + d[4] + d[5], rational(0));  // derivative of the partition of unity
   }
+}
+
+// basis_values: exact against the scope-text recursion and the pieces of basis_polynomial on
+// knots with multiplicities above p + 1, every derivative order, every knot and between.
+TEST(basis_values, exact_mode_equals_the_recursion_and_the_exact_pieces) {
+  const std::vector<rational> kv{0, 0, q(1, 3), q(1, 3), q(1, 3), q(1, 2), 1, 2, 2, 2, 2, 3};
+  const std::span<const rational> t(kv);
+  for (int p = 0; p <= 3; ++p) {
+    const std::size_t count = kv.size() - static_cast<std::size_t>(p) - 1;
+    for (int s = -3; s <= 3 * 24 + 3; ++s) {
+      const rational u = q(s, 24);
+      const auto v = splinekit::basis_values(t, p, u);
+      ASSERT_EQ(v.size(), count);
+      for (std::size_t i = 0; i < count; ++i)
+        EXPECT_EQ(v[i], splinekit::basis(t, p, i, u)) << p << " " << i << " " << u.to_string();
+      for (int k = 1; k <= p + 1; ++k) {
+        const auto d = splinekit::basis_values(t, p, u, k);
+        const std::size_t at = splinekit::knot_interval(t, p, u);
+        for (std::size_t i = 0; i < count; ++i) {
+          // The k-th derivative of the exact piece on the interval knot_interval picks.
+          rational want(0);
+          if (at != static_cast<std::size_t>(-1))
+            for (const auto& piece : splinekit::basis_polynomial(t, p, i))
+              if (piece.lo == kv[at]) {
+                std::vector<rational> c = piece.coefficients;
+                for (int r = 0; r < k; ++r) {
+                  for (std::size_t j = 1; j < c.size(); ++j)
+                    c[j - 1] = c[j] * rational(static_cast<int>(j));
+                  if (!c.empty()) c.pop_back();
+                }
+                for (std::size_t j = c.size(); j-- > 0;) want = want * u + c[j];
+              }
+          EXPECT_EQ(d[i], want) << "p " << p << " k " << k << " i " << i << " u " << u.to_string();
+        }
+      }
+    }
+  }
+}
+
+// Knots far from zero (issue 12: the power form in the global u printed -32 here).
+TEST(basis_values, knots_far_from_zero_keep_their_digits) {
+  std::vector<double> t;
+  for (int i = 0; i <= 7; ++i) t.push_back(1e6 + i);
+  const auto v = splinekit::basis_values(std::span<const double>(t), 3, 1e6 + 3.5);
+  // Uniform cubic B-splines half way through a span: 1/48, 23/48, 23/48, 1/48.
+  ASSERT_EQ(v.size(), 4U);
+  EXPECT_NEAR(v[0], 1.0 / 48, 1e-16);
+  EXPECT_NEAR(v[1], 23.0 / 48, 1e-16);
+  EXPECT_NEAR(v[2], 23.0 / 48, 1e-16);
+  EXPECT_NEAR(v[3], 1.0 / 48, 1e-16);
+}
+
+// The right end t_n of unclamped and partially clamped knots: sum_i P_i B_i^(k)(t_n) is the
+// curve's k-th derivative there (the left-hand limit), and basis() agrees with basis_values.
+TEST(basis_values, right_end_of_the_domain_follows_the_curve) {
+  const std::vector<std::vector<double>> knot_sets{
+      {0, 1, 2, 3, 4, 5, 6, 7},       // unclamped, degree 3: domain [3, 4]
+      {0, 0, 0, 0, 1, 2, 3, 4},       // clamped at the left only
+      {0, 1, 2, 3, 3, 4, 5, 6},       // a double knot inside
+      {0, 1, 2, 3, 4, 4, 4, 5},       // t_n repeated, knots go on past it
+      {-2, -1, 0, 1.5, 2, 2, 2, 2}};  // clamped at the right
+  for (const auto& kv : knot_sets) {
+    const int p = 3;
+    const std::span<const double> t(kv);
+    const std::size_t n = kv.size() - 4;
+    std::vector<double> cp;
+    for (std::size_t i = 0; i < n; ++i) cp.push_back(std::cos(1.7 * static_cast<double>(i)) + 2);
+    const splinekit::bspline<double> curve(p, kv, cp, 1);
+    const double hi = kv[n];
+    for (int k = 0; k <= p; ++k) {
+      const auto b = splinekit::basis_values(t, p, hi, k);
+      double sum = 0;
+      for (std::size_t i = 0; i < n; ++i) sum += cp[i] * b[i];
+      const double want = k == 0 ? curve(hi)[0] : curve.derivative(hi, k)[0];
+      EXPECT_NEAR(sum, want, 1e-12 * (1 + std::abs(want))) << kv[4] << " k = " << k;
+      if (k == 0)
+        for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(b[i], splinekit::basis(t, p, i, hi)) << i;
+    }
+    EXPECT_EQ(splinekit::knot_interval(t, p, hi),
+              splinekit::knot_vector<double>(kv, p).find_span(hi));
+  }
+}
+
+TEST(knot_interval, one_rule_inside_and_outside_the_domain) {
+  const std::vector<double> kv{0, 1, 2, 3, 4, 5, 6, 7};
+  const std::span<const double> t(kv);
+  const auto npos = static_cast<std::size_t>(-1);
+  EXPECT_EQ(splinekit::knot_interval(t, 3, 4.0), 3U);  // t_n: the domain's last span
+  EXPECT_EQ(splinekit::knot_interval(t, 3, 4.5), 4U);
+  EXPECT_EQ(splinekit::knot_interval(t, 3, 3.0), 3U);
+  EXPECT_EQ(splinekit::knot_interval(t, 3, 0.0), 0U);
+  EXPECT_EQ(splinekit::knot_interval(t, 3, 2.0), 2U);  // half-open outside the domain
+  EXPECT_EQ(splinekit::knot_interval(t, 3, 7.0), 6U);  // closed at t_m
+  EXPECT_EQ(splinekit::knot_interval(t, 3, -0.5), npos);
+  EXPECT_EQ(splinekit::knot_interval(t, 3, 7.5), npos);
+  EXPECT_EQ(splinekit::knot_interval(t, 3, std::nan("")), npos);
+  const std::vector<double> flat{1, 1, 1};
+  EXPECT_EQ(splinekit::knot_interval(std::span<const double>(flat), 0, 1.0), npos);
+  const std::vector<double> rep{0, 0, 1, 1, 2, 2};  // degree 1: domain [0, 2]
+  EXPECT_EQ(splinekit::knot_interval(std::span<const double>(rep), 1, 1.0), 3U);
+  EXPECT_EQ(splinekit::knot_interval(std::span<const double>(rep), 1, 2.0), 3U);
 }
 
 TEST(basis_errors, messages_name_the_value_and_index) {

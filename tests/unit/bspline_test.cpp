@@ -212,7 +212,8 @@ TEST(bspline_errors, operations_check_their_arguments) {
   EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.insert_knot(2.5); }),
               HasSubstr("knot to insert 2.5 is outside the domain [0, 2]"));
   EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.insert_knot(1, 3); }),
-              HasSubstr("gives multiplicity 4, above degree + 1 = 3"));
+              HasSubstr("inserting knot 1 3 time(s) exceeds the largest multiplicity, degree + 1 = "
+                        "3: it has multiplicity 1, so at most 2 more insertion(s) fit"));
   EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.split(0); }),
               HasSubstr("split parameter u = 0 must lie strictly inside (0, 2)"));
   EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.remove_knot(0.5, 1, 0.0); }),
