@@ -82,6 +82,7 @@ void register_bench_command(CLI::App& app) {
   sub->add_flag("--json", o->json_t, "print one JSON object per line (the only format)");
   sub->add_flag("--no-flush", o->no_flush, "do not sweep the caches before each repetition");
   sub->add_flag("--list", o->list, "list the cases instead of running them");
+  splinekit::cli::add_document_format_option(sub);
   splinekit::cli::add_output_option(sub, o->output);
   sub->callback([o] { run(*o); });
 }

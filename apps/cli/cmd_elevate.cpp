@@ -40,6 +40,7 @@ void register_elevate_command(CLI::App& app) {
       ->required()
       ->type_name("SPLINE.json");
   sub->add_option("--times,-r", o->times, "raise the degree by R (default 1)")->type_name("R");
+  add_document_format_option(sub);
   add_output_option(sub, o->output);
   sub->callback([o] { run(*o); });
 }

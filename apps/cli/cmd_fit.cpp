@@ -106,6 +106,7 @@ void register_fit_command(CLI::App& app) {
   sub->add_option("--parameterization", o->parameterization,
                   "curve parameters: uniform|chord|centripetal (default chord)")
       ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));
+  add_document_format_option(sub);
   add_output_option(sub, o->output);
   sub->callback([o, sub] {
     o->parameterization_given = sub->count("--parameterization") > 0;

@@ -41,6 +41,7 @@ void register_insert_knot_command(CLI::App& app) {
       ->required()
       ->type_name("U");
   sub->add_option("--times,-r", o->times, "how many times (default 1)")->type_name("R");
+  add_document_format_option(sub);
   add_output_option(sub, o->output);
   sub->callback([o] { run(*o); });
 }

@@ -324,6 +324,7 @@ void register_interpolate_command(CLI::App& app) {
   sub->add_option("--ends", o->ends, "point families' missing neighbour: reflect|duplicate")
       ->check(CLI::IsMember({"reflect", "duplicate"}))
       ->default_str("reflect");
+  add_document_format_option(sub);
   add_output_option(sub, o->output);
   sub->callback([o, sub] {
     o->degree_given = sub->count("--degree") > 0;

@@ -63,6 +63,7 @@ void register_split_command(CLI::App& app) {
   add_number_option(sub, "--at,-u", o->at, "split parameter, strictly inside the domain")
       ->required()
       ->type_name("U");
+  add_document_format_option(sub);
   add_output_option(sub, o->output);
   sub->add_option("--left", o->left, "write the left part's document here")->type_name("FILE");
   sub->add_option("--right", o->right, "write the right part's document here")->type_name("FILE");

@@ -30,6 +30,14 @@ void add_format_option(CLI::App* sub, output_format& f, std::vector<std::string>
                                                : (def == output_format::json ? "json" : "csv"));
 }
 
+void add_document_format_option(CLI::App* sub) {
+  sub->add_option_function<std::string>(
+         "--format", [](const std::string&) {},
+         "output format: json (the only one: the result is a document)")
+      ->check(CLI::IsMember({"json"}))
+      ->default_str("json");
+}
+
 namespace {
 
 template <class Target>

@@ -23,6 +23,11 @@ void add_format_option(CLI::App* sub, output_format& f,
                        std::vector<std::string> allowed = {"text", "json", "csv"},
                        output_format def = output_format::text);
 
+/// Adds `--format json` to a command whose result is a JSON document (interpolate, fit, ...):
+/// json is the only format there, so the option changes nothing, but a script that passes
+/// --format json to every command works with these too.
+void add_document_format_option(CLI::App* sub);
+
 /// Adds a number option read strictly by parse_option_number (finite decimals, exponents and
 /// fractions "1/3"; "nan", "inf", "1e999", "0x10" are usage errors naming the option).
 CLI::Option* add_number_option(CLI::App* sub, const std::string& names, double& target,
