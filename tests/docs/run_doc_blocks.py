@@ -7,8 +7,9 @@
                                           directory, with `splinekit` the CLI binary CLI
   run_doc_blocks.py count PAGE cpp|sh     print how many blocks of that kind would be tested
 
-A ```cpp block that defines `int main(` is compiled as written (inside a namespace of its
-own, and called); any other block is a fragment and becomes the body of a function. Its
+A ```cpp block that defines `int main()` is compiled as written inside a namespace of its
+own, as `void main()` (a main outside the global namespace has no implicit return), and
+called; any other block is a fragment and becomes the body of a function. Its
 #include lines go to the top of the file; a fragment without a splinekit include gets
 <splinekit/splinekit.hpp>. A #line directive maps every compiler message back to PAGE and
 its line. The program runs every block in order and fails naming the block whose code
@@ -77,6 +78,10 @@ def write_cpp(page, out):
         name = f"doc_block_{n}"
         where = f"{rel}:{first}"
         if re.search(r"\bint\s+main\s*\(", text):
+            # A main outside the global namespace has no implicit return 0 (falling off its
+            # end is undefined): it becomes a void function, its `return 0;` a `return;`.
+            text = re.sub(r"\bint(\s+)main(\s*)\(\s*\)", r"void\1main\2()", text)
+            text = re.sub(r"\breturn\s+(0|EXIT_SUCCESS)\s*;", "return;", text)
             bodies.append(f'namespace {name} {{\n#line {first} "{rel}"\n{text}\n}}  // namespace {name}\n')
             calls.append((where, f"{name}::main()"))
         else:
@@ -97,7 +102,7 @@ def write_cpp(page, out):
     main = ["int main() {", "  const char* where = \"\";", "  try {"]
     for where, call in calls:
         main.append(f'    where = "{where}";')
-        main.append(f"    (void){call};" if call.endswith("main()") else f"    {call};")
+        main.append(f"    {call};")
     main += [
         "  } catch (const std::exception& e) {",
         '    std::fprintf(stderr, "%s: the example threw: %s\\n", where, e.what());',
