@@ -83,9 +83,14 @@ template <scalar Real>
   const std::size_t n = points.size() / dim;
   const std::size_t nk = options.closed ? n + 1 : n;
   std::vector<Real> keys(nk, Real(0));
+  // steps[i] = u_i - u_{i-1} as computed, before the running sum rounds it to the scale of
+  // the keys: a step of 1e-6 next to keys near 3 keeps only ~10 digits as a key difference,
+  // and the tangents divide by it (issue 12). The tangents use these steps.
+  std::vector<Real> steps;
   if (alpha == Real(0)) {
     for (std::size_t i = 0; i < nk; ++i) keys[i] = detail::from_int<Real>(i);
   } else if constexpr (std::floating_point<Real>) {
+    steps.assign(nk, Real(0));
     for (std::size_t i = 1; i < nk; ++i) {
       const std::size_t a = i - 1, b = i % n;
       const Real d =
@@ -98,6 +103,7 @@ template <scalar Real>
                         : alpha == Real(0.5) ? std::sqrt(d)
                                              : std::pow(d, alpha);
       keys[i] = keys[i - 1] + step;
+      steps[i] = step;
       if (!(keys[i] > keys[i - 1]))
         throw numerical_error(detail::cat("points[", a, "] and points[", b, "] are ", d,
                                           " apart: the parameter step ", step,
@@ -108,6 +114,11 @@ template <scalar Real>
         "alpha = ", alpha, " needs square roots: use a floating-point type, or alpha = 0"));
   }
   auto nb = detail::make_neighbours(points, dim, std::move(keys), options.closed, options.ends);
+  if (!steps.empty())  // the same neighbours as make_neighbours' key differences, unrounded
+    for (std::size_t k = 0; k < n; ++k) {
+      nb.h_prev[k] = k > 0 ? steps[k] : options.closed ? steps[n] : steps[1];
+      nb.h_next[k] = k + 1 < n ? steps[k + 1] : options.closed ? steps[n] : steps[n - 1];
+    }
   std::vector<Real> m(n * dim);
   for (std::size_t k = 0; k < n; ++k) {
     const Real hm = nb.h_prev[k], hp = nb.h_next[k];
