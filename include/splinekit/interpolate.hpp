@@ -218,6 +218,16 @@ template <scalar Real>
     throw invalid_input(detail::cat("degree ", degree, " needs at least ", p + 1,
                                     " conditions (points + end derivatives), got ", n, " + ", r));
   if (placement == knot_placement::averaging) {
+    // p conditions at one end repeat its parameter p + 1 times in the averaged list, so the
+    // first interior knot would fall on the end and exceed multiplicity p + 1 (a message
+    // about knots the caller never passed): said up front, with what to do instead.
+    if (start >= p || end >= p)
+      throw invalid_input(
+          detail::cat("knot_placement::averaging takes at most degree - 1 = ", p - 1,
+                      " end derivative(s) per end, got ", start, " at the start and ", end,
+                      " at the end for degree ", degree,
+                      ": give fewer, raise the degree, or pass the knots (knot_placement::given, ",
+                      n + r + p + 1, " values)"));
     std::vector<Real> ext;
     ext.reserve(n + r);
     ext.insert(ext.end(), start, x.front());

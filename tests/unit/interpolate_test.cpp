@@ -77,6 +77,28 @@ TEST(interpolate, curve_through_points) {
 
 TEST(interpolate, errors) {
   const std::vector<double> x{0, 1, 2, 3}, y{0, 1, 0, 1};
+  // Issue 19: degree 2 with first and second derivatives at both ends under the default
+  // averaging placement was "knots[0] = 0 has multiplicity 4, above degree + 1 = 3", about
+  // knots the caller never passed; it is said up front, with what to do.
+  try {
+    (void)splinekit::interpolate<double>(
+        x, y, 1, {.degree = 2, .start = {{1, {1}}, {2, {0}}}, .end = {{1, {1}}, {2, {0}}}});
+    FAIL();
+  } catch (const splinekit::invalid_input& e) {
+    EXPECT_THAT(e.what(), HasSubstr("knot_placement::averaging takes at most degree - 1 = 1 end "
+                                    "derivative(s) per end, got 2 at the start and 2 at the end"));
+    EXPECT_THAT(e.what(), HasSubstr("knot_placement::given, 11 values"));
+  }
+  {  // the knots it points to work: clamped ends, interior knots between the data
+    const auto s = splinekit::interpolate<double>(x, y, 1,
+                                                  {.degree = 2,
+                                                   .placement = splinekit::knot_placement::given,
+                                                   .knots = {0, 0, 0, 0.5, 1, 1.5, 2, 2.5, 3, 3, 3},
+                                                   .start = {{1, {1}}, {2, {0}}},
+                                                   .end = {{1, {1}}, {2, {0}}}});
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(s(x[i])[0], y[i], 1e-12);
+    EXPECT_NEAR(s.derivative(0.0, 2)[0], 0.0, 1e-12);
+  }
   try {
     (void)splinekit::interpolate<double>(std::vector<double>{0, 2, 1, 3}, y, 1);
     FAIL();
