@@ -180,15 +180,15 @@ TEST(basis_values, knots_far_from_zero_keep_their_digits) {
 // curve's k-th derivative there (the left-hand limit), and basis() agrees with basis_values.
 TEST(basis_values, right_end_of_the_domain_follows_the_curve) {
   const std::vector<std::vector<double>> knot_sets{
-      {0, 1, 2, 3, 4, 5, 6, 7},       // unclamped, degree 3: domain [3, 4]
-      {0, 0, 0, 0, 1, 2, 3, 4},       // clamped at the left only
-      {0, 1, 2, 3, 3, 4, 5, 6},       // a double knot inside
-      {0, 1, 2, 3, 4, 4, 4, 5},       // t_n repeated, knots go on past it
-      {-2, -1, 0, 1.5, 2, 2, 2, 2}};  // clamped at the right
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9},         // unclamped, degree 3: domain [3, 6]
+      {0, 0, 0, 0, 1, 2, 3, 4, 5, 6},         // clamped at the left only
+      {0, 1, 2, 3, 3, 4, 5, 6, 7, 8},         // a double knot inside
+      {0, 1, 2, 3, 4, 5, 5, 5, 6, 7},         // t_n repeated, knots go on past it
+      {-2, -1, 0, 1.5, 2, 2.5, 3, 3, 3, 3}};  // clamped at the right
   for (const auto& kv : knot_sets) {
     const int p = 3;
     const std::span<const double> t(kv);
-    const std::size_t n = kv.size() - 4;
+    const std::size_t n = kv.size() - 4;  // control points
     std::vector<double> cp;
     for (std::size_t i = 0; i < n; ++i) cp.push_back(std::cos(1.7 * static_cast<double>(i)) + 2);
     const splinekit::bspline<double> curve(p, kv, cp, 1);
@@ -198,7 +198,7 @@ TEST(basis_values, right_end_of_the_domain_follows_the_curve) {
       double sum = 0;
       for (std::size_t i = 0; i < n; ++i) sum += cp[i] * b[i];
       const double want = k == 0 ? curve(hi)[0] : curve.derivative(hi, k)[0];
-      EXPECT_NEAR(sum, want, 1e-12 * (1 + std::abs(want))) << kv[4] << " k = " << k;
+      EXPECT_NEAR(sum, want, 1e-12 * (1 + std::abs(want))) << kv[5] << " k = " << k;
       if (k == 0)
         for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(b[i], splinekit::basis(t, p, i, hi)) << i;
     }

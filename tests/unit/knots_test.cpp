@@ -143,7 +143,8 @@ TYPED_TEST(knots_test, inserted_adds_the_knot_in_order) {
   const splinekit::knot_vector<T> t({0, 0, 1, 2, 2}, 1);
   EXPECT_EQ(t.inserted(T(0.5)).vector(), (std::vector<T>{0, 0, T(0.5), 1, 2, 2}));
   EXPECT_EQ(t.inserted(T(1), 1).multiplicity(T(1)), 2U);
-  EXPECT_THAT(message_of([&] { (void)t.inserted(T(1), 2); }), HasSubstr("multiplicity 3"));
+  EXPECT_THAT(message_of([&] { (void)t.inserted(T(1), 2); }),
+              HasSubstr("it has multiplicity 1, so at most 1 more insertion(s) fit"));
   // Regression: a knot outside the domain was accepted, against the documented contract.
   EXPECT_THAT(message_of([&] { (void)t.inserted(T(5)); }),
               HasSubstr("knot to insert 5 is outside the domain [0, 2]"));
