@@ -98,7 +98,7 @@ class uniform_cubic_spline {
                                       " abscissas and columns = ", columns));
     if (x.size() < 2)
       throw invalid_input(detail::cat("x has ", x.size(), " abscissas; at least 2 are needed"));
-    detail::require_finite(x, "x");
+    detail::require_increasing(x, "x");  // a duplicate or unsorted x is named as such
     n_ = x.size();
     x0_ = x[0];
     hi_ = x[n_ - 1];
@@ -390,8 +390,8 @@ class uniform_cubic_spline {
     const bool nak = left.kind == K::not_a_knot || right.kind == K::not_a_knot;
     const std::size_t need = left.kind == K::periodic ? 3 : 2;
     if (n < need)
-      throw invalid_input(detail::cat("uniform_cubic_spline: ", n, " samples; these end ",
-                                      "conditions need at least ", need));
+      throw invalid_input(detail::cat("uniform_cubic_spline: ", n, n == 1 ? " sample" : " samples",
+                                      " given; these end conditions need at least ", need));
     if (!hi_known) {
       hi_ = x0_ + static_cast<Real>(n - 1) * h_;
       if (!detail::is_finite(hi_))

@@ -248,7 +248,17 @@ TEST(uniform_cubic_spline, bad_input_is_named) {
               }),
               HasSubstr("y[2]"));
   EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, {5.0}); }),
-              HasSubstr("1 samples"));
+              HasSubstr("uniform_cubic_spline: 1 sample given; these end conditions need at "
+                        "least 2"));
+  // A duplicate abscissa is named as a duplicate, not as a grid that is "not equally spaced".
+  EXPECT_THAT(msg([&] {
+                (void)uniform_cubic_spline<double>(std::vector<double>{0, 1, 1, 3}, {0, 1, 2, 3});
+              }),
+              HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)"));
+  EXPECT_THAT(msg([&] {
+                (void)uniform_cubic_spline<double>(std::vector<double>{0, 2, 1, 3}, {0, 1, 2, 3});
+              }),
+              HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)"));
   EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 3); }),
               HasSubstr("not a multiple of columns = 3"));
   EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 0); }),
@@ -276,7 +286,7 @@ TEST(uniform_cubic_spline, bad_input_is_named) {
   EXPECT_THAT(msg([&] {
                 (void)uniform_cubic_spline<double>(std::vector<double>{1, 0}, {1, 2});
               }),
-              HasSubstr("not increasing"));
+              HasSubstr("x[0] = 1 and x[1] = 0 (unsorted)"));
   const uniform_cubic_spline<double> s(0.0, 1.0, y);
   EXPECT_THAT(msg([&] { (void)s(3.5); }), HasSubstr("u = 3.5 is outside the domain [0, 3]"));
   EXPECT_THROW((void)s(std::nan("")), out_of_domain);
