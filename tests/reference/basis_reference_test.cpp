@@ -9,14 +9,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <span>
 #include <splinekit/basis.hpp>
 #include <splinekit/bspline.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
+
+#include "reference_data.hpp"
 
 namespace {
 
@@ -33,24 +33,18 @@ struct reference_case {
 };
 
 std::vector<reference_case> load() {
-  std::ifstream in(std::string(SPLINEKIT_REFERENCE_DIR) + "/basis_scipy.txt");
   std::vector<reference_case> cases;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "case") {
-      std::size_t nk = 0;
+  for (const auto& line : splinekit_test::read_reference("basis_scipy.txt")) {
+    const auto& v = line.values;
+    if (line.tag == "case") {
       cases.emplace_back();
-      s >> cases.back().id >> cases.back().degree >> nk;
-    } else if (tag == "knots") {
-      for (double x; s >> x;) cases.back().knots.push_back(x);
-    } else if (tag == "at") {
-      row r;
-      s >> r.u >> r.order;
-      for (double x; s >> x;) r.values.push_back(x);
-      cases.back().rows.push_back(std::move(r));
+      cases.back().id = static_cast<int>(v.at(0));
+      cases.back().degree = static_cast<int>(v.at(1));
+    } else if (line.tag == "knots") {
+      cases.back().knots = v;
+    } else if (line.tag == "at") {
+      cases.back().rows.push_back(
+          {v.at(0), static_cast<int>(v.at(1)), std::vector<double>(v.begin() + 2, v.end())});
     }
   }
   return cases;
