@@ -14,6 +14,7 @@
 #include <splinekit/bezier_piece.hpp>
 #include <splinekit/detail/form_verbs.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/knot_span.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -155,9 +156,7 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
   /// The segment k with x_k <= u < x_{k+1} (the last one at u = x_n; the first or last for
   /// parameters outside, for extrapolation). O(log n).
   [[nodiscard]] std::size_t find_segment(const Real& u) const {
-    const auto it = std::upper_bound(x_.begin(), x_.end(), u);
-    if (it == x_.begin()) return 0;
-    return std::min(static_cast<std::size_t>(it - x_.begin()) - 1, segments() - 1);
+    return detail::span_between(std::span<const Real>(x_), 0, segments() - 1, u);
   }
 
   /// The k-th derivative (k = 0: the value) at u into out[0..dim), without allocation. At a
