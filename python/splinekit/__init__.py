@@ -1,0 +1,33 @@
+# SPDX-License-Identifier: MIT
+"""splinekit: splines with SciPy's names and conventions, on splinekit's C++ core.
+
+``from splinekit import X`` replaces ``from scipy.interpolate import X`` for BSpline, PPoly,
+CubicSpline, PchipInterpolator, Akima1DInterpolator, make_interp_spline and make_lsq_spline
+(same signatures, values and shapes). splinekit's own families (hermite, cardinal,
+catmull_rom, kochanek_bartels, nurbs, bezier, uniform_cubic) and, on every curve, geometry
+(arc_length, closest_point, curvature, bounding_box, flatten, intersections), conversions
+(to_ppoly, to_bspline, to_scipy), knot operations (insert_knot, refine, split, elevate,
+remove_knot) and the CLI's JSON document (to_json, from_json).
+
+>>> import numpy as np, splinekit
+>>> s = splinekit.make_interp_spline([0, 1, 2, 3, 4], [0, 1, 4, 9, 16])
+>>> float(s(2.5))
+6.25
+"""
+
+from ._core import InvalidInputError, NumericalError, OutOfDomainError
+from ._core import version as __version__
+from ._families import (bezier, cardinal, catmull_rom, hermite, kochanek_bartels, nurbs,
+                        uniform_cubic)
+from ._forms import NURBS, BSpline, Bezier, Curve, PPoly
+from ._interp import (Akima1DInterpolator, CubicSpline, PchipInterpolator, make_interp_spline,
+                      make_lsq_spline)
+from ._json import from_json
+from ._scipy import from_scipy
+
+__all__ = [
+    "BSpline", "PPoly", "NURBS", "Bezier", "Curve", "CubicSpline", "PchipInterpolator",
+    "Akima1DInterpolator", "make_interp_spline", "make_lsq_spline", "hermite", "cardinal",
+    "catmull_rom", "kochanek_bartels", "nurbs", "bezier", "uniform_cubic", "from_json",
+    "from_scipy", "InvalidInputError", "OutOfDomainError", "NumericalError", "__version__",
+]
