@@ -226,8 +226,15 @@ class PPoly(Curve):
         trailing = c.shape[2:]
         k, m = c.shape[:2]
         dim = int(np.prod(trailing)) if trailing else 1
-        asc = np.ascontiguousarray(np.moveaxis(c[::-1].reshape(k, m, dim), 0, 1))
-        core = _core.Curve.from_ppoly(x, asc)
+        cc, xc = c.reshape(k, m, dim), x
+        empty = np.diff(x) == 0
+        if empty.any() and not empty.all():
+            # SciPy allows zero-length intervals (PPoly.from_spline makes them); they are never
+            # selected for evaluation, so the core keeps only the non-empty ones.
+            keep = ~empty
+            cc, xc = cc[:, keep], np.r_[x[:-1][keep], x[-1]]
+        asc = np.ascontiguousarray(np.moveaxis(cc[::-1], 0, 1))
+        core = _core.Curve.from_ppoly(xc, asc)
         self._init_core(core, True if extrapolate is None else extrapolate, trailing, axis)
         self._c = np.ascontiguousarray(c)
         self._x = x

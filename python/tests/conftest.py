@@ -1,0 +1,18 @@
+# SPDX-License-Identifier: MIT
+import numpy as np
+import pytest
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(20261221)
+
+
+def close(a, b, scale, ulps=64):
+    """|a - b| <= ulps * eps * scale everywhere (NaN only where both are NaN)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    assert a.shape == b.shape, (a.shape, b.shape)
+    assert np.array_equal(np.isnan(a), np.isnan(b))
+    ok = ~np.isnan(a)
+    err = np.abs(a[ok] - b[ok]).max(initial=0.0)
+    assert err <= ulps * np.finfo(float).eps * scale, (err, scale)
