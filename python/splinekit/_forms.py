@@ -122,8 +122,18 @@ class Curve:
         """Number of coordinates of a value (the product of the trailing shape)."""
         return self._core.dim
 
-    def _flat_core(self):
-        return self._core
+    @property
+    def degree(self):
+        """Polynomial degree of the pieces."""
+        return self._core.degree
+
+    def breakpoints(self):
+        """The distinct parameters where pieces meet, with the domain's ends."""
+        return self._core.breakpoints()
+
+    def control_points(self):
+        """(n, dim) control points (B-spline forms; Cartesian for NURBS)."""
+        return self._core.control_points()
 
     def arc_length(self, a=None, b=None, tolerance=1e-10, *, full_output=False):
         """Length of the curve over [a, b] (default: the domain), adaptive Gauss-Kronrod.

@@ -108,5 +108,6 @@ inline std::size_t columns_of(const farray& a, const char* name) {
 void bind_forms(py::module_& m);
 void bind_constructors(py::module_& m);
 void bind_geometry(py::module_& m);
+void bind_exact(py::module_& m);
 
 }  // namespace splinekit_py

@@ -98,6 +98,16 @@ py::array_t<real> evaluate(const curve& c, const farray& x, int nu, int policy,
   return result;
 }
 
+// The derivative ppoly: derivative_curve is the vocabulary's name (docs/vocabulary.md), older
+// headers call it derivative_ppoly (a template, so that the test is on a dependent type).
+template <class P>
+P derivative_of(const P& p, int nu) {
+  if constexpr (requires { p.derivative_curve(nu); })
+    return p.derivative_curve(nu);
+  else
+    return p.derivative_ppoly(nu);
+}
+
 template <class F>
 curve map_bspline(const curve& c, const char* what, F&& f) {
   if (const auto* b = std::get_if<bspline_t>(&c.form())) {
@@ -182,7 +192,7 @@ void bind_forms(py::module_& m) {
           [](const curve& c, int nu) {
             if (const auto* p = std::get_if<ppoly_t>(&c.form())) {
               py::gil_scoped_release unlock;
-              return curve(p->derivative_ppoly(nu));
+              return curve(derivative_of(*p, nu));
             }
             if (const auto* b = std::get_if<bspline_t>(&c.form())) {
               py::gil_scoped_release unlock;

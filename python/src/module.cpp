@@ -15,4 +15,5 @@ PYBIND11_MODULE(_core, m) {
   splinekit_py::bind_forms(m);
   splinekit_py::bind_constructors(m);
   splinekit_py::bind_geometry(m);
+  splinekit_py::bind_exact(m);
 }
