@@ -23,9 +23,8 @@ py=/usr/bin/python3  # Debian's interpreter (numpy, scipy); not a pyenv python f
 export CCACHE_BASEDIR="$root"
 dist="$root/build/python-dist"
 venv="$root/build/python-venv"
-rm -rf "$dist" "$venv"  # the meson build dir stays: rebuilds are incremental
-nice -n 5 "$py" -m build --wheel --no-isolation --outdir "$dist" \
-  -C builddir="$root/build/python-meson" python/ >"$root/build/python-wheel.log" 2>&1 ||
+rm -rf "$dist" "$venv"
+nice -n 5 "$py" -m build --wheel --no-isolation --outdir "$dist" python/ >"$root/build/python-wheel.log" 2>&1 ||
   { tail -40 "$root/build/python-wheel.log"; echo "test-python: wheel build failed"; exit 1; }
 "$py" -m venv --system-site-packages "$venv"
 "$venv/bin/pip" install --no-index --no-deps --quiet "$dist"/splinekit-*.whl

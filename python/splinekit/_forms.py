@@ -189,7 +189,16 @@ class Curve:
         return to_scipy(self)
 
     def __copy__(self):
-        return self  # immutable
+        # A new object sharing the (immutable) compiled curve and arrays; its attributes
+        # (extrapolate, axis) can then be changed independently.
+        new = self.__class__.__new__(self.__class__)
+        for klass in type(self).__mro__:
+            for name in getattr(klass, "__slots__", ()):
+                if hasattr(self, name):
+                    setattr(new, name, getattr(self, name))
+        if hasattr(self, "__dict__"):
+            new.__dict__.update(self.__dict__)
+        return new
 
     def __deepcopy__(self, memo):
         return self._clone()

@@ -1,6 +1,13 @@
 # SPDX-License-Identifier: MIT
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, settings
+
+# Arrays of floats make large examples; on a loaded shared machine generation is also slow.
+# Neither says anything about the code under test.
+settings.register_profile("splinekit", deadline=None, suppress_health_check=[
+    HealthCheck.data_too_large, HealthCheck.too_slow, HealthCheck.filter_too_much])
+settings.load_profile("splinekit")
 
 
 @pytest.fixture

@@ -16,8 +16,7 @@ import splinekit as sk
 
 # values near the underflow range are refused by the core (NumericalError: coefficients
 # would underflow), a documented difference from SciPy; the round trips use normal values.
-finite = st.floats(-1e6, 1e6, allow_nan=False, allow_infinity=False, width=64).filter(
-    lambda v: v == 0 or abs(v) > 1e-200)
+finite = st.one_of(st.just(0.0), st.floats(1e-200, 1e6), st.floats(-1e6, -1e-200))
 
 
 @st.composite
@@ -87,6 +86,9 @@ def test_pickle_and_copy(d):
         for back in [pickle.loads(pickle.dumps(c)), copy.copy(c), copy.deepcopy(c)]:
             same(c, back, xs)
     c = sk.CubicSpline(x, y)
+    d = copy.copy(c)
+    d.extrapolate = False
+    assert c.extrapolate is True and np.isnan(d(x[-1] + 1.0)) and np.isfinite(c(x[-1] + 1.0))
     # compact: the coefficients and breakpoints, nothing more (8 bytes per number + framing)
     assert len(pickle.dumps(c, protocol=5)) < 8 * (c.c.size + c.x.size) + 600
 
