@@ -11,31 +11,11 @@ namespace splinekit_py {
 
 namespace {
 
-// An end condition from the package: kind 0 not-a-knot, 1 natural, 2 first derivative,
-// 3 second derivative, 4 periodic; values one per column (empty: zero).
-sk::cubic_end<real> cubic_end_of(int kind, const farray& values) {
-  auto v = to_vector(values);
-  switch (kind) {
-    case 0:
-      return sk::cubic_end<real>::not_a_knot();
-    case 1:
-      return sk::cubic_end<real>::natural();
-    case 2:
-      return sk::cubic_end<real>::first_derivative(std::move(v));
-    case 3:
-      return sk::cubic_end<real>::second_derivative(std::move(v));
-    case 4:
-      return sk::cubic_end<real>::periodic();
-    default:
-      throw py::value_error("unknown end condition kind " + std::to_string(kind));
-  }
-}
-
 curve cubic(const farray& x, const farray& y, int left_kind, const farray& left_values,
             int right_kind, const farray& right_values) {
   const std::size_t cols = columns_of(y, "y");
-  const auto left = cubic_end_of(left_kind, left_values);
-  const auto right = cubic_end_of(right_kind, right_values);
+  const auto left = cubic_end_of(left_kind, to_vector(left_values));
+  const auto right = cubic_end_of(right_kind, to_vector(right_values));
   py::gil_scoped_release unlock;
   return curve(sk::cubic_spline<real>(to_span(x), to_span(y), cols, left, right));
 }

@@ -105,6 +105,26 @@ inline std::size_t columns_of(const farray& a, const char* name) {
   return static_cast<std::size_t>(a.shape(1));
 }
 
+// A cubic end condition from the package's code: 0 not-a-knot, 1 natural, 2 first derivative,
+// 3 second derivative, 4 periodic; values one per column (empty: zero).
+template <class R>
+sk::cubic_end<R> cubic_end_of(int kind, std::vector<R> values) {
+  switch (kind) {
+    case 0:
+      return sk::cubic_end<R>::not_a_knot();
+    case 1:
+      return sk::cubic_end<R>::natural();
+    case 2:
+      return sk::cubic_end<R>::first_derivative(std::move(values));
+    case 3:
+      return sk::cubic_end<R>::second_derivative(std::move(values));
+    case 4:
+      return sk::cubic_end<R>::periodic();
+    default:
+      throw py::value_error("unknown end condition kind " + std::to_string(kind));
+  }
+}
+
 void bind_forms(py::module_& m);
 void bind_constructors(py::module_& m);
 void bind_geometry(py::module_& m);

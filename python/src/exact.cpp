@@ -33,24 +33,6 @@ py::tuple ppoly_text(const qppoly& p) {
   return py::make_tuple(text_of(p.breakpoints()), text_of(p.coefficients()), p.order(), p.dim());
 }
 
-sk::cubic_end<q> end_of(int kind, const strings& values) {
-  auto v = parse_all(values);
-  switch (kind) {
-    case 0:
-      return sk::cubic_end<q>::not_a_knot();
-    case 1:
-      return sk::cubic_end<q>::natural();
-    case 2:
-      return sk::cubic_end<q>::first_derivative(std::move(v));
-    case 3:
-      return sk::cubic_end<q>::second_derivative(std::move(v));
-    case 4:
-      return sk::cubic_end<q>::periodic();
-    default:
-      throw py::value_error("unknown end condition kind " + std::to_string(kind));
-  }
-}
-
 sk::point_spline_options<q> options(bool closed) {
   sk::point_spline_options<q> o;
   o.closed = closed;
@@ -80,7 +62,8 @@ void bind_exact(py::module_& m) {
                            const strings& lv, int rk, const strings& rv) {
     const auto xv = parse_all(x), yv = parse_all(y);
     return ppoly_text(sk::cubic_spline<q>(std::span<const q>(xv), std::span<const q>(yv), cols,
-                                          end_of(lk, lv), end_of(rk, rv)));
+                                          cubic_end_of(lk, parse_all(lv)),
+                                          cubic_end_of(rk, parse_all(rv))));
   });
   e.def("hermite", [](const strings& points, const strings& tangents, std::size_t dim) {
     const auto p = parse_all(points), d = parse_all(tangents);
