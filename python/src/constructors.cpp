@@ -76,14 +76,14 @@ curve hermite(const farray& points, const farray& tangents, std::optional<farray
   if (keys) o.keys = to_vector(*keys);
   o.closed = closed;
   py::gil_scoped_release unlock;
-  return curve(sk::hermite_spline<real>(to_span(points), to_span(tangents), dim, o).pieces());
+  return curve(pieces_of(sk::hermite_spline<real>(to_span(points), to_span(tangents), dim, o)));
 }
 
 curve cardinal(const farray& points, real tension, std::optional<farray> keys, bool closed) {
   const std::size_t dim = columns_of(points, "points");
   const auto o = point_options(keys, closed);
   py::gil_scoped_release unlock;
-  return curve(sk::cardinal<real>(to_span(points), dim, tension, o).pieces());
+  return curve(pieces_of(sk::cardinal<real>(to_span(points), dim, tension, o)));
 }
 
 curve catmull_rom(const farray& points, real alpha, bool closed) {
@@ -92,7 +92,7 @@ curve catmull_rom(const farray& points, real alpha, bool closed) {
   o.alpha = alpha;
   o.closed = closed;
   py::gil_scoped_release unlock;
-  return curve(sk::catmull_rom<real>(to_span(points), dim, o).pieces());
+  return curve(pieces_of(sk::catmull_rom<real>(to_span(points), dim, o)));
 }
 
 curve kochanek_bartels(const farray& points, const farray& tension, const farray& continuity,
@@ -100,9 +100,8 @@ curve kochanek_bartels(const farray& points, const farray& tension, const farray
   const std::size_t dim = columns_of(points, "points");
   const auto o = point_options(keys, closed);
   py::gil_scoped_release unlock;
-  return curve(sk::kochanek_bartels<real>(to_span(points), dim, to_span(tension),
-                                          to_span(continuity), to_span(bias), o)
-                   .pieces());
+  return curve(pieces_of(sk::kochanek_bartels<real>(to_span(points), dim, to_span(tension),
+                                                    to_span(continuity), to_span(bias), o)));
 }
 
 }  // namespace

@@ -125,6 +125,12 @@ sk::cubic_end<R> cubic_end_of(int kind, std::vector<R> values) {
   }
 }
 
+// The ppoly inside a Hermite-family spline (to_ppoly is found by argument-dependent lookup).
+template <class H>
+auto pieces_of(H&& h) {
+  return to_ppoly(std::forward<H>(h));
+}
+
 void bind_forms(py::module_& m);
 void bind_constructors(py::module_& m);
 void bind_geometry(py::module_& m);

@@ -68,29 +68,28 @@ void bind_exact(py::module_& m) {
   e.def("hermite", [](const strings& points, const strings& tangents, std::size_t dim) {
     const auto p = parse_all(points), d = parse_all(tangents);
     return ppoly_text(
-        sk::hermite_spline<q>(std::span<const q>(p), std::span<const q>(d), dim).pieces());
+        pieces_of(sk::hermite_spline<q>(std::span<const q>(p), std::span<const q>(d), dim)));
   });
-  e.def("cardinal", [](const strings& points, std::size_t dim, const std::string& tension,
-                       bool closed) {
-    const auto p = parse_all(points);
-    return ppoly_text(
-        sk::cardinal<q>(std::span<const q>(p), dim, q::parse(tension), options(closed)).pieces());
-  });
+  e.def("cardinal",
+        [](const strings& points, std::size_t dim, const std::string& tension, bool closed) {
+          const auto p = parse_all(points);
+          return ppoly_text(pieces_of(
+              sk::cardinal<q>(std::span<const q>(p), dim, q::parse(tension), options(closed))));
+        });
   e.def("catmull_rom",
         [](const strings& points, std::size_t dim, const std::string& alpha, bool closed) {
           const auto p = parse_all(points);
           sk::catmull_rom_options<q> o;
           o.alpha = q::parse(alpha);
           o.closed = closed;
-          return ppoly_text(sk::catmull_rom<q>(std::span<const q>(p), dim, o).pieces());
+          return ppoly_text(pieces_of(sk::catmull_rom<q>(std::span<const q>(p), dim, o)));
         });
   e.def("kochanek_bartels", [](const strings& points, std::size_t dim, const strings& t,
                                const strings& c, const strings& b, bool closed) {
     const auto p = parse_all(points), tv = parse_all(t), cv = parse_all(c), bv = parse_all(b);
-    return ppoly_text(sk::kochanek_bartels<q>(std::span<const q>(p), dim, std::span<const q>(tv),
-                                              std::span<const q>(cv), std::span<const q>(bv),
-                                              options(closed))
-                          .pieces());
+    return ppoly_text(pieces_of(
+        sk::kochanek_bartels<q>(std::span<const q>(p), dim, std::span<const q>(tv),
+                                std::span<const q>(cv), std::span<const q>(bv), options(closed))));
   });
 }
 
