@@ -126,10 +126,10 @@ class hermite_spline : public detail::form_verbs<hermite_spline<Real>, Real> {
   }
   /// The piecewise polynomial inside (breakpoints = keys, local variable s = u - u_k): the
   /// same curve exactly, as a copy (moved out of a temporary).
-  [[nodiscard]] friend ppoly<Real> to_ppoly(const hermite_spline& h) { return h.pieces_; }
-  [[nodiscard]] friend ppoly<Real> to_ppoly(hermite_spline&& h) noexcept {
-    return std::move(h.pieces_);
-  }
+  template <scalar R>
+  friend ppoly<R> to_ppoly(const hermite_spline<R>& h);
+  template <scalar R>
+  friend ppoly<R> to_ppoly(hermite_spline<R>&& h) noexcept;
 
   /// Segment k in the scope text's form Q(v) = a v^3 + b v^2 + c v + d on the local v in
   /// [0, 1] (v = (u - u_k) / h): end tangents h times the d/du tangents, through the scope
@@ -249,5 +249,16 @@ class hermite_spline : public detail::form_verbs<hermite_spline<Real>, Real> {
   std::vector<Real> p_, in_, out_;  // per breakpoint, dim values each
   ppoly<Real> pieces_;
 };
+
+// Conversions (friends of the class, declared there: found by qualified lookup too).
+template <scalar Real>
+[[nodiscard]] ppoly<Real> to_ppoly(const hermite_spline<Real>& h) {
+  return h.pieces_;
+}
+
+template <scalar Real>
+[[nodiscard]] ppoly<Real> to_ppoly(hermite_spline<Real>&& h) noexcept {
+  return std::move(h.pieces_);
+}
 
 }  // namespace splinekit

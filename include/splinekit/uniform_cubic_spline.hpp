@@ -197,39 +197,12 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
 
   /// The same spline as a B-spline of degree 3 with the uniform knots x0 + (j - 3) h,
   /// j = 0 .. n + 5 (domain [x0, x0 + (n - 1) h]; the knots as computed in Real).
-  [[nodiscard]] friend bspline<Real> to_bspline(const uniform_cubic_spline& s) {
-    std::vector<Real> knots(s.n_ + 6);
-    for (std::size_t j = 0; j < knots.size(); ++j)
-      knots[j] = s.x0_ + (static_cast<Real>(j) - Real(3)) * s.h_;
-    knots[s.n_ + 2] = s.hi_;  // the domain's end exactly (from abscissas: not x0 + (n-1) h)
-    return bspline<Real>(3, std::move(knots), std::vector<Real>(s.coef_.begin(), s.coef_.end()),
-                         s.cols_);
-  }
+  template <std::floating_point R>
+  friend bspline<R> to_bspline(const uniform_cubic_spline<R>& s);
   /// The same spline as piecewise cubics on the breakpoints x0 + k h (the last one the
   /// domain's end), coefficients from the B-spline coefficients in closed form.
-  [[nodiscard]] friend ppoly<Real> to_ppoly(const uniform_cubic_spline& s) {
-    // locals without the members' trailing _ (Clang's -Wshadow counts a friend's locals)
-    const std::size_t n = s.n_, cols = s.cols_;
-    const Real x0 = s.x0_, h = s.h_, hi = s.hi_;
-    const auto& coef = s.coef_;
-    std::vector<Real> x(n), a((n - 1) * 4 * cols);
-    for (std::size_t k = 0; k < n; ++k) x[k] = x0 + static_cast<Real>(k) * h;
-    x[n - 1] = hi;
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-      // the local variable is s = u - x_k, f = s / h
-      const Real hk = h;
-      for (std::size_t c = 0; c < cols; ++c) {
-        const Real* p = coef.data() + k * cols + c;
-        const Real p0 = p[0], p1 = p[cols], p2 = p[2 * cols], p3 = p[3 * cols];
-        Real* r = a.data() + k * 4 * cols + c;
-        r[0] = (p0 + Real(4) * p1 + p2) / Real(6);
-        r[cols] = (p2 - p0) / (Real(2) * hk);
-        r[2 * cols] = (p0 - Real(2) * p1 + p2) / (Real(2) * hk * hk);
-        r[3 * cols] = (p3 - p0 + Real(3) * (p1 - p2)) / (Real(6) * hk * hk * hk);
-      }
-    }
-    return ppoly<Real>(std::move(x), std::move(a), 4, cols);
-  }
+  template <std::floating_point R>
+  friend ppoly<R> to_ppoly(const uniform_cubic_spline<R>& s);
 
  private:
   // u[begin, end) into out (indices into both; errors name them), one thread.
@@ -305,5 +278,41 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
   std::size_t n_ = 0, cols_ = 1;
   detail::uninit_vector<Real> coef_;  // every value written by build
 };
+
+// Conversions (friends of the class, declared there: found by qualified lookup too).
+template <std::floating_point Real>
+[[nodiscard]] bspline<Real> to_bspline(const uniform_cubic_spline<Real>& s) {
+  std::vector<Real> knots(s.n_ + 6);
+  for (std::size_t j = 0; j < knots.size(); ++j)
+    knots[j] = s.x0_ + (static_cast<Real>(j) - Real(3)) * s.h_;
+  knots[s.n_ + 2] = s.hi_;  // the domain's end exactly (from abscissas: not x0 + (n-1) h)
+  return bspline<Real>(3, std::move(knots), std::vector<Real>(s.coef_.begin(), s.coef_.end()),
+                       s.cols_);
+}
+
+template <std::floating_point Real>
+[[nodiscard]] ppoly<Real> to_ppoly(const uniform_cubic_spline<Real>& s) {
+  // locals without the members' trailing _ (Clang's -Wshadow counts a friend's locals)
+  const std::size_t n = s.n_, cols = s.cols_;
+  const Real x0 = s.x0_, h = s.h_, hi = s.hi_;
+  const auto& coef = s.coef_;
+  std::vector<Real> x(n), a((n - 1) * 4 * cols);
+  for (std::size_t k = 0; k < n; ++k) x[k] = x0 + static_cast<Real>(k) * h;
+  x[n - 1] = hi;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    // the local variable is s = u - x_k, f = s / h
+    const Real hk = h;
+    for (std::size_t c = 0; c < cols; ++c) {
+      const Real* p = coef.data() + k * cols + c;
+      const Real p0 = p[0], p1 = p[cols], p2 = p[2 * cols], p3 = p[3 * cols];
+      Real* r = a.data() + k * 4 * cols + c;
+      r[0] = (p0 + Real(4) * p1 + p2) / Real(6);
+      r[cols] = (p2 - p0) / (Real(2) * hk);
+      r[2 * cols] = (p0 - Real(2) * p1 + p2) / (Real(2) * hk * hk);
+      r[3 * cols] = (p3 - p0 + Real(3) * (p1 - p2)) / (Real(6) * hk * hk * hk);
+    }
+  }
+  return ppoly<Real>(std::move(x), std::move(a), 4, cols);
+}
 
 }  // namespace splinekit

@@ -381,3 +381,24 @@ TEST(Vocabulary, OneWordingPerRule) {
 }
 
 }  // namespace
+
+// The conversions of hermite_spline and uniform_cubic_spline are reachable by qualified name
+// (they were hidden friends, found by argument-dependent lookup only), on lvalues and on
+// temporaries, and give the same curve as unqualified calls.
+TEST(Vocabulary, ConversionsOfHermiteAndUniformByQualifiedName) {
+  const auto he = sk::catmull_rom(std::vector<double>{0, 0, 1, 2, 3, 1, 5, 2}, 2);
+  const sk::uniform_cubic_spline<double> un{0.0, 0.5, std::vector<double>{0, 1, 0, -1, 0, 2}};
+  const sk::ppoly<double> hp = sk::to_ppoly(he);
+  const sk::ppoly<double> hm =
+      sk::to_ppoly(sk::catmull_rom(std::vector<double>{0, 0, 1, 2, 3, 1, 5, 2}, 2));
+  const sk::ppoly<double> up = sk::to_ppoly(un);
+  const sk::bspline<double> ub = sk::to_bspline(un);
+  for (const double u : {0.0, 0.4, 1.0, 1.7, 3.0}) {
+    EXPECT_EQ(hp(u), he(u)) << "u = " << u;
+    EXPECT_EQ(hm(u), he(u)) << "u = " << u;
+  }
+  for (const double u : {0.0, 0.3, 1.1, 2.5}) {
+    EXPECT_NEAR(up(u)[0], un.value(u), 1e-14) << "u = " << u;
+    EXPECT_NEAR(ub(u)[0], un.value(u), 1e-14) << "u = " << u;
+  }
+}
