@@ -199,8 +199,9 @@ TEST(basis_values, right_end_of_the_domain_follows_the_curve) {
       for (std::size_t i = 0; i < n; ++i) sum += cp[i] * b[i];
       const double want = k == 0 ? curve(hi)[0] : curve.derivative(hi, k)[0];
       EXPECT_NEAR(sum, want, 1e-12 * (1 + std::abs(want))) << kv[5] << " k = " << k;
-      if (k == 0)
+      if (k == 0) {
         for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(b[i], splinekit::basis(t, p, i, hi)) << i;
+      }
     }
     EXPECT_EQ(splinekit::knot_interval(t, p, hi),
               splinekit::knot_vector<double>(kv, p).find_span(hi));
