@@ -131,7 +131,12 @@ class bspline : public detail::form_verbs<bspline<Real>, Real> {
   void derivatives(Real u, int n, std::span<Real> out, boundary b = boundary::error) const {
     const std::size_t nn = detail::derivative_order(n);
     detail::require_output(out, nn + 1, dim_);
-    derivatives_at(detail::resolve_parameter(u, domain(), b), nn, out);
+    u = detail::resolve_parameter(u, domain(), b);
+    derivatives_at(u, nn, out);
+    // order 0 by de Boor, as s(u) and derivative(u, 0) compute it: the same bits everywhere
+    thread_local std::vector<Real> work;
+    detail::de_boor(t_, std::span<const Real>(cp_), dim_, t_.find_span(u), u, out.first(dim_),
+                    work);
   }
 
   /// The derivative as a curve of degree p - 1 on the knots without their first and last
