@@ -139,7 +139,7 @@ TEST(catmull_rom_property, segments_match_the_exact_pyramid_whatever_the_chord_r
       const double d = std::hypot(p[2 * i] - p[2 * i - 2], p[2 * i + 1] - p[2 * i - 1]);
       key.push_back(key.back() + rational::from_double(std::pow(d, alpha)));
     }
-    const auto keys = s.keys();
+    const auto keys = s.breakpoints();
     for (std::size_t k = 1; k + 2 < n; ++k) {  // interior segments: all four points are data
       const rational* t = &key[k - 1];
       for (int f = 0; f <= 8; ++f) {
