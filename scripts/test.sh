@@ -67,6 +67,9 @@ wanted() { [[ -z ${SPLINEKIT_PHASES:-} || " $SPLINEKIT_PHASES " == *" $1 "* ]]; 
 
 phase setup
 bash scripts/setup.sh
+# ccache keys on relative paths below the checkout, so a clone in another folder hits the
+# cache that an earlier run on this machine filled
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 
 if wanted format; then
   phase format
