@@ -95,7 +95,11 @@ class gallery {
            "<code>splinekit plot</code> from the bundled examples (examples/data), and the "
            "scope text's exercises computed in exact rational arithmetic. Made by "
            "<code>splinekit gallery</code>, version " +
-           std::string(version_string) + ".</p>\n<h2>Families</h2><div class=\"grid\">\n" +
+           std::string(version_string) +
+           ".</p>\n<p>Every family live under the mouse, computed by the same core compiled to "
+           "WebAssembly: the <a href=\"../build/web/index.html\">playground</a> "
+           "(<code>bash scripts/web.sh</code> builds it into <code>build/web/</code>; "
+           "docs/playground.md).</p>\n<h2>Families</h2><div class=\"grid\">\n" +
            figures_ + "</div>\n<h2>The scope text's exercises, exactly</h2>\n" + exercises_ +
            "</body></html>\n";
   }
