@@ -34,4 +34,27 @@ set +e
 rc=$?
 set -e
 if ((rc == 5)); then echo "test-python: no tests were collected"; exit 1; fi
-exit $rc
+((rc == 0)) || exit $rc
+
+# The other documented install path: pip straight from the source tree (no wheel file), into
+# a venv of its own; a smoke check that the installed module imports and agrees with SciPy.
+# SPLINEKIT_PY_PIP_PATH=0 skips it (it compiles the module a second time).
+if [[ ${SPLINEKIT_PY_PIP_PATH:-1} != 0 ]]; then
+  venv2="$root/build/python-venv-pip"
+  rm -rf "$venv2"
+  "$py" -m venv --system-site-packages "$venv2"
+  (cd "$root" && nice -n 5 "$venv2/bin/pip" install --no-build-isolation --no-index --no-deps \
+    --quiet python/) >"$root/build/python-pip.log" 2>&1 ||
+    { tail -40 "$root/build/python-pip.log"; echo "test-python: pip install python/ failed"; exit 1; }
+  "$venv2/bin/python" - <<'PY'
+import numpy as np, scipy.interpolate as si, splinekit
+x = np.linspace(-3.0, 7.0, 41); y = np.sin(x) * 1e3 + 2e5
+for bc in ("not-a-knot", "natural", "clamped", "periodic"):
+    yy = y.copy()
+    if bc == "periodic": yy[-1] = yy[0]
+    u = np.linspace(-3.0, 7.0, 1001)
+    a, b = splinekit.CubicSpline(x, yy, bc_type=bc)(u), si.CubicSpline(x, yy, bc_type=bc)(u)
+    assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b)), bc
+print("test-python: pip install --no-build-isolation python/ works (", splinekit.__file__, ")")
+PY
+fi
