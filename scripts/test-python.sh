@@ -24,6 +24,7 @@ export CCACHE_BASEDIR="$root"
 dist="$root/build/python-dist"
 venv="$root/build/python-venv"
 rm -rf "$dist" "$venv"
+mkdir -p "$root/build"
 nice -n 5 "$py" -m build --wheel --no-isolation --outdir "$dist" python/ >"$root/build/python-wheel.log" 2>&1 ||
   { tail -40 "$root/build/python-wheel.log"; echo "test-python: wheel build failed"; exit 1; }
 "$py" -m venv --system-site-packages "$venv"
