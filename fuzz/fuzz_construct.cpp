@@ -107,7 +107,10 @@ void describe(const Curve& c) {
   if constexpr (requires { c.breakpoints(); }) {
     std::fprintf(stderr, "breakpoints:");
     for (double k : c.breakpoints()) std::fprintf(stderr, " %.17g", k);
-    std::fprintf(stderr, "\ncoefficients:");
+    std::fprintf(stderr, "\n");
+  }
+  if constexpr (requires { c.coefficients(); }) {
+    std::fprintf(stderr, "coefficients:");
     for (double k : c.coefficients()) std::fprintf(stderr, " %.17g", k);
     std::fprintf(stderr, "\n");
   }
