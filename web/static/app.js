@@ -712,7 +712,7 @@
     g.fillStyle = 'rgba(21, 101, 192, 0.07)';
     g.fillRect(basisX(d[0]), top, basisX(d[1]) - basisX(d[0]), bottom - top);
     g.fillStyle = '#555';
-    g.fillText(`B_{i,${good.summary.degree}}(u); valid u-range [${fmt(d[0])}, ${fmt(d[1])}] shaded`, 10, 11);
+    g.fillText(`B_{i,${good.summary.degree + 1}}(u), order d = ${good.summary.degree + 1} (degree ${good.summary.degree}) as the scope text writes it; valid u-range [${fmt(d[0])}, ${fmt(d[1])}] shaded`, 10, 11);
     const info = good.inspect;
     const active = new Map();
     if (info && info.active) for (const a of info.active) active.set(a.index, a.value);
@@ -786,7 +786,7 @@
     if (info) {
       act = `<b>at u = ${fmt(info.u)}</b>: C(u) = ${vec(info.point)}`;
       if (info.curvature !== undefined) act += `, κ = ${fmt(info.curvature)}`;
-      if (info.active) act += '<br>active: ' + info.active.map((a) => `B<sub>${a.index},${s.degree}</sub> = ${fmt(a.value)}`).join(', ');
+      if (info.active) act += '<br>active (B<sub>i,d</sub>, order d = degree + 1): ' + info.active.map((a) => `B<sub>${a.index},${s.degree + 1}</sub> = ${fmt(a.value)}`).join(', ');
     }
     $('active').innerHTML = act;
     $('continuity').innerHTML = s.continuity.length && s.continuity.length < 60

@@ -333,7 +333,8 @@ test('teaching views: hovering shows active basis functions, de Boor levels and 
   const box = await page.locator('#basis').boundingBox();
   await page.mouse.move(box.x + box.width * 0.45, box.y + 60);
   const active = await page.textContent('#active');
-  assert.match(active, /active: B\d+,3 = /);
+  assert.match(active, /active \(Bi,d, order d = degree \+ 1\)/);
+  assert.match(active, /B\d+,4 = /);  // degree 3 = order 4, the scope text's B_{i,4}
   await page.check('#show-comb');
   await page.check('#show-markers');
   await page.waitForTimeout(300);
