@@ -155,11 +155,13 @@ TEST(hermite_family, kb_reductions_hold_on_random_data) {
     const auto card = splinekit::cardinal<double>(d.points, 2, tension,
                                                   {.keys = keys, .ends = ends, .closed = closed});
     // Same formula up to the order of operations: a few ulp of |P| <= 10 per tangent.
-    for (std::size_t i = 0; i < to_ppoly(kb0).coefficients().size(); ++i) {
-      EXPECT_NEAR(to_ppoly(kb0).coefficients()[i], to_ppoly(cr).coefficients()[i], 1e-13)
-          << "seed " << seed;
-      EXPECT_NEAR(to_ppoly(kbt).coefficients()[i], to_ppoly(card).coefficients()[i], 1e-12)
-          << "seed " << seed;
+    const auto kb0_p = to_ppoly(kb0), cr_p = to_ppoly(cr), kbt_p = to_ppoly(kbt),
+               card_p = to_ppoly(card);
+    ASSERT_EQ(kb0_p.coefficients().size(), cr_p.coefficients().size());
+    ASSERT_EQ(kbt_p.coefficients().size(), card_p.coefficients().size());
+    for (std::size_t i = 0; i < kb0_p.coefficients().size(); ++i) {
+      EXPECT_NEAR(kb0_p.coefficients()[i], cr_p.coefficients()[i], 1e-13) << "seed " << seed;
+      EXPECT_NEAR(kbt_p.coefficients()[i], card_p.coefficients()[i], 1e-12) << "seed " << seed;
     }
   }
 }
