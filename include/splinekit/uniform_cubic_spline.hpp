@@ -110,21 +110,27 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
                                       " abscissas and columns = ", columns));
     if (x.size() < 2)
       throw invalid_input(detail::cat("x has ", x.size(), " abscissas; at least 2 are needed"));
-    detail::require_increasing(x, "x");  // a duplicate or unsorted x is named as such
     n_ = x.size();
     x0_ = x[0];
     hi_ = x[n_ - 1];
     h_ = (hi_ - x0_) / static_cast<Real>(n_ - 1);
-    if (!(h_ > Real(0)) || !detail::is_finite(h_))
+    if (!(h_ > Real(0)) || !detail::is_finite(h_)) {
+      detail::require_increasing(x, "x");  // names a non-finite, duplicate or unsorted x
       throw invalid_input(
           detail::cat("x is not increasing: x[0] = ", x[0], ", x[", n_ - 1, "] = ", hi_));
+    }
     const Real tol = tolerance >= Real(0) ? tolerance
                                           : Real(64) * std::numeric_limits<Real>::epsilon() *
                                                 std::max(std::fabs(x0_), std::fabs(hi_));
-    // one compare per abscissa, the message only for the first bad one
+    // One pass over x (at 10^6 abscissas each pass costs a fifth of the build), no early
+    // exit so that it vectorizes: each x on the grid (false for NaN and infinities too) and
+    // above its left neighbour (a wide tolerance alone would let a duplicate through). The
+    // messages come from a second pass, run only when this one found something: a non-finite,
+    // duplicate or unsorted x is named as such, then the first x off the grid.
     bool off = false;
-    for (std::size_t k = 0; k < n_; ++k)
-      off |= !(std::fabs(x[k] - (x0_ + static_cast<Real>(k) * h_)) <= tol);
+    for (std::size_t k = 1; k < n_; ++k)
+      off |= !(std::fabs(x[k] - (x0_ + static_cast<Real>(k) * h_)) <= tol) | !(x[k] > x[k - 1]);
+    if (off) detail::require_increasing(x, "x");
     if (off)
       for (std::size_t k = 0; k < n_; ++k) {
         const Real g = x0_ + static_cast<Real>(k) * h_;

@@ -261,6 +261,24 @@ TEST(uniform_cubic_spline, bad_input_is_named) {
                 (void)uniform_cubic_spline<double>(std::vector<double>{0, 2, 1, 3}, {0, 1, 2, 3});
               }),
               HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)"));
+  // A tolerance wide enough to accept the grid does not let a duplicate or a NaN through.
+  EXPECT_THAT(msg([&] {
+                (void)uniform_cubic_spline<double>(std::vector<double>{0, 1, 1, 3}, {0, 1, 2, 3}, 1,
+                                                   E::natural(), E::natural(), 0.75);
+              }),
+              HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)"));
+  EXPECT_THAT(msg([&] {
+                (void)uniform_cubic_spline<double>(std::vector<double>{0, std::nan(""), 2, 3},
+                                                   {0, 1, 2, 3}, 1, E::natural(), E::natural(),
+                                                   10.0);
+              }),
+              HasSubstr("x[1] = nan is not finite"));
+  EXPECT_THAT(msg([&] {
+                (void)uniform_cubic_spline<double>(
+                    std::vector<double>{0, 1, 2, std::numeric_limits<double>::infinity()},
+                    {0, 1, 2, 3});
+              }),
+              HasSubstr("x[3] = inf is not finite"));
   EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 3); }),
               HasSubstr("not a multiple of columns = 3"));
   EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 0); }),
