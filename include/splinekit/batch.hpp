@@ -17,6 +17,7 @@
 #include <splinekit/bspline.hpp>
 #include <splinekit/detail/batch_kernels.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/threads.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/hermite.hpp>
@@ -237,7 +238,10 @@ class batch_evaluator {
     const auto& t = c.knots();
     const auto p = static_cast<std::size_t>(t.degree());
     const std::size_t d = c.dim(), w = p + 1;
-    x_ = t.breakpoints();
+    {
+      const auto bp = t.breakpoints();
+      x_.assign(bp.begin(), bp.end());
+    }
     const std::size_t s = x_.size() - 1;
     const std::size_t o = m > p ? 1 : p + 1 - m;
     own_.assign(s * o * d, Real(0));
@@ -382,8 +386,11 @@ class batch_evaluator {
   std::size_t dim_;
   bool rational_ = false;
   std::size_t rational_order_ = 0;
-  std::vector<Real> x_;
-  std::vector<Real> own_;
+  // Huge-page storage when large (memory.hpp's threshold): at 10^6 cubic segments these are
+  // 40 MB, whose 4 KB first-touch faults cost more than building the spline (Zen 5 VM:
+  // batch_evaluator of a 10^6-point natural cubic 90-180 ms with std::vector).
+  detail::uninit_vector<Real> x_;
+  detail::uninit_vector<Real> own_;
   std::vector<std::uint32_t> below_;
   std::vector<std::uint8_t> fallback_;  // per segment: 1 = evaluated by curve_ (empty: none)
   std::size_t fallback_count_ = 0;
