@@ -5,10 +5,12 @@
 // (as SciPy's Akima1DInterpolator) and modified Akima ("makima", as MATLAB). All return
 // ppoly<Real> (order 4); only the node slopes differ.
 
+#include <concepts>
 #include <cstddef>
 #include <span>
 #include <splinekit/detail/cubic_hermite.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/storage.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
@@ -107,26 +109,35 @@ template <scalar Real>
   const std::size_t cols = columns;
   detail::require_function_data(x, y, cols, 2, "pchip");
   const std::size_t np = x.size(), n = np - 1;
-  std::vector<Real> d(np * cols);
+  detail::uninit_vector<Real> d(np * cols);  // every slope is assigned below
+  detail::uninit_vector<Real> m(n);          // one column's chord slopes
   const Real two(2);
   for (std::size_t c = 0; c < cols; ++c) {
-    const auto h = [&](std::size_t k) { return x[k + 1] - x[k]; };
-    const auto m = [&](std::size_t k) { return (y[(k + 1) * cols + c] - y[k * cols + c]) / h(k); };
+    for (std::size_t k = 0; k < n; ++k)
+      m[k] = (y[(k + 1) * cols + c] - y[k * cols + c]) / (x[k + 1] - x[k]);
     if (n == 1) {
-      d[c] = d[cols + c] = m(0);
+      d[c] = d[cols + c] = m[0];
       continue;
     }
+    // The interior slope is the weighted harmonic mean of its chords' slopes when they have
+    // one strict sign, else 0. In floating point both are computed and one selected, so the
+    // loop has no branch and vectorizes (a division by a zero slope gives an unused inf); an
+    // exact Real divides only when the mean is taken.
     for (std::size_t i = 1; i < n; ++i) {
-      const Real m0 = m(i - 1), m1 = m(i);
-      if (detail::sign_of(m0) != detail::sign_of(m1) || m0 == Real(0) || m1 == Real(0)) {
-        d[i * cols + c] = Real(0);
-        continue;
+      const Real m0 = m[i - 1], m1 = m[i];
+      const Real h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
+      const bool same = (m0 > Real(0) && m1 > Real(0)) || (m0 < Real(0) && m1 < Real(0));
+      const Real w1 = two * h1 + h0, w2 = h1 + two * h0;
+      if constexpr (std::floating_point<Real>) {
+        const Real mean = (w1 + w2) / (w1 / m0 + w2 / m1);
+        d[i * cols + c] = same ? mean : Real(0);
+      } else {
+        d[i * cols + c] = same ? Real((w1 + w2) / (w1 / m0 + w2 / m1)) : Real(0);
       }
-      const Real w1 = two * h(i) + h(i - 1), w2 = h(i) + two * h(i - 1);
-      d[i * cols + c] = (w1 + w2) / (w1 / m0 + w2 / m1);  // weighted harmonic mean
     }
-    d[c] = detail::pchip_end_slope(h(0), h(1), m(0), m(1));
-    d[n * cols + c] = detail::pchip_end_slope(h(n - 1), h(n - 2), m(n - 1), m(n - 2));
+    const auto h = [&](std::size_t k) { return x[k + 1] - x[k]; };
+    d[c] = detail::pchip_end_slope(h(0), h(1), m[0], m[1]);
+    d[n * cols + c] = detail::pchip_end_slope(h(n - 1), h(n - 2), m[n - 1], m[n - 2]);
   }
   return detail::hermite_ppoly(x, y, std::span<const Real>(d), cols, "pchip");
 }

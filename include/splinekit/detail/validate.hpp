@@ -4,18 +4,38 @@
 // one wording. Each check is written as the positive condition, negated, so that NaN fails it;
 // each message names the argument, the index and the value.
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
 #include <splinekit/scalar.hpp>
 #include <string_view>
+#include <type_traits>
 
 namespace splinekit::detail {
 
+/// True when every value is finite: one pass without an early exit, so that it vectorizes
+/// (the checks below run it first and look for the culprit only when it fails).
+template <scalar Real>
+[[nodiscard]] bool all_finite(std::span<const Real> x) noexcept {
+  if constexpr (std::is_floating_point_v<Real>) {
+    bool bad = false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      bad |= !(std::fabs(x[i]) <= std::numeric_limits<Real>::max());
+    return !bad;
+  } else {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (!is_finite(x[i])) return false;
+    return true;
+  }
+}
+
 template <scalar Real>
 void require_finite(std::span<const Real> x, std::string_view name) {
+  if (all_finite(x)) return;
   for (std::size_t i = 0; i < x.size(); ++i)
     if (!is_finite(x[i])) throw invalid_input(cat(name, "[", i, "] = ", x[i], " is not finite"));
 }
@@ -23,6 +43,7 @@ void require_finite(std::span<const Real> x, std::string_view name) {
 /// Flat point storage: `dim` values per point; names the point and the coordinate.
 template <scalar Real>
 void require_finite_points(std::span<const Real> flat, std::size_t dim, std::string_view name) {
+  if (all_finite(flat)) return;
   for (std::size_t i = 0; i < flat.size(); ++i)
     if (!is_finite(flat[i]))
       throw invalid_input(
@@ -41,6 +62,14 @@ void require_non_decreasing(std::span<const Real> x, std::string_view name) {
 /// Strictly increasing; the message says whether the pair is a duplicate or out of order.
 template <scalar Real>
 void require_increasing(std::span<const Real> x, std::string_view name) {
+  if constexpr (std::is_floating_point_v<Real>) {
+    // finite and increasing in one pass without an early exit (it vectorizes); the messages
+    // come from the passes below, run only when this one found something
+    bool bad = !x.empty() && !(std::fabs(x[0]) <= std::numeric_limits<Real>::max());
+    for (std::size_t i = 1; i < x.size(); ++i)
+      bad |= !(x[i] > x[i - 1]) | !(std::fabs(x[i]) <= std::numeric_limits<Real>::max());
+    if (!bad) return;
+  }
   require_finite(x, name);
   for (std::size_t i = 1; i < x.size(); ++i) {
     if (x[i] > x[i - 1]) continue;
