@@ -7,6 +7,8 @@
 // Notation: splinekit speaks of the degree p. The scope text (and many lecture notes) write
 // B_{i,d} with d the *order*, d = p + 1: their B_{i,2} is our degree-1 function basis(i, 1).
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <span>
 #include <splinekit/detail/format.hpp>
@@ -14,6 +16,7 @@
 #include <splinekit/error.hpp>
 #include <splinekit/knots.hpp>
 #include <splinekit/scalar.hpp>
+#include <type_traits>
 #include <vector>
 
 namespace splinekit {
@@ -176,7 +179,23 @@ void basis_derivatives(const knot_vector<Real>& t, std::size_t span, const Real&
   const auto p = static_cast<std::size_t>(t.degree());
   const auto nd = static_cast<std::size_t>(n);
   const std::size_t w = p + 1;
-  std::vector<Real> ndu(w * w), left(w), right(w), a(2 * w);
+  // Scratch: ndu (w x w), left, right (w each), a (2 x w), zeroed. On the stack for floating
+  // point up to degree 16 (this runs once per span when a batch evaluator is built and once
+  // per row of an interpolation system: four heap allocations a call were most of its time).
+  constexpr std::size_t small = 17;  // w <= small
+  const std::size_t need = w * w + 4 * w;
+  std::array<Real, std::is_floating_point_v<Real> ? small * small + 4 * small : 1> stack_buf;
+  std::vector<Real> heap_buf;
+  Real* ndu = stack_buf.data();
+  if (!std::is_floating_point_v<Real> || w > small) {
+    heap_buf.assign(need, Real(0));
+    ndu = heap_buf.data();
+  } else {
+    std::fill(ndu, ndu + need, Real(0));
+  }
+  Real* const left = ndu + w * w;
+  Real* const right = left + w;
+  Real* const a = right + w;
   ndu[0] = Real(1);
   for (std::size_t j = 1; j <= p; ++j) {
     left[j] = u - t[span + 1 - j];

@@ -242,7 +242,10 @@ template <scalar Real>
   for (std::size_t i = 0; i < m; ++i) {
     const auto& rw = rows[i];
     const Real u = x[rw.point];
-    basis_derivatives(knots, first[i] + p, u, rw.order, std::span<Real>(ders));
+    if (rw.order == 0)  // a data row: the values alone (the same operations, the same bits)
+      basis_functions(knots, first[i] + p, u, std::span<Real>(ders).first(p + 1));
+    else
+      basis_derivatives(knots, first[i] + p, u, rw.order, std::span<Real>(ders));
     const auto o = static_cast<std::size_t>(rw.order);
     for (std::size_t j = 0; j <= p; ++j) {
       const Real v = ders[o * (p + 1) + j];
