@@ -26,6 +26,7 @@
 #include <splinekit/convert.hpp>
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/fit.hpp>
+#include <splinekit/fit_auto.hpp>
 #include <splinekit/hermite.hpp>
 #include <splinekit/interpolate.hpp>
 #include <splinekit/kochanek_bartels.hpp>

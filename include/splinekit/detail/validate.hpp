@@ -4,7 +4,9 @@
 // one wording. Each check is written as the positive condition, negated, so that NaN fails it;
 // each message names the argument, the index and the value.
 
+#include <concepts>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
@@ -118,6 +120,22 @@ void require_function_data(std::span<const Real> x, std::span<const Real> y, std
     throw invalid_input(cat(method, ": y has ", y.size(), " values, but ", x.size(), " points of ",
                             columns, " columns need ", x.size() * columns));
   require_finite_points(y, columns, "y");
+}
+
+/// A distance tolerance that floating point can meet for data of magnitude `scale` (the
+/// largest absolute coordinate): tol > 0, finite, and at least 64 eps scale, about the
+/// rounding of one least-squares solve and evaluation at that magnitude (fit_auto.hpp).
+template <std::floating_point Real>
+void require_reachable_tolerance(Real tol, Real scale, std::string_view name) {
+  if (!(tol > Real(0)) || !(tol < std::numeric_limits<Real>::infinity()))
+    throw invalid_input(cat(name, " = ", tol, " must be positive and finite"));
+  const Real floor = Real(64) * std::numeric_limits<Real>::epsilon() * scale;
+  if (!(tol >= floor))
+    throw invalid_input(cat(name, " = ", tol,
+                            " is below what ",
+                            sizeof(Real) == sizeof(double) ? "double" : "floating-point",
+                            " precision can reach for data of magnitude ",
+                            scale, " (64 eps x magnitude = ", floor, ")"));
 }
 
 }  // namespace splinekit::detail
