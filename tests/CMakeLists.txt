@@ -22,7 +22,9 @@ set(unit_batch batch batch_stores)
 # each member compiles); explicit instantiations may not sit in a wrapping namespace.
 set(unit_archetype compile_archetype)
 set(property_threads robust_threads)  # alone, so that the TSan build compiles only this
-set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
+set(unit_fit_auto fit_auto)  # fit_auto.hpp: its own executables, rebuilt alone
+set(reference_fit_auto fit_auto_reference)
+set(splinekit_test_areas unit_fit_auto reference_fit_auto unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          property_threads)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp

@@ -45,7 +45,7 @@ struct smoothing_fit_options {
 template <std::floating_point Real>
 struct smoothing_fit_result {
   bspline<Real> spline;
-  Real residual;  ///< sum_i (w_i |y_i - s(u_i)|)^2 of `spline` (FITPACK's fp)
+  Real residual;   ///< sum_i (w_i |y_i - s(u_i)|)^2 of `spline` (FITPACK's fp)
   Real smoothing;  ///< the target s
   Real p;  ///< Dierckx's smoothing parameter (< 0: a least-squares spline, no smoothing term)
   smoothing_status status;
@@ -117,12 +117,13 @@ template <std::floating_point Real>
                                     o.max_iterations, " must be positive"));
   auto st = detail::curfit<Real>(x, y, dim, std::span<const Real>(w), x.front(), x.back(), k, s,
                                  nest, static_cast<Real>(o.tolerance), o.max_iterations);
-  const smoothing_status status[] = {smoothing_status::polynomial, smoothing_status::interpolating,
-                                     smoothing_status::converged, smoothing_status::knot_budget,
-                                     smoothing_status::iteration_failed,
-                                     smoothing_status::iteration_limit};
+  const smoothing_status status[] = {
+      smoothing_status::polynomial,       smoothing_status::interpolating,
+      smoothing_status::converged,        smoothing_status::knot_budget,
+      smoothing_status::iteration_failed, smoothing_status::iteration_limit};
   bspline<Real> spl(knot_vector<Real>(std::move(st.t), degree), std::move(st.c), dim);
-  return {std::move(spl), st.fp, s, st.p, status[st.ier + 2], std::vector<Real>(x.begin(), x.end())};
+  return {
+      std::move(spl), st.fp, s, st.p, status[st.ier + 2], std::vector<Real>(x.begin(), x.end())};
 }
 
 /// The smoothing fit of a parametric curve through points (dim values each), as SciPy's
@@ -146,12 +147,14 @@ struct tolerance_fit_options {
 template <std::floating_point Real>
 struct tolerance_fit_result {
   bspline<Real> spline;
-  Real max_error;         ///< max_i |P_i - C(u_i)|, the largest distance reached
-  std::size_t worst;      ///< the datum where it is reached
-  Real tolerance;         ///< the target T
-  bool reached;           ///< max_error <= tolerance
-  std::vector<Real> u;    ///< the data's parameters
-  [[nodiscard]] std::size_t control_points() const noexcept { return spline.control_points().size() / spline.dim(); }
+  Real max_error;       ///< max_i |P_i - C(u_i)|, the largest distance reached
+  std::size_t worst;    ///< the datum where it is reached
+  Real tolerance;       ///< the target T
+  bool reached;         ///< max_error <= tolerance
+  std::vector<Real> u;  ///< the data's parameters
+  [[nodiscard]] std::size_t control_points() const noexcept {
+    return spline.control_points().size() / spline.dim();
+  }
 };
 
 /// A least-squares B-spline of degree p within distance T of every datum: max_i
@@ -195,9 +198,9 @@ template <std::floating_point Real>
   auto [f, ok] = detail::tolerance_fit<Real>(u, y, dim, T, degree, budget);
   if (!ok && o.throw_on_miss)
     throw numerical_error(detail::cat(
-        "the tolerance fit reached a max error of ", f.max_error, " (at point ", f.worst,
-        ") with ", f.spline.control_points().size() / dim, " control points, above tolerance = ",
-        T, " (budget ", budget, " control points)"));
+        "the tolerance fit reached a max error of ", f.max_error, " (at point ", f.worst, ") with ",
+        f.spline.control_points().size() / dim, " control points, above tolerance = ", T,
+        " (budget ", budget, " control points)"));
   return {std::move(f.spline), f.max_error, f.worst, T, ok, std::vector<Real>(u.begin(), u.end())};
 }
 
@@ -262,7 +265,8 @@ struct end_constraints {
 template <std::floating_point Real>
 [[nodiscard]] bspline<Real> fit_pinned(std::span<const Real> x,
                                        std::span<const std::type_identity_t<Real>> y,
-                                       std::size_t dim, knot_vector<std::type_identity_t<Real>> knots,
+                                       std::size_t dim,
+                                       knot_vector<std::type_identity_t<Real>> knots,
                                        const end_constraints<std::type_identity_t<Real>>& ends,
                                        std::span<const std::type_identity_t<Real>> weights = {}) {
   // fit() checks the data, the weights and the domain the same way: one rule, one wording.
@@ -278,18 +282,19 @@ template <std::floating_point Real>
                                       " allows at most ", p + 1, " (orders 0..", p, ")"));
     for (std::size_t j = 0; j < v.size(); ++j) {
       if (v[j].size() != dim)
-        throw invalid_input(detail::cat(name, "[", j, "] has ", v[j].size(), " values; expected ",
-                                        dim));
+        throw invalid_input(
+            detail::cat(name, "[", j, "] has ", v[j].size(), " values; expected ", dim));
       for (std::size_t c = 0; c < dim; ++c)
         if (!detail::is_finite(v[j][c]))
-          throw invalid_input(detail::cat(name, "[", j, "][", c, "] = ", v[j][c], " is not finite"));
+          throw invalid_input(
+              detail::cat(name, "[", j, "][", c, "] = ", v[j][c], " is not finite"));
     }
   };
   check(ends.start, "start");
   check(ends.end, "end");
   if (ends.start.size() + ends.end.size() > n)
-    throw invalid_input(detail::cat(ends.start.size() + ends.end.size(), " end constraints exceed the ",
-                                    n, " control points"));
+    throw invalid_input(detail::cat(ends.start.size() + ends.end.size(),
+                                    " end constraints exceed the ", n, " control points"));
   return detail::fit_pinned<Real>(x, y, dim, std::move(knots), ends.start, ends.end, weights);
 }
 
@@ -306,6 +311,20 @@ template <std::floating_point Real>
     const std::vector<Real>& u, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
     std::type_identity_t<Real> T, int degree = 3, tolerance_fit_options o = {}) {
   return tolerance_fit(std::span<const Real>(u), y, dim, T, degree, o);
+}
+
+template <std::floating_point Real>
+[[nodiscard]] smoothing_fit_result<Real> smoothing_fit_curve(
+    const std::vector<Real>& points, std::size_t dim, std::type_identity_t<Real> s, int degree = 3,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}, smoothing_fit_options o = {}) {
+  return smoothing_fit_curve(std::span<const Real>(points), dim, s, degree, kind, weights, o);
+}
+template <std::floating_point Real>
+[[nodiscard]] tolerance_fit_result<Real> tolerance_fit_curve(
+    const std::vector<Real>& points, std::size_t dim, std::type_identity_t<Real> T, int degree = 3,
+    parameterization kind = parameterization::chord_length, tolerance_fit_options o = {}) {
+  return tolerance_fit_curve(std::span<const Real>(points), dim, T, degree, kind, o);
 }
 
 }  // namespace splinekit

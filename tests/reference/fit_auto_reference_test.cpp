@@ -39,12 +39,18 @@ std::vector<reference_case> cases() {
 splinekit::smoothing_status status_of(int ier) {
   using splinekit::smoothing_status;
   switch (ier) {
-    case -2: return smoothing_status::polynomial;
-    case -1: return smoothing_status::interpolating;
-    case 0: return smoothing_status::converged;
-    case 1: return smoothing_status::knot_budget;
-    case 2: return smoothing_status::iteration_failed;
-    default: return smoothing_status::iteration_limit;
+    case -2:
+      return smoothing_status::polynomial;
+    case -1:
+      return smoothing_status::interpolating;
+    case 0:
+      return smoothing_status::converged;
+    case 1:
+      return smoothing_status::knot_budget;
+    case 2:
+      return smoothing_status::iteration_failed;
+    default:
+      return smoothing_status::iteration_limit;
   }
 }
 
@@ -95,13 +101,13 @@ TEST(fit_auto_reference, same_knots_coefficients_and_residual_as_splrep_and_splp
         res += e * e;
       }
     }
-    // 1e-9 relative plus the rounding of the data's magnitude squared (interpolating cases
-    // have a residual of ~0 made of rounding errors).
+    // 1e-9 relative plus a rounding floor: interpolating cases have a residual of ~0 made of
+    // rounding errors, which the degree-5 collocation matrices amplify (observed 1e-13 of
+    // the data's magnitude per datum; allowed 1e-12).
     double ymax = 0, wmax = 1;
     for (double q : y) ymax = std::max(ymax, std::abs(q));
     for (double q : w) wmax = std::max(wmax, q);
-    const double floor = 1e3 * static_cast<double>(x.size()) *
-                         std::pow(2.2e-16 * ymax * wmax, 2);
+    const double floor = static_cast<double>(x.size()) * std::pow(1e-12 * ymax * wmax, 2);
     EXPECT_NEAR(res, r.residual, 1e-9 * r.residual + floor);
     if (r.status == splinekit::smoothing_status::converged) {
       const double s = c.f.at("s")[0];

@@ -10,7 +10,6 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
-#include <utility>
 #include <span>
 #include <splinekit/basis.hpp>
 #include <splinekit/bspline.hpp>
@@ -19,7 +18,9 @@
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/fit.hpp>
+#include <splinekit/interpolate.hpp>
 #include <splinekit/knots.hpp>
+#include <utility>
 #include <vector>
 
 namespace splinekit::detail {
@@ -125,8 +126,7 @@ curfit_state<Real> curfit(std::span<const Real> x, std::span<const Real> y, std:
       t[k1 + l] = k % 2 == 1 ? x[k3 + 1 + l] : (x[k3 + 1 + l] + x[k3 + l]) * Real(0.5);
   };
   // The spline's value minus the datum, squared and weighted, at datum it on interval l.
-  auto residual2 = [&](std::size_t it, std::size_t l, const std::vector<Real>& coef,
-                       bool part2) {
+  auto residual2 = [&](std::size_t it, std::size_t l, const std::vector<Real>& coef, bool part2) {
     Real term = 0;
     const std::size_t l0 = l - k;
     for (std::size_t c = 0; c < dim; ++c) {
@@ -177,7 +177,8 @@ curfit_state<Real> curfit(std::span<const Real> x, std::span<const Real> y, std:
         givens(piv, a[j * k1], cs, sn);
         for (std::size_t c = 0; c < dim; ++c) rotate(cs, sn, yi[c], z[j * dim + c]);
         if (i == k) break;
-        for (std::size_t i1 = i + 1, i2 = 1; i1 < k1; ++i1, ++i2) rotate(cs, sn, h[i1], a[j * k1 + i2]);
+        for (std::size_t i1 = i + 1, i2 = 1; i1 < k1; ++i1, ++i2)
+          rotate(cs, sn, h[i1], a[j * k1 + i2]);
       }
       for (std::size_t c = 0; c < dim; ++c) fp += yi[c] * yi[c];
     }
@@ -478,28 +479,38 @@ std::pair<scored_fit<Real>, bool> tolerance_fit(std::span<const Real> u, std::sp
   if (!best || !(best->max_error <= tol)) {
     // No span could be split further: the interpolating spline is the last resort.
     if (m <= budget) {
-      auto f = score(u, y, dim, fitting_knots(u, m, degree));
+      interpolation_options<Real> io;
+      io.degree = degree;
+      auto s = interpolate<Real>(u, y, dim, io);  // averaging knots: well conditioned
+      const auto e = pointwise_errors(s, u, y, dim);
+      const auto it = std::max_element(e.begin(), e.end());
+      scored_fit<Real> f{std::move(s), *it, static_cast<std::size_t>(it - e.begin())};
       if (!best || f.max_error < best->max_error) best = std::move(f);
     }
     if (!best) best = score(u, y, dim, clamped_with(lo, hi, {}, degree));
     if (!(best->max_error <= tol)) return {std::move(*best), false};
     return {std::move(*best), true};
   }
-  // Fewer control points: drop each knot in turn where the fit stays within T.
-  for (std::size_t j = 0; j < interior.size();) {
-    std::vector<Real> fewer = interior;
-    fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(j));
-    std::optional<scored_fit<Real>> f;
-    try {
-      f = score(u, y, dim, clamped_with(lo, hi, fewer, degree));
-    } catch (const invalid_input&) {  // a span without data: keep the knot
-    } catch (const numerical_error&) {
-    }
-    if (f && f->max_error <= tol) {
-      interior = std::move(fewer);
-      best = std::move(f);
-    } else {
-      ++j;
+  // Fewer control points: drop each knot in turn where the fit stays within T, in passes
+  // until none can go (a removal can make an earlier knot removable).
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t j = 0; j < interior.size();) {
+      std::vector<Real> fewer = interior;
+      fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(j));
+      std::optional<scored_fit<Real>> f;
+      try {
+        f = score(u, y, dim, clamped_with(lo, hi, fewer, degree));
+      } catch (const invalid_input&) {  // a span without data: keep the knot
+      } catch (const numerical_error&) {
+      }
+      if (f && f->max_error <= tol) {
+        interior = std::move(fewer);
+        best = std::move(f);
+        changed = true;
+      } else {
+        ++j;
+      }
     }
   }
   return {std::move(*best), true};

@@ -131,11 +131,10 @@ void require_reachable_tolerance(Real tol, Real scale, std::string_view name) {
     throw invalid_input(cat(name, " = ", tol, " must be positive and finite"));
   const Real floor = Real(64) * std::numeric_limits<Real>::epsilon() * scale;
   if (!(tol >= floor))
-    throw invalid_input(cat(name, " = ", tol,
-                            " is below what ",
+    throw invalid_input(cat(name, " = ", tol, " is below what ",
                             sizeof(Real) == sizeof(double) ? "double" : "floating-point",
-                            " precision can reach for data of magnitude ",
-                            scale, " (64 eps x magnitude = ", floor, ")"));
+                            " precision can reach for data of magnitude ", scale,
+                            " (64 eps x magnitude = ", floor, ")"));
 }
 
 }  // namespace splinekit::detail
