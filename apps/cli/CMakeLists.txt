@@ -42,6 +42,7 @@ set(splinekit_cli_sources
     cmd_insert_knot.cpp
     cmd_split.cpp
     cmd_elevate.cpp
+    cmd_reduce.cpp
     cmd_plot.cpp
     cmd_gallery.cpp
     ${embedded})

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 // splinekit fit: the least-squares B-spline (the library's fit.hpp) of data points, printed as
-// a spline document.
+// a spline document; with --smoothing S or --tolerance T the knots are chosen automatically
+// (fit_auto.hpp) and the document's "meta" holds the residual or the max error reached.
 
 #include <fmt/format.h>
 
 #include <memory>
+#include <optional>
 #include <splinekit/fit.hpp>
+#include <splinekit/fit_auto.hpp>
 #include <splinekit/interpolate.hpp>
 
 #include "commands.hpp"
@@ -27,11 +30,35 @@ struct fit_options {
   std::string parameterization = "chord";
   bool parameterization_given = false;
   std::string output;
+  std::optional<double> smoothing, tolerance;
 };
 
+const char* status_name(smoothing_status s) {
+  switch (s) {
+    case smoothing_status::converged:
+      return "converged";
+    case smoothing_status::interpolating:
+      return "interpolating";
+    case smoothing_status::polynomial:
+      return "polynomial";
+    case smoothing_status::knot_budget:
+      return "knot budget exhausted";
+    case smoothing_status::iteration_failed:
+      return "iteration on p failed";
+    default:
+      return "iteration limit reached";
+  }
+}
+
 void run(const fit_options& o) {
-  if (o.knots.empty() == (o.control_points == 0))
-    throw usage_error("fit: give exactly one of --knots LIST and --control-points N");
+  const int ways = (o.knots.empty() ? 0 : 1) + (o.control_points == 0 ? 0 : 1) +
+                   (o.smoothing ? 1 : 0) + (o.tolerance ? 1 : 0);
+  if (ways != 1)
+    throw usage_error(
+        "fit: give exactly one of --knots LIST, --control-points N, --smoothing S and "
+        "--tolerance T");
+  if (o.tolerance && o.weights_column >= 0)
+    throw usage_error("--weights-column weights residuals; --tolerance bounds every distance");
   if (o.control_points < 0) throw usage_error("--control-points must be positive");
   if (o.function && o.parameterization_given)
     throw usage_error(
@@ -79,6 +106,30 @@ void run(const fit_options& o) {
     meta["parameterization"] = o.parameterization;
   }
   const std::span<const double> xs(x), ys(y), ws(weights);
+  if (o.smoothing) {
+    const auto r = smoothing_fit<double>(xs, ys, dim, *o.smoothing, o.degree, ws);
+    if (!r.reached())
+      throw data_error(fmt::format(
+          "the smoothing fit stopped with residual {} for --smoothing {} ({}, {} knots)",
+          format_number(r.residual), format_number(*o.smoothing), status_name(r.status),
+          r.spline.knots().size()));
+    meta["method"] = "smoothing";
+    meta["smoothing"] = *o.smoothing;
+    meta["residual"] = r.residual;
+    meta["status"] = status_name(r.status);
+    meta["knots"] = r.spline.knots().size();
+    write_output(o.output, dump_json(document_json(r.spline, meta)));
+    return;
+  }
+  if (o.tolerance) {
+    const auto r = tolerance_fit<double>(xs, ys, dim, *o.tolerance, o.degree);
+    meta["method"] = "tolerance";
+    meta["tolerance"] = *o.tolerance;
+    meta["max_error"] = r.max_error;
+    meta["control_points"] = r.control_points();
+    write_output(o.output, dump_json(document_json(r.spline, meta)));
+    return;
+  }
   bspline<double> s =
       o.knots.empty()
           ? fit<double>(xs, ys, dim, static_cast<std::size_t>(o.control_points), o.degree, ws)
@@ -106,6 +157,12 @@ void register_fit_command(CLI::App& app) {
   sub->add_option("--parameterization", o->parameterization,
                   "curve parameters: uniform|chord|centripetal (default chord)")
       ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));
+  add_number_option(sub, "--smoothing", o->smoothing,
+                    "knots chosen as SciPy's splrep/splprep with s = S: residual sum of "
+                    "(w (y - s(x)))^2 = S");
+  add_number_option(sub, "--tolerance", o->tolerance,
+                    "knots chosen so that every point is within distance T (fewest control "
+                    "points found)");
   add_document_format_option(sub);
   add_output_option(sub, o->output);
   sub->callback([o, sub] {

@@ -21,6 +21,7 @@ void register_bounds_command(CLI::App& app);
 void register_insert_knot_command(CLI::App& app);
 void register_split_command(CLI::App& app);
 void register_elevate_command(CLI::App& app);
+void register_reduce_command(CLI::App& app);
 void register_plot_command(CLI::App& app);
 void register_gallery_command(CLI::App& app);
 

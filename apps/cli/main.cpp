@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
     cli::register_insert_knot_command(app);
     cli::register_split_command(app);
     cli::register_elevate_command(app);
+    cli::register_reduce_command(app);
     cli::register_plot_command(app);
     cli::register_gallery_command(app);
     register_bench_command(app);

@@ -195,7 +195,7 @@ template <std::floating_point Real>
   if (budget < p + 1)
     throw invalid_input(detail::cat("max_control_points = ", budget, " must be at least ", p + 1,
                                     " for degree ", degree));
-  auto [f, ok] = detail::tolerance_fit<Real>(u, y, dim, T, degree, budget);
+  auto [f, ok] = detail::tolerance_search<Real>(u, y, dim, T, degree, budget);
   if (!ok && o.throw_on_miss)
     throw numerical_error(detail::cat(
         "the tolerance fit reached a max error of ", f.max_error, " (at point ", f.worst, ") with ",
@@ -239,7 +239,7 @@ template <std::floating_point Real>
   Real scale = 0;
   for (const Real v : c.control_points()) scale = std::max(scale, std::abs(v));
   detail::require_reachable_tolerance(tolerance, scale, "tolerance");
-  auto [r, removed] = detail::reduce_knots(c, tolerance);
+  auto [r, removed] = detail::greedy_knot_removal(c, tolerance);
   const Real bound = detail::removal_bound(c, r);
   return {std::move(r), bound, removed};
 }
@@ -295,7 +295,8 @@ template <std::floating_point Real>
   if (ends.start.size() + ends.end.size() > n)
     throw invalid_input(detail::cat(ends.start.size() + ends.end.size(),
                                     " end constraints exceed the ", n, " control points"));
-  return detail::fit_pinned<Real>(x, y, dim, std::move(knots), ends.start, ends.end, weights);
+  return detail::pinned_least_squares<Real>(x, y, dim, std::move(knots), ends.start, ends.end,
+                                            weights);
 }
 
 /// Deduction from std::vector (docs/vocabulary.md).

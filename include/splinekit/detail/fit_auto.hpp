@@ -436,9 +436,9 @@ scored_fit<Real> score(std::span<const Real> u, std::span<const Real> y, std::si
 /// until max error <= T; then each added knot is dropped again where the fit stays within T.
 /// Returns the fewest-control-point fit within T it found, or the best fit within the budget.
 template <std::floating_point Real>
-std::pair<scored_fit<Real>, bool> tolerance_fit(std::span<const Real> u, std::span<const Real> y,
-                                                std::size_t dim, Real tol, int degree,
-                                                std::size_t budget) {
+std::pair<scored_fit<Real>, bool> tolerance_search(std::span<const Real> u, std::span<const Real> y,
+                                                   std::size_t dim, Real tol, int degree,
+                                                   std::size_t budget) {
   const std::size_t m = u.size(), p = static_cast<std::size_t>(degree);
   const Real lo = u.front(), hi = u.back();
   std::vector<Real> interior;
@@ -491,29 +491,54 @@ std::pair<scored_fit<Real>, bool> tolerance_fit(std::span<const Real> u, std::sp
     if (!(best->max_error <= tol)) return {std::move(*best), false};
     return {std::move(*best), true};
   }
-  // Fewer control points: drop each knot in turn where the fit stays within T, in passes
-  // until none can go (a removal can make an earlier knot removable).
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t j = 0; j < interior.size();) {
-      std::vector<Real> fewer = interior;
-      fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(j));
-      std::optional<scored_fit<Real>> f;
-      try {
-        f = score(u, y, dim, clamped_with(lo, hi, fewer, degree));
-      } catch (const invalid_input&) {  // a span without data: keep the knot
-      } catch (const numerical_error&) {
-      }
-      if (f && f->max_error <= tol) {
-        interior = std::move(fewer);
-        best = std::move(f);
-        changed = true;
-      } else {
-        ++j;
+  // Fewer control points. Two starts: the adaptive knots, and the data-spread knots of
+  // fitting_knots() (The NURBS Book 9.69) for the smallest count bisection finds within T.
+  // From each, knots are dropped one at a time where the fit stays within T, in passes until
+  // none can go (a removal can make an earlier knot removable); the fewer wins.
+  auto attempt = [&](const knot_vector<Real>& kv) -> std::optional<scored_fit<Real>> {
+    try {
+      auto f = score(u, y, dim, kv);
+      if (f.max_error <= tol) return f;
+    } catch (const invalid_input&) {    // a span without data
+    } catch (const numerical_error&) {  // or too ill-conditioned: not a candidate
+    }
+    return std::nullopt;
+  };
+  auto prune = [&](std::vector<Real> knots, scored_fit<Real> f) {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t j = 0; j < knots.size();) {
+        std::vector<Real> fewer = knots;
+        fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(j));
+        if (auto g = attempt(clamped_with(lo, hi, fewer, degree))) {
+          knots = std::move(fewer);
+          f = std::move(*g);
+          changed = true;
+        } else {
+          ++j;
+        }
       }
     }
+    return f;
+  };
+  scored_fit<Real> result = prune(interior, std::move(*best));
+  std::optional<scored_fit<Real>> spread;
+  for (std::size_t lo2 = p + 1, hi2 = p + interior.size(); lo2 <= hi2;) {
+    const std::size_t mid = lo2 + (hi2 - lo2) / 2;
+    if (auto f = attempt(fitting_knots(u, mid, degree))) {
+      spread = std::move(f);
+      hi2 = mid - 1;
+    } else {
+      lo2 = mid + 1;
+    }
   }
-  return {std::move(*best), true};
+  if (spread) {
+    const auto tv = spread->spline.knots().values();
+    std::vector<Real> k2(tv.begin() + degree + 1, tv.end() - degree - 1);
+    auto other = prune(std::move(k2), std::move(*spread));
+    if (other.spline.knots().size() < result.spline.knots().size()) result = std::move(other);
+  }
+  return {std::move(result), true};
 }
 
 // --- global knot removal -------------------------------------------------------------------
@@ -544,7 +569,7 @@ Real removal_bound(const bspline<Real>& original, const bspline<Real>& c) {
 /// Greedy global knot removal: passes over the interior knots, removing one copy wherever the
 /// bound against the original curve stays within tol, until a pass removes nothing.
 template <std::floating_point Real>
-std::pair<bspline<Real>, std::size_t> reduce_knots(const bspline<Real>& original, Real tol) {
+std::pair<bspline<Real>, std::size_t> greedy_knot_removal(const bspline<Real>& original, Real tol) {
   bspline<Real> cur = original;
   std::size_t removed = 0;
   for (bool changed = true; changed;) {
@@ -573,9 +598,11 @@ std::pair<bspline<Real>, std::size_t> reduce_knots(const bspline<Real>& original
 /// an end involves only the j + 1 control points there, with a non-zero coefficient on the
 /// innermost, so those points follow by forward substitution and the rest by least squares.
 template <std::floating_point Real>
-bspline<Real> fit_pinned(std::span<const Real> x, std::span<const Real> y, std::size_t dim,
-                         knot_vector<Real> knots, const std::vector<std::vector<Real>>& start,
-                         const std::vector<std::vector<Real>>& end, std::span<const Real> w) {
+bspline<Real> pinned_least_squares(std::span<const Real> x, std::span<const Real> y,
+                                   std::size_t dim, knot_vector<Real> knots,
+                                   const std::vector<std::vector<Real>>& start,
+                                   const std::vector<std::vector<Real>>& end,
+                                   std::span<const Real> w) {
   const auto p = static_cast<std::size_t>(knots.degree());
   const std::size_t n = knots.count(), a = start.size(), b = end.size();
   const auto dom = knots.domain();
