@@ -31,6 +31,7 @@ struct fit_options {
   bool parameterization_given = false;
   std::string output;
   std::optional<double> smoothing, tolerance;
+  std::size_t max_knots = 0, max_control_points = 0;  // budgets (0: none but the data's)
 };
 
 const char* status_name(smoothing_status s) {
@@ -57,6 +58,8 @@ void run(const fit_options& o) {
     throw usage_error(
         "fit: give exactly one of --knots LIST, --control-points N, --smoothing S and "
         "--tolerance T");
+  if ((o.max_knots != 0 && !o.smoothing) || (o.max_control_points != 0 && !o.tolerance))
+    throw usage_error("--max-knots goes with --smoothing, --max-control-points with --tolerance");
   if (o.tolerance && o.weights_column >= 0)
     throw usage_error("--weights-column weights residuals; --tolerance bounds every distance");
   if (o.control_points < 0) throw usage_error("--control-points must be positive");
@@ -107,7 +110,9 @@ void run(const fit_options& o) {
   }
   const std::span<const double> xs(x), ys(y), ws(weights);
   if (o.smoothing) {
-    const auto r = smoothing_fit<double>(xs, ys, dim, *o.smoothing, o.degree, ws);
+    smoothing_fit_options so;
+    so.max_knots = o.max_knots;
+    const auto r = smoothing_fit<double>(xs, ys, dim, *o.smoothing, o.degree, ws, so);
     if (!r.reached())
       throw data_error(fmt::format(
           "the smoothing fit stopped with residual {} for --smoothing {} ({}, {} knots)",
@@ -122,7 +127,9 @@ void run(const fit_options& o) {
     return;
   }
   if (o.tolerance) {
-    const auto r = tolerance_fit<double>(xs, ys, dim, *o.tolerance, o.degree);
+    tolerance_fit_options to;
+    to.max_control_points = o.max_control_points;
+    const auto r = tolerance_fit<double>(xs, ys, dim, *o.tolerance, o.degree, to);
     meta["method"] = "tolerance";
     meta["tolerance"] = *o.tolerance;
     meta["max_error"] = r.max_error;
@@ -163,6 +170,12 @@ void register_fit_command(CLI::App& app) {
   add_number_option(sub, "--tolerance", o->tolerance,
                     "knots chosen so that every point is within distance T (fewest control "
                     "points found)");
+  sub->add_option("--max-knots", o->max_knots,
+                  "with --smoothing: at most N knots (an error names the residual reached)")
+      ->type_name("N");
+  sub->add_option("--max-control-points", o->max_control_points,
+                  "with --tolerance: at most N control points (an error names the error reached)")
+      ->type_name("N");
   add_document_format_option(sub);
   add_output_option(sub, o->output);
   sub->callback([o, sub] {
