@@ -31,7 +31,7 @@ endif
 
 py.extension_module('_core',
   'src/module.cpp', 'src/forms.cpp', 'src/constructors.cpp', 'src/geometry.cpp',
-  'src/exact.cpp',
+  'src/exact.cpp', 'src/fitting.cpp',
   dependencies : [pybind11_dep, splinekit_inc],
   cpp_args : cpp_args,
   override_options : ['unity=off'],
@@ -43,3 +43,4 @@ py.install_sources(
   'splinekit/_families.py', 'splinekit/_json.py', 'splinekit/_scipy.py',
   'splinekit/dask.py', 'splinekit/exact.py', 'splinekit/__init__.pyi', 'splinekit/py.typed',
   subdir : 'splinekit')
+py.install_sources('splinekit/_fitting.py', subdir : 'splinekit')  # fitting with automatic knots

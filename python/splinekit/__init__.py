@@ -19,6 +19,7 @@ from ._core import InvalidInputError, NumericalError, OutOfDomainError
 from ._core import version as __version__
 from ._families import (bezier, cardinal, catmull_rom, hermite, kochanek_bartels, nurbs,
                         uniform_cubic)
+from ._fitting import fit_tolerance, fit_tolerance_curve, reduce, splprep, splrep
 from ._forms import NURBS, BSpline, Bezier, Curve, PPoly
 from ._interp import (Akima1DInterpolator, CubicSpline, PchipInterpolator, make_interp_spline,
                       make_lsq_spline)
@@ -31,3 +32,4 @@ __all__ = [
     "catmull_rom", "kochanek_bartels", "nurbs", "bezier", "uniform_cubic", "from_json",
     "from_scipy", "InvalidInputError", "OutOfDomainError", "NumericalError", "__version__",
 ]
+__all__ += ["splrep", "splprep", "fit_tolerance", "fit_tolerance_curve", "reduce"]
