@@ -78,8 +78,8 @@ py::array_t<real> parameters(const farray& points, const std::string& kind) {
 void bind_fitting(py::module_& m) {
   m.def("smoothing_fit", &smoothing, py::arg("x"), py::arg("y"), py::arg("w"), py::arg("k"),
         py::arg("s"), py::arg("max_knots"));
-  m.def("tolerance_fit", &tolerance, py::arg("u"), py::arg("y"), py::arg("tolerance"),
-        py::arg("k"), py::arg("max_control_points"), py::arg("throw_on_miss"));
+  m.def("tolerance_fit", &tolerance, py::arg("u"), py::arg("y"), py::arg("tolerance"), py::arg("k"),
+        py::arg("max_control_points"), py::arg("throw_on_miss"));
   m.def("reduce_knots", &reduce, py::arg("t"), py::arg("c"), py::arg("k"), py::arg("tolerance"));
   m.def("curve_parameters", &parameters, py::arg("points"), py::arg("kind"));
 }
