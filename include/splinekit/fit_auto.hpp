@@ -259,7 +259,8 @@ struct end_constraints {
 /// @throws invalid_input  unclamped knots, more constraints at an end than degree + 1, more in
 ///         all than control points, a constraint of the wrong size or not finite, and fit()'s
 ///         data rules.
-/// @throws numerical_error  the free control points are not determined by the data.
+/// @throws numerical_error  the free control points are not determined by the data (fewer
+///         data than free control points, or spans without data: the Cholesky pivot).
 ///
 /// Reference: Piegl & Tiller, "The NURBS Book", sec. 9.4.2 (constrained least squares).
 template <std::floating_point Real>
@@ -269,8 +270,27 @@ template <std::floating_point Real>
                                        knot_vector<std::type_identity_t<Real>> knots,
                                        const end_constraints<std::type_identity_t<Real>>& ends,
                                        std::span<const std::type_identity_t<Real>> weights = {}) {
-  // fit() checks the data, the weights and the domain the same way: one rule, one wording.
-  (void)fit<Real>(x, y, dim, knots, weights);
+  detail::require_dim(dim, "y");
+  detail::require_non_decreasing(x, "x");
+  if (y.size() != x.size() * dim)
+    throw invalid_input(detail::cat("y has ", y.size(), " values; ", x.size(), " abscissas in dim ",
+                                    dim, " need ", x.size() * dim));
+  detail::require_finite_points(y, dim, "y");
+  if (!weights.empty() && weights.size() != x.size())
+    throw invalid_input(
+        detail::cat("weights has ", weights.size(), " values; expected ", x.size()));
+  detail::require_finite(weights, "weights");
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    if (!(weights[i] >= Real(0)))
+      throw invalid_input(detail::cat("weights[", i, "] = ", weights[i], " must be >= 0"));
+  if (knots.degree() < 1)
+    throw invalid_input(detail::cat("degree = ", knots.degree(), " must be >= 1"));
+  const auto dom = knots.domain();
+  if (x.empty() || !(dom.lo <= x.front() && x.back() <= dom.hi))
+    throw invalid_input(x.empty() ? std::string("x is empty")
+                                  : detail::cat("x spans [", x.front(), ", ", x.back(),
+                                                "], outside the knots' domain [", dom.lo, ", ",
+                                                dom.hi, "]"));
   const auto p = static_cast<std::size_t>(knots.degree());
   const auto tv = knots.values();
   const std::size_t n = knots.count();
@@ -326,6 +346,16 @@ template <std::floating_point Real>
     const std::vector<Real>& points, std::size_t dim, std::type_identity_t<Real> T, int degree = 3,
     parameterization kind = parameterization::chord_length, tolerance_fit_options o = {}) {
   return tolerance_fit_curve(std::span<const Real>(points), dim, T, degree, kind, o);
+}
+
+template <std::floating_point Real>
+[[nodiscard]] bspline<Real> fit_pinned(const std::vector<Real>& x,
+                                       std::span<const std::type_identity_t<Real>> y,
+                                       std::size_t dim,
+                                       knot_vector<std::type_identity_t<Real>> knots,
+                                       const end_constraints<std::type_identity_t<Real>>& ends,
+                                       std::span<const std::type_identity_t<Real>> weights = {}) {
+  return fit_pinned(std::span<const Real>(x), y, dim, std::move(knots), ends, weights);
 }
 
 }  // namespace splinekit

@@ -160,6 +160,37 @@ TEST(fit_auto, smoothing_residual_meets_s_on_random_cases) {
   }
 }
 
+TEST(fit_auto, smoothing_fit_in_float) {
+  // float: the same algorithm; the residual within FITPACK's 0.001 s (evaluated in double).
+  std::vector<float> x, y;
+  for (int i = 0; i < 80; ++i) {
+    x.push_back(0.125f * float(i));
+    y.push_back(std::sin(x.back()) + 0.05f * std::cos(31.0f * float(i)));
+  }
+  const float s = 80 * 0.05f * 0.05f * 0.5f;
+  const auto r = splinekit::smoothing_fit(x, y, 1, s, 3);
+  ASSERT_TRUE(r.reached());
+  double res = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = double(r.spline.value(x[i])) - double(y[i]);
+    res += e * e;
+  }
+  EXPECT_NEAR(res, s, 0.002 * s);  // 0.001 s plus float rounding of 80 residuals
+}
+
+TEST(fit_auto, pinned_ends_with_fewer_data_than_control_points) {
+  // 5 data, 7 control points, 2 pinned at each end: 3 free ones, determined by the data
+  // (an unconstrained fit with 7 control points could not be made from 5 data).
+  const std::vector<double> x{0, 1, 2, 3, 4}, y{0, 1, 0, 1, 0};
+  const auto knots =
+      splinekit::knot_vector<double>(std::vector<double>{0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4}, 3);
+  splinekit::end_constraints<double> e{{{0.0}, {1.0}}, {{0.0}, {-1.0}}};
+  const auto s = splinekit::fit_pinned(x, y, 1, knots, e);
+  EXPECT_NEAR(s.derivative(0.0)[0], 1.0, 1e-12);
+  EXPECT_NEAR(s.derivative(4.0)[0], -1.0, 1e-12);
+  EXPECT_NEAR(s.value(4.0), 0.0, 1e-12);
+}
+
 // --- the tolerance fit --------------------------------------------------------------------------
 
 TEST(fit_auto, tolerance_fit_stays_within_tolerance_on_random_cases) {
