@@ -81,19 +81,7 @@ template <std::floating_point Real>
                                 std::span<const std::type_identity_t<Real>> y, std::size_t dim,
                                 knot_vector<std::type_identity_t<Real>> knots,
                                 std::span<const std::type_identity_t<Real>> weights = {}) {
-  detail::require_dim(dim, "y");
-  detail::require_non_decreasing(x, "x");
-  if (y.size() != x.size() * dim)
-    throw invalid_input(detail::cat("y has ", y.size(), " values; ", x.size(), " abscissas in dim ",
-                                    dim, " need ", x.size() * dim));
-  detail::require_finite_points(y, dim, "y");
-  if (!weights.empty() && weights.size() != x.size())
-    throw invalid_input(detail::cat("weights has ", weights.size(), " values; expected ", x.size(),
-                                    " (one per abscissa) or none"));
-  detail::require_finite(weights, "weights");
-  for (std::size_t i = 0; i < weights.size(); ++i)
-    if (!(weights[i] >= Real(0)))
-      throw invalid_input(detail::cat("weights[", i, "] = ", weights[i], " must be >= 0"));
+  detail::require_weighted_data(x, y, dim, weights);
   if (knots.degree() < 1)
     throw invalid_input(detail::cat("degree = ", knots.degree(), " must be >= 1"));
   const auto p = static_cast<std::size_t>(knots.degree());

@@ -122,6 +122,27 @@ void require_function_data(std::span<const Real> x, std::span<const Real> y, std
   require_finite_points(y, columns, "y");
 }
 
+/// The data of a least-squares fit (fit.hpp, fit_auto.hpp): dim >= 1, x finite and
+/// non-decreasing, dim finite values of y per abscissa, weights empty or one finite w_i >= 0
+/// per abscissa.
+template <scalar Real>
+void require_weighted_data(std::span<const Real> x, std::span<const Real> y, std::size_t dim,
+                           std::span<const Real> weights) {
+  require_dim(dim, "y");
+  require_non_decreasing(x, "x");
+  if (y.size() != x.size() * dim)
+    throw invalid_input(cat("y has ", y.size(), " values; ", x.size(), " abscissas in dim ", dim,
+                            " need ", x.size() * dim));
+  require_finite_points(y, dim, "y");
+  if (!weights.empty() && weights.size() != x.size())
+    throw invalid_input(cat("weights has ", weights.size(), " values; expected ", x.size(),
+                            " (one per abscissa) or none"));
+  require_finite(weights, "weights");
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    if (!(weights[i] >= Real(0)))
+      throw invalid_input(cat("weights[", i, "] = ", weights[i], " must be >= 0"));
+}
+
 /// A distance tolerance that floating point can meet for data of magnitude `scale` (the
 /// largest absolute coordinate): tol > 0, finite, and at least 64 eps scale, about the
 /// rounding of one least-squares solve and evaluation at that magnitude (fit_auto.hpp).
