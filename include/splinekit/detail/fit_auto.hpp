@@ -102,10 +102,13 @@ struct curfit_state {
 /// Dierckx's curfit (dim = 1) and parcur (dim > 1) with iopt = 0: knots added where the
 /// residual is largest until fp <= s, then p found with fp(p) = s by rational interpolation.
 /// x strictly increasing, w > 0, m > k, 1 <= k <= 5, s >= 0, nest >= 2k + 2 (the knot budget).
-template <std::floating_point Real>
-curfit_state<Real> curfit(std::span<const Real> x, std::span<const Real> y, std::size_t dim,
-                          std::span<const Real> w, Real xb, Real xe, std::size_t k, Real s,
-                          std::size_t nest, Real tol = Real(0.001), int maxit = 20) {
+template <std::floating_point Real, std::size_t K>
+curfit_state<Real> curfit_of_degree(std::span<const Real> x, std::span<const Real> y,
+                                    std::size_t dim, std::span<const Real> w, Real xb, Real xe,
+                                    Real s, std::size_t nest, Real tol, int maxit) {
+  // The degree as a constant: the loops over the k + 1 B-splines unroll (same operations in
+  // the same order, so the same results).
+  constexpr std::size_t k = K;
   const std::size_t m = x.size(), k1 = k + 1, k2 = k + 2;
   const std::size_t nmin = 2 * k1, nmax = m + k1;
   const Real acc = tol * s;
@@ -113,7 +116,8 @@ curfit_state<Real> curfit(std::span<const Real> x, std::span<const Real> y, std:
   std::vector<Real>& t = st.t;
   t.assign(std::max(nest, nmax) + 2, Real(0));
   std::vector<Real> fpint(t.size(), Real(0));
-  std::vector<std::size_t> nrdata(t.size(), 0);
+  std::vector<std::size_t> nrdata;
+  nrdata.assign(t.size(), 0);
   std::vector<Real> q(m * k1), a, z, cc, yi(dim);
   std::size_t n = 0, nplus = 0;
   Real fp = 0, fp0 = 0, fpold = 0, fpms = 0;
@@ -388,6 +392,24 @@ curfit_state<Real> curfit(std::span<const Real> x, std::span<const Real> y, std:
   st.ier = ier;
   t.resize(n);
   return st;
+}
+
+template <std::floating_point Real>
+curfit_state<Real> curfit(std::span<const Real> x, std::span<const Real> y, std::size_t dim,
+                          std::span<const Real> w, Real xb, Real xe, std::size_t k, Real s,
+                          std::size_t nest, Real tol = Real(0.001), int maxit = 20) {
+  switch (k) {
+    case 1:
+      return curfit_of_degree<Real, 1>(x, y, dim, w, xb, xe, s, nest, tol, maxit);
+    case 2:
+      return curfit_of_degree<Real, 2>(x, y, dim, w, xb, xe, s, nest, tol, maxit);
+    case 3:
+      return curfit_of_degree<Real, 3>(x, y, dim, w, xb, xe, s, nest, tol, maxit);
+    case 4:
+      return curfit_of_degree<Real, 4>(x, y, dim, w, xb, xe, s, nest, tol, maxit);
+    default:
+      return curfit_of_degree<Real, 5>(x, y, dim, w, xb, xe, s, nest, tol, maxit);
+  }
 }
 
 // --- the tolerance fit ---------------------------------------------------------------------
