@@ -128,8 +128,10 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
     // messages come from a second pass, run only when this one found something: a non-finite,
     // duplicate or unsorted x is named as such, then the first x off the grid.
     bool off = false;
-    for (std::size_t k = 1; k < n_; ++k)
-      off |= !(std::fabs(x[k] - (x0_ + static_cast<Real>(k) * h_)) <= tol) | !(x[k] > x[k - 1]);
+    for (std::size_t k = 1; k < n_; ++k) {
+      off |= !(std::fabs(x[k] - (x0_ + static_cast<Real>(k) * h_)) <= tol);
+      off |= !(x[k] > x[k - 1]);
+    }
     if (off) detail::require_increasing(x, "x");
     if (off)
       for (std::size_t k = 0; k < n_; ++k) {

@@ -180,7 +180,8 @@ template <scalar Real>
     const Real y0 = y[k * cols + c], s0 = s[k * cols + c], s1 = s[(k + 1) * cols + c];
     const Real slope = (y[(k + 1) * cols + c] - y0) / h;
     hermite_segment_by_products(rh, y0, slope, s0, s1, a + k * seg + c, cols);
-    return !hermite_reciprocal_usable(rh) | hermite_underflows(h, slope, s0, s1);
+    return static_cast<bool>(static_cast<unsigned>(!hermite_reciprocal_usable(rh)) |
+                             static_cast<unsigned>(hermite_underflows(h, slope, s0, s1)));
   };
   bool rare = false;
   if (cols == 1) {

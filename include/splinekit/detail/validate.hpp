@@ -67,8 +67,10 @@ void require_increasing(std::span<const Real> x, std::string_view name) {
     // finite and increasing in one pass without an early exit (it vectorizes); the messages
     // come from the passes below, run only when this one found something
     bool bad = !x.empty() && !(std::fabs(x[0]) <= std::numeric_limits<Real>::max());
-    for (std::size_t i = 1; i < x.size(); ++i)
-      bad |= !(x[i] > x[i - 1]) | !(std::fabs(x[i]) <= std::numeric_limits<Real>::max());
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      bad |= !(x[i] > x[i - 1]);
+      bad |= !(std::fabs(x[i]) <= std::numeric_limits<Real>::max());
+    }
     if (!bad) return;
   }
   require_finite(x, name);
