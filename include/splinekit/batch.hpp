@@ -286,7 +286,9 @@ class batch_evaluator {
   void redo_fallback(const Real* u, std::size_t begin, std::size_t end, Real* out,
                      boundary policy) const {
     for (std::size_t i = begin; i < end; ++i) {
-      const Real v = policy == boundary::clamp ? std::clamp(u[i], dom_.lo, dom_.hi) : u[i];
+      const Real v = policy == boundary::clamp      ? std::clamp(u[i], dom_.lo, dom_.hi)
+                     : policy == boundary::periodic ? detail::wrap_periodic(u[i], dom_)
+                                                    : u[i];
       if (fallback_[table_.locate(v)] == 0) continue;
       fallback_point(v, curve_order_, out + i * dim_);
     }

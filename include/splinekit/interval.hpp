@@ -18,9 +18,11 @@ struct interval {
 
 /// What evaluation does with a parameter outside `domain()`.
 /// `error` (the default) throws out_of_domain; `clamp` evaluates at the nearest end;
-/// `extrapolate` continues the first or last polynomial piece. A parameter that is not
+/// `extrapolate` continues the first or last polynomial piece; `periodic` wraps u into
+/// [lo, hi) by the period hi - lo (hi itself maps to lo, so values and every derivative are
+/// periodic functions of u; docs/periodic.md). A parameter that is not
 /// finite (NaN, +inf or -inf) always throws out_of_domain, whatever the policy: clamp does
 /// not map +-inf to an end (checked for every curve form by fuzz_eval and robust_domain).
-enum class boundary { error, clamp, extrapolate };
+enum class boundary { error, clamp, extrapolate, periodic };
 
 }  // namespace splinekit

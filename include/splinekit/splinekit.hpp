@@ -30,6 +30,7 @@
 #include <splinekit/interpolate.hpp>
 #include <splinekit/kochanek_bartels.hpp>
 #include <splinekit/monotone.hpp>
+#include <splinekit/periodic.hpp>
 #include <splinekit/segment.hpp>
 
 // geometry

@@ -2,8 +2,9 @@
 #pragma once
 // Banded linear solvers for the interpolation and fitting constructors: LU with partial
 // pivoting inside the band (collocation matrices) and Cholesky on a symmetric band (normal
-// equations). O(n w^2) time and O(n w) memory for bandwidth w; every pivot is checked and a
-// breakdown throws numerical_error with the numbers. Not API.
+// equations), and cyclic band matrices (periodic splines) by a bordered band solve. O(n w^2)
+// time and O(n w) memory for bandwidth w; every pivot is checked and a breakdown throws
+// numerical_error with the numbers. Not API.
 
 #include <algorithm>
 #include <cmath>
@@ -177,6 +178,103 @@ void banded_cholesky_solve(symmetric_band<Real>& a, std::span<Real> b, std::size
       b[i * cols + c] = s / a.at(i, i);
     }
   }
+}
+
+/// An n x n cyclic band matrix: row i holds entries at the columns (i + d) mod n for d in
+/// [-lower, upper] (the collocation and normal matrices of periodic splines). at(i, d) is that
+/// entry; when lower + upper + 1 > n two offsets can name the same column, and their entries
+/// add.
+template <scalar Real>
+class cyclic_band {
+ public:
+  cyclic_band(std::size_t n, std::size_t lower, std::size_t upper)
+      : n_(n), kl_(lower), ku_(upper), a_(n * (lower + upper + 1), Real(0)) {}
+  [[nodiscard]] std::size_t size() const noexcept { return n_; }
+  [[nodiscard]] std::size_t lower() const noexcept { return kl_; }
+  [[nodiscard]] std::size_t upper() const noexcept { return ku_; }
+  /// Entry of row i at offset d (column (i + d) mod n), d in [-lower, upper].
+  [[nodiscard]] Real& at(std::size_t i, std::ptrdiff_t d) noexcept {
+    return a_[i * (kl_ + ku_ + 1) + static_cast<std::size_t>(d + static_cast<std::ptrdiff_t>(kl_))];
+  }
+  [[nodiscard]] const Real& at(std::size_t i, std::ptrdiff_t d) const noexcept {
+    return a_[i * (kl_ + ku_ + 1) + static_cast<std::size_t>(d + static_cast<std::ptrdiff_t>(kl_))];
+  }
+  /// The column of offset d in row i.
+  [[nodiscard]] std::size_t column(std::size_t i, std::ptrdiff_t d) const noexcept {
+    const auto n = static_cast<std::ptrdiff_t>(n_);
+    return static_cast<std::size_t>(((static_cast<std::ptrdiff_t>(i) + d) % n + n) % n);
+  }
+
+ private:
+  std::size_t n_, kl_, ku_;
+  std::vector<Real> a_;
+};
+
+/// Solves A X = B (B row-major, n x cols) for a cyclic band matrix in O(n q^2 + n q cols),
+/// q = lower + upper. Bordered: the leading (n - q) x (n - q) block A11 is an ordinary band
+/// matrix (no wrapped entry falls in it), solved by banded_lu_solve for B's first rows and
+/// the q border columns at once; the q x q Schur complement S = A22 - A21 A11^-1 A12 is
+/// solved densely with partial pivoting, and the first rows are corrected. Small systems
+/// (n < 2 q + 2, where wrapped offsets overlap the band) are solved as dense matrices.
+/// @throws numerical_error  a singular or too ill-conditioned A11 or S (the message says
+///         which, with the pivot and the tolerance)
+template <scalar Real>
+void cyclic_band_solve(const cyclic_band<Real>& a, std::span<Real> b, std::size_t cols,
+                       std::string_view what) {
+  const std::size_t n = a.size(), kl = a.lower(), ku = a.upper(), q = kl + ku;
+  const auto lo = -static_cast<std::ptrdiff_t>(kl), hi = static_cast<std::ptrdiff_t>(ku);
+  if (q == 0 || n < 2 * q + 2) {
+    // Dense: a band of width n - 1 on both sides holds every entry.
+    banded_matrix<Real> full(n, n > 0 ? n - 1 : 0, n > 0 ? n - 1 : 0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::ptrdiff_t d = lo; d <= hi; ++d) full.at(i, a.column(i, d)) += a.at(i, d);
+    banded_lu_solve(full, b, cols, what);
+    return;
+  }
+  const std::size_t m = n - q, w = q + cols;  // A11 is m x m; X = A11^-1 [A12 | B1]
+  banded_matrix<Real> a11(m, kl, ku);
+  std::vector<Real> x(m * w, Real(0));
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::ptrdiff_t d = lo; d <= hi; ++d) {
+      const std::size_t j = a.column(i, d);
+      if (j < m)
+        a11.at(i, j) = a.at(i, d);
+      else
+        x[i * w + (j - m)] = a.at(i, d);
+    }
+    for (std::size_t c = 0; c < cols; ++c) x[i * w + q + c] = b[i * cols + c];
+  }
+  banded_lu_solve(a11, std::span<Real>(x), w, cat(what, " (band block)"));
+  // S = A22 - A21 X12 and r = B2 - A21 X1b, q x (q + cols), row-major like x.
+  std::vector<Real> sr(q * w, Real(0));
+  for (std::size_t r = 0; r < q; ++r) {
+    const std::size_t i = m + r;
+    for (std::size_t c = 0; c < cols; ++c) sr[r * w + q + c] = b[i * cols + c];
+    for (std::ptrdiff_t d = lo; d <= hi; ++d) {
+      const std::size_t j = a.column(i, d);
+      const Real v = a.at(i, d);
+      if (j >= m) {
+        sr[r * w + (j - m)] += v;
+      } else {
+        for (std::size_t c = 0; c < w; ++c) sr[r * w + c] -= v * x[j * w + c];
+      }
+    }
+  }
+  banded_matrix<Real> s(q, q - 1, q - 1);
+  std::vector<Real> z(q * cols);
+  for (std::size_t r = 0; r < q; ++r) {
+    for (std::size_t j = 0; j < q; ++j) s.at(r, j) = sr[r * w + j];
+    for (std::size_t c = 0; c < cols; ++c) z[r * cols + c] = sr[r * w + q + c];
+  }
+  banded_lu_solve(s, std::span<Real>(z), cols, cat(what, " (cyclic border)"));
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t c = 0; c < cols; ++c) {
+      Real v = x[i * w + q + c];
+      for (std::size_t j = 0; j < q; ++j) v -= x[i * w + j] * z[j * cols + c];
+      b[i * cols + c] = v;
+    }
+  for (std::size_t r = 0; r < q; ++r)
+    for (std::size_t c = 0; c < cols; ++c) b[(m + r) * cols + c] = z[r * cols + c];
 }
 
 }  // namespace splinekit::detail

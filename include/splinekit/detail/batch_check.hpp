@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
 #include <splinekit/scalar.hpp>
@@ -17,8 +18,13 @@ namespace splinekit::detail {
 /// parameters to use: u itself, or a clamped copy in `tmp`. `sorted` says whether they are
 /// non-decreasing (also across from the previous block's last value, `prev`).
 template <std::floating_point Real>
+const Real* wrap_block(const Real* u, std::size_t m, interval<Real> dom, Real* tmp,
+                       std::size_t offset, bool& sorted);
+
+template <std::floating_point Real>
 const Real* check_block(const Real* u, std::size_t m, interval<Real> dom, boundary policy,
                         Real* tmp, std::size_t offset, bool& sorted) {
+  if (policy == boundary::periodic) return wrap_block(u, m, dom, tmp, offset, sorted);
   // First one compare per value: !(u[i] >= u[i-1]) is also true next to a NaN, so a block
   // that passes is non-decreasing and NaN-free (u[0] included when m > 1), and lies in the
   // domain exactly when its ends do. Other blocks check every value. 64-bit flags, the width
@@ -49,6 +55,28 @@ const Real* check_block(const Real* u, std::size_t m, interval<Real> dom, bounda
   if (!clamp) return u;
   for (std::size_t i = 0; i < m; ++i) tmp[i] = std::clamp(u[i], dom.lo, dom.hi);
   return tmp;  // clamping keeps the order: `sorted` stays valid
+}
+
+/// boundary::periodic: every parameter wrapped into [lo, hi) (wrap_periodic) before the
+/// kernels see it, in `tmp` when any moves; `sorted` is that of the wrapped values.
+template <std::floating_point Real>
+const Real* wrap_block(const Real* u, std::size_t m, interval<Real> dom, Real* tmp,
+                       std::size_t offset, bool& sorted) {
+  bool moved = false;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (dom.lo <= u[i] && u[i] < dom.hi) continue;
+    if (!detail::is_finite(u[i]))
+      throw out_of_domain(detail::cat("u[", offset + i, "] = ", u[i], " is not finite"));
+    moved = true;
+  }
+  const Real* v = u;
+  if (moved) {
+    for (std::size_t i = 0; i < m; ++i) tmp[i] = wrap_periodic(u[i], dom);
+    v = tmp;
+  }
+  sorted = true;
+  for (std::size_t i = 1; i < m; ++i) sorted = sorted && v[i] >= v[i - 1];
+  return v;
 }
 
 }  // namespace splinekit::detail

@@ -4,6 +4,7 @@
 // one wording. Each check is written as the positive condition, negated, so that NaN fails it;
 // each message names the argument, the index and the value.
 
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <splinekit/detail/format.hpp>
@@ -84,13 +85,39 @@ inline std::size_t derivative_order(int k) {
   return static_cast<std::size_t>(k);
 }
 
+/// A finite u wrapped into [d.lo, d.hi) by the period T = d.hi - d.lo (boundary::periodic):
+/// u itself when d.lo <= u < d.hi, otherwise d.lo + r with r = (u - d.lo) mod T in [0, T).
+/// d.hi maps to d.lo, so every derivative is a periodic function of u, right-continuous at
+/// the seam as at every knot. Floating point: r from std::fmod(u, T) - std::fmod(d.lo, T)
+/// (both remainders exact), so the result is within a few ulps of max(|d.lo|, |d.hi|) of
+/// the exact remainder of the given u however far u lies from the domain (u - d.lo would
+/// round at the scale of u first). Exact types: exactly. A domain of length 0 maps to d.lo.
+template <scalar Real>
+[[nodiscard]] Real wrap_periodic(const Real& u, const interval<Real>& d) {
+  if (d.lo <= u && u < d.hi) return u;
+  const Real period = d.hi - d.lo;
+  if (!(period > Real(0))) return d.lo;
+  Real r;
+  if constexpr (std::floating_point<Real>) {
+    r = std::fmod(std::fmod(u, period) - std::fmod(d.lo, period), period);
+  } else {
+    const Real q = (u - d.lo) / period;  // rational: numerator / denominator truncates
+    r = (u - d.lo) - Real(q.numerator() / q.denominator()) * period;
+  }
+  if (r < Real(0)) r += period;
+  const Real v = d.lo + r;
+  return v < d.hi ? v : d.lo;  // r a rounding below T gives d.hi: that is d.lo
+}
+
 /// A parameter u checked against a form's domain and mapped by the boundary policy: inside
-/// it is returned as is; NaN and infinities throw; outside, clamp maps to the nearer end,
-/// extrapolate returns u, error throws out_of_domain naming u and the domain.
+/// it is returned as is (periodic: d.hi maps to d.lo); NaN and infinities throw; outside,
+/// clamp maps to the nearer end, extrapolate returns u, periodic wraps it (wrap_periodic),
+/// error throws out_of_domain naming u and the domain.
 template <scalar Real>
 [[nodiscard]] Real resolve_parameter(const Real& u, const interval<Real>& d, boundary b) {
-  if (d.lo <= u && u <= d.hi) return u;
+  if (d.lo <= u && u <= d.hi && (u < d.hi || b != boundary::periodic)) return u;
   if (!is_finite(u)) throw out_of_domain(cat("u = ", u, " is not finite"));
+  if (b == boundary::periodic) return wrap_periodic(u, d);
   if (b == boundary::clamp) return u < d.lo ? d.lo : d.hi;
   if (b == boundary::extrapolate) return u;
   throw out_of_domain(cat("u = ", u, " is outside the domain [", d.lo, ", ", d.hi, "]"));
