@@ -24,6 +24,11 @@ set(unit_archetype compile_archetype)
 set(property_threads robust_threads)  # alone, so that the TSan build compiles only this
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          property_threads)
+# Periodic evaluation, interpolation and fitting: small executables of their own.
+set(unit_periodic periodic)
+set(property_periodic periodic_eval)
+set(reference_periodic periodic_reference)
+list(APPEND splinekit_test_areas unit_periodic property_periodic reference_periodic)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)

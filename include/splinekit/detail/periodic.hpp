@@ -100,15 +100,24 @@ template <scalar Real>
     kl = std::max(kl, i > first[i] ? i - first[i] : 0);
     ku = std::max(ku, first[i] + p > i ? first[i] + p - i : 0);
   }
-  cyclic_band<Real> a(n, kl, ku);
+  // Row i holds B_{first_i}..B_{first_i + p}(x_i); unknown z_r is coefficient r + shift, so
+  // that the diagonal is the middle basis function (the largest: elimination then stays
+  // stable, and the leading block satisfies Schoenberg-Whitney), not the first (an upper
+  // triangular band whose back substitution grows like (B_{i+1} / B_i)^n).
+  const std::size_t shift = (ku - kl) / 2;
+  const auto sh = static_cast<std::ptrdiff_t>(shift);
+  cyclic_band<Real> a(n, kl + shift, ku - shift);
   std::vector<Real> nb(p + 1);
   for (std::size_t i = 0; i < n; ++i) {
     basis_functions(knots, first[i] + p, x[i], std::span<Real>(nb));
     for (std::size_t j = 0; j <= p; ++j)
-      a.at(i, static_cast<std::ptrdiff_t>(first[i] + j) - static_cast<std::ptrdiff_t>(i)) += nb[j];
+      a.at(i, static_cast<std::ptrdiff_t>(first[i] + j) - static_cast<std::ptrdiff_t>(i) - sh) +=
+          nb[j];
   }
   std::vector<Real> b(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n * dim));
   cyclic_band_solve(a, std::span<Real>(b), dim, "periodic B-spline interpolation");
+  std::rotate(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(((n - shift % n) % n) * dim),
+              b.end());  // coefficient j = z_{j - shift}
   return wrap_coefficients(std::move(knots), std::span<const Real>(b), dim);
 }
 
