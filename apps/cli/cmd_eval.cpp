@@ -36,8 +36,9 @@ void run(const eval_options& o) {
 void add_boundary_option(CLI::App* sub, boundary& b) {
   const std::map<std::string, boundary> map{{"error", boundary::error},
                                             {"clamp", boundary::clamp},
-                                            {"extrapolate", boundary::extrapolate}};
-  sub->add_option("--boundary", b, "outside the domain: error|clamp|extrapolate")
+                                            {"extrapolate", boundary::extrapolate},
+                                            {"periodic", boundary::periodic}};
+  sub->add_option("--boundary", b, "outside the domain: error|clamp|extrapolate|periodic")
       ->transform(CLI::CheckedTransformer(map))
       ->default_str("error");
 }

@@ -12,6 +12,7 @@
 #include <splinekit/interpolate.hpp>
 #include <splinekit/kochanek_bartels.hpp>
 #include <splinekit/monotone.hpp>
+#include <splinekit/periodic.hpp>
 #include <splinekit/uniform_cubic_spline.hpp>
 #include <string_view>
 
@@ -103,6 +104,13 @@ std::vector<end_derivative<double>> bspline_conditions(const std::vector<std::st
   return out;
 }
 
+// --parameterization's value (validated by the option) as the library's enum.
+parameterization parameterization_of(const std::string& k) {
+  return k == "uniform"
+             ? parameterization::uniform
+             : (k == "chord" ? parameterization::chord_length : parameterization::centripetal);
+}
+
 void run(const interpolate_options& o) {
   const auto& m = o.method;
   const auto reject = [&](bool given, const char* name, const char* methods) {
@@ -130,10 +138,10 @@ void run(const interpolate_options& o) {
   if (monotone && !o.function)
     throw usage_error(fmt::format("--method {} interpolates a function y(x): add --function", m));
   if (monotone && o.closed) throw usage_error(fmt::format("--method {} has no --closed form", m));
-  if (is_bspline && o.closed)
+  if (is_bspline && o.closed && (!o.bc_start.empty() || !o.bc_end.empty() || !o.knots.empty()))
     throw usage_error(
-        "--method bspline has no --closed form (use cubic, cardinal, catmull-rom "
-        "or kochanek-bartels)");
+        "--closed makes a periodic B-spline (knots as SciPy's bc_type='periodic'); it conflicts "
+        "with --bc-start/--bc-end and --knots");
   if (o.function && m == "catmull-rom" && !o.alpha.empty())
     throw usage_error("--alpha sets curve parameters; with --function the parameters are x");
   if ((is_cubic || is_uniform) && o.closed && (!o.bc_start.empty() || !o.bc_end.empty()))
@@ -170,9 +178,11 @@ void run(const interpolate_options& o) {
   ps.closed = o.closed;
   ps.ends = o.ends == "duplicate" ? end_rule::duplicate : end_rule::reflect;
   if (o.function) ps.keys = keys;
-  if (o.function && o.closed) {
+  if (o.function && o.closed && !is_bspline) {
     // A closed function: the last x is where the curve returns to the first point.
-    throw usage_error("--closed applies to curves, not to --function data");
+    throw usage_error(
+        "--closed applies to curves, not to --function data (except --method bspline: "
+        "periodic data)");
   }
   curve result = ppoly<double>({0.0, 1.0}, {0.0}, 1, 1);
   if (is_cubic) {
@@ -185,9 +195,7 @@ void run(const interpolate_options& o) {
       if (o.closed) q.insert(q.end(), pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(dim));
       const std::string k = o.parameterization.empty() ? "uniform" : o.parameterization;
       meta["parameterization"] = k;
-      const auto kind = k == "uniform" ? parameterization::uniform
-                                       : (k == "chord" ? parameterization::chord_length
-                                                       : parameterization::centripetal);
+      const auto kind = parameterization_of(k);
       result = cubic_spline_curve<double>(std::span<const double>(q), dim, kind, left, right);
     }
     if (!o.bc_start.empty()) meta["bc_start"] = o.bc_start[0];
@@ -265,13 +273,20 @@ void run(const interpolate_options& o) {
     }
     const std::string k = o.parameterization.empty() ? "chord" : o.parameterization;
     try {
-      if (o.function) {
+      if (o.closed) {  // periodic: C^{degree-1} across the seam (docs/periodic.md)
+        meta["periodic"] = true;
+        if (o.function) {
+          result = interpolate_periodic<double>(std::span<const double>(keys), p, dim, o.degree);
+        } else {
+          meta["parameterization"] = k;
+          const auto kind = parameterization_of(k);
+          result = interpolate_closed_curve<double>(p, dim, kind, o.degree);
+        }
+      } else if (o.function) {
         result = interpolate<double>(std::span<const double>(keys), p, dim, io);
       } else {
         meta["parameterization"] = k;
-        const auto kind = k == "uniform" ? parameterization::uniform
-                                         : (k == "chord" ? parameterization::chord_length
-                                                         : parameterization::centripetal);
+        const auto kind = parameterization_of(k);
         result = interpolate_curve<double>(p, dim, kind, io);
       }
     } catch (const invalid_input& e) {
@@ -300,7 +315,7 @@ void register_interpolate_command(CLI::App& app) {
   sub->add_flag("--function", o->function,
                 "first column is x (strictly increasing), the others y(x)");
   sub->add_flag("--closed", o->closed,
-                "a closed loop (cubic, uniform-cubic: periodic; point families)");
+                "a closed loop (cubic, uniform-cubic, bspline: periodic; point families)");
   sub->add_option("--bc-start", o->bc_start,
                   "start condition: natural|not-a-knot|periodic|clamped|d1=V|d2=V (repeatable "
                   "for bspline)")

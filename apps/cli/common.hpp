@@ -79,7 +79,7 @@ void write_directory(const std::string& dir,
 }  // namespace splinekit::cli
 
 namespace splinekit::cli {
-/// Adds `--boundary error|clamp|extrapolate` (what evaluation does outside the domain).
+/// Adds `--boundary error|clamp|extrapolate|periodic` (what evaluation does outside the domain).
 void add_boundary_option(CLI::App* sub, boundary& b);
 }  // namespace splinekit::cli
 

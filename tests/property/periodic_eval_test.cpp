@@ -31,7 +31,7 @@ struct forms {
   sk::bezier<double> bz{std::vector<double>{0, 0, 1, 3, 3, 3, 4, 0}, 2};
   sk::ppoly<double> pp = sk::cubic_spline<double>(
       std::vector<double>{-3, -1, 0.5, 2}, std::vector<double>{1, -1, 2, 1}, 1,
-      {sk::cubic_end<double>::periodic(), sk::cubic_end<double>::periodic()});
+      sk::cubic_end<double>::periodic(), sk::cubic_end<double>::periodic());
   sk::hermite_spline<double> he =
       sk::catmull_rom(std::vector<double>{0, 0, 1, 2, 3, 1, 5, 2}, 2, {.closed = true});
   sk::uniform_cubic_spline<double> un{0.25,
@@ -141,7 +141,7 @@ TEST(periodic_eval, exact_rationals_wrap_exactly) {
   using sk::rational;
   const std::vector<rational> x{0, 1, 3, 4, 6}, y{1, 2, 0, 5, 1};
   const auto s = sk::interpolate_periodic<rational>(x, y, 1, 3);
-  for (const rational u : {rational(1, 3), rational(5, 2), rational(0), rational(59, 10)})
+  for (const rational& u : {rational(1, 3), rational(5, 2), rational(0), rational(59, 10)})
     for (const long long m : {-7LL, -1LL, 1LL, 2LL, 1000000007LL})
       for (int k = 0; k <= 2; ++k)
         EXPECT_EQ(s.value(u + rational(m) * rational(6), k, sk::boundary::periodic), s.value(u, k))
