@@ -20,8 +20,8 @@ from ._core import version as __version__
 from ._families import (bezier, cardinal, catmull_rom, hermite, kochanek_bartels, nurbs,
                         uniform_cubic)
 from ._forms import NURBS, BSpline, Bezier, Curve, PPoly
-from ._interp import (Akima1DInterpolator, CubicSpline, PchipInterpolator, make_interp_spline,
-                      make_lsq_spline)
+from ._interp import (Akima1DInterpolator, CubicSpline, PchipInterpolator, fit_periodic,
+                      interpolate_closed_curve, make_interp_spline, make_lsq_spline)
 from ._json import from_json
 from ._scipy import from_scipy
 
@@ -30,4 +30,5 @@ __all__ = [
     "Akima1DInterpolator", "make_interp_spline", "make_lsq_spline", "hermite", "cardinal",
     "catmull_rom", "kochanek_bartels", "nurbs", "bezier", "uniform_cubic", "from_json",
     "from_scipy", "InvalidInputError", "OutOfDomainError", "NumericalError", "__version__",
+    "interpolate_closed_curve", "fit_periodic",
 ]

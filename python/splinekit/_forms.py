@@ -70,8 +70,7 @@ class Curve:
         mask = None
         if isinstance(extrapolate, str):
             if extrapolate == "periodic":
-                xf = lo + np.mod(xf - lo, hi - lo)
-                policy = 1
+                policy = 3  # the core wraps into [lo, hi) (fmod: no digits lost far away)
             elif extrapolate in ("raise", "clamp"):
                 policy = _POLICY[extrapolate]
             else:

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 """SciPy's constructors with SciPy's signatures: CubicSpline, PchipInterpolator,
-Akima1DInterpolator, make_interp_spline, make_lsq_spline."""
+Akima1DInterpolator, make_interp_spline, make_lsq_spline; and splinekit's periodic ones,
+interpolate_closed_curve and fit_periodic."""
 
 import numpy as np
 
@@ -8,7 +9,7 @@ from . import _core
 from ._forms import BSpline, PPoly, _as_float_array, _order
 
 __all__ = ["CubicSpline", "PchipInterpolator", "Akima1DInterpolator", "make_interp_spline",
-           "make_lsq_spline"]
+           "make_lsq_spline", "interpolate_closed_curve", "fit_periodic"]
 
 _EMPTY = np.zeros(0)
 
@@ -130,12 +131,16 @@ def make_interp_spline(x, y, k=3, t=None, bc_type=None, axis=0, check_finite=Tru
 
     Knots: SciPy's choice (not-a-knot for odd k, midpoints for even k; with derivative end
     conditions the data with multiplicity k + 1 at the ends) unless t is given. bc_type: None,
-    'natural', 'clamped', 'not-a-knot', or (left, right) lists of (order, value).
+    'natural', 'clamped', 'not-a-knot', 'periodic', or (left, right) lists of (order, value).
+
+    'periodic' (y[0] == y[-1] as np.allclose judges, t None): SciPy's periodic knots and
+    coefficients, C^{k-1} across the seam, extrapolate='periodic'. For k = 1 SciPy returns the
+    same function on clamped knots with extrapolate=True; splinekit keeps it periodic.
     """
     k = _order(k, "k")
     x, y2, trailing, axis = _prepare(x, y, axis)
     if k == 0:
-        if t is not None or bc_type is not None:
+        if t is not None or (bc_type is not None and not _is_periodic(bc_type)):
             raise ValueError("Too much info for k=0: t and bc_type can only be None.")
         if np.any(x[1:] <= x[:-1]):
             raise ValueError("Expect x to be a 1D strictly increasing sequence.")
@@ -143,8 +148,12 @@ def make_interp_spline(x, y, k=3, t=None, bc_type=None, axis=0, check_finite=Tru
     cols = y2.shape[1]
     if bc_type is None or isinstance(bc_type, str):
         if bc_type == "periodic":
-            raise NotImplementedError("bc_type='periodic' is not provided by make_interp_spline; "
-                                      "use CubicSpline(x, y, bc_type='periodic')")
+            if t is not None:
+                raise NotImplementedError("For periodic case t is constructed automatically "
+                                          "and can not be passed manually")
+            b = BSpline.__new__(BSpline)
+            b._init_core(_core.interpolate_periodic(x, y2, k), "periodic", trailing, axis)
+            return b
         left = right = bc_type
     else:
         try:
@@ -158,6 +167,10 @@ def make_interp_spline(x, y, k=3, t=None, bc_type=None, axis=0, check_finite=Tru
     return b
 
 
+def _is_periodic(bc_type):
+    return isinstance(bc_type, str) and bc_type == "periodic"
+
+
 def make_lsq_spline(x, y, t, k=3, w=None, axis=0, check_finite=True):
     """The least-squares B-spline of degree k on knots t (weights w: sum (w (y - s(x)))^2),
     as scipy.interpolate.make_lsq_spline."""
@@ -168,4 +181,33 @@ def make_lsq_spline(x, y, t, k=3, w=None, axis=0, check_finite=True):
     core = _core.fit(x, y2, t, k, wv)
     b = BSpline.__new__(BSpline)
     b._init_core(core, True, trailing, axis)
+    return b
+
+
+def interpolate_closed_curve(points, k=3, parameterization="chord_length"):
+    """The closed B-spline curve of degree k through points (m, dim), not repeated: the curve
+    returns to points[0] by itself, C^{k-1} everywhere; parameters ('uniform',
+    'chord_length' or 'centripetal') over the closed polygon in [0, 1]. extrapolate='periodic'.
+    """
+    pts = _as_float_array(points, "points")
+    if pts.ndim == 1:
+        pts = pts.reshape(-1, 1)
+    if pts.ndim != 2:
+        raise ValueError("points must be a (m, dim) array")
+    b = BSpline.__new__(BSpline)
+    b._init_core(_core.interpolate_closed_curve(pts, _order(k, "k"), str(parameterization)),
+                 "periodic", pts.shape[1:], 0)
+    return b
+
+
+def fit_periodic(x, y, breakpoints, k=3, w=None, axis=0):
+    """The periodic least-squares B-spline of degree k (minimising sum (w (y - s(x)))^2) on
+    the periodic knots over breakpoints (one period [breakpoints[0], breakpoints[-1]], one
+    free coefficient per span); x may be unsorted and outside the period (wrapped).
+    extrapolate='periodic'."""
+    x, y2, trailing, axis = _prepare(x, y, axis)
+    wv = None if w is None else _as_float_array(w, "w").reshape(-1)
+    b = BSpline.__new__(BSpline)
+    b._init_core(_core.fit_periodic(x, y2, _as_float_array(breakpoints, "breakpoints"),
+                                    _order(k, "k"), wv), "periodic", trailing, axis)
     return b

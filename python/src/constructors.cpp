@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The constructors: cubic splines with any end conditions, PCHIP, Akima, B-spline
-// interpolation and least-squares fitting, and the Hermite family (Hermite, cardinal,
-// Catmull-Rom, Kochanek-Bartels). Data arrive as (points, columns) arrays.
+// interpolation and least-squares fitting (periodic as well), and the Hermite family
+// (Hermite, cardinal, Catmull-Rom, Kochanek-Bartels). Data arrive as (points, columns) arrays.
 
 #include <pybind11/stl.h>
 
@@ -61,6 +61,37 @@ curve fit(const farray& x, const farray& y, const farray& t, int k, std::optiona
       sk::fit<real>(to_span(x), to_span(y), cols, std::move(knots), std::span<const real>(wv)));
 }
 
+curve interpolate_periodic(const farray& x, const farray& y, int k) {
+  const std::size_t cols = columns_of(y, "y");
+  py::gil_scoped_release unlock;
+  return curve(sk::interpolate_periodic<real>(to_span(x), to_span(y), cols, k));
+}
+
+sk::parameterization parameterization_of(const std::string& kind) {
+  if (kind == "uniform") return sk::parameterization::uniform;
+  if (kind == "chord_length") return sk::parameterization::chord_length;
+  if (kind == "centripetal") return sk::parameterization::centripetal;
+  throw sk::invalid_input("parameterization = '" + kind +
+                          "' must be 'uniform', 'chord_length' or 'centripetal'");
+}
+
+curve closed_curve(const farray& points, int k, const std::string& kind) {
+  const std::size_t dim = columns_of(points, "points");
+  const auto pk = parameterization_of(kind);
+  py::gil_scoped_release unlock;
+  return curve(sk::interpolate_closed_curve<real>(to_span(points), dim, pk, k));
+}
+
+curve fit_periodic(const farray& x, const farray& y, const farray& breakpoints, int k,
+                   std::optional<farray> w) {
+  const std::size_t cols = columns_of(y, "y");
+  std::vector<real> wv;
+  if (w) wv = to_vector(*w);
+  py::gil_scoped_release unlock;
+  return curve(sk::fit_periodic<real>(to_span(x), to_span(y), cols, to_span(breakpoints), k,
+                                      std::span<const real>(wv)));
+}
+
 sk::point_spline_options<real> point_options(std::optional<farray> keys, bool closed) {
   sk::point_spline_options<real> o;
   if (keys) o.keys = to_vector(*keys);
@@ -113,6 +144,11 @@ void bind_constructors(py::module_& m) {
   m.def("interpolate", &interpolate, py::arg("x"), py::arg("y"), py::arg("k"), py::arg("t"),
         py::arg("start"), py::arg("end"));
   m.def("fit", &fit, py::arg("x"), py::arg("y"), py::arg("t"), py::arg("k"), py::arg("w"));
+  m.def("interpolate_periodic", &interpolate_periodic, py::arg("x"), py::arg("y"), py::arg("k"));
+  m.def("interpolate_closed_curve", &closed_curve, py::arg("points"), py::arg("k"),
+        py::arg("parameterization"));
+  m.def("fit_periodic", &fit_periodic, py::arg("x"), py::arg("y"), py::arg("breakpoints"),
+        py::arg("k"), py::arg("w"));
   m.def("hermite", &hermite, py::arg("points"), py::arg("tangents"), py::arg("keys"),
         py::arg("closed"));
   m.def("cardinal", &cardinal, py::arg("points"), py::arg("tension"), py::arg("keys"),

@@ -18,9 +18,12 @@ sk::boundary policy_of(int p) {
       return sk::boundary::clamp;
     case 2:
       return sk::boundary::extrapolate;
+    case 3:
+      return sk::boundary::periodic;
     default:
-      throw py::value_error("policy must be 0 (error), 1 (clamp) or 2 (extrapolate), got " +
-                            std::to_string(p));
+      throw py::value_error(
+          "policy must be 0 (error), 1 (clamp), 2 (extrapolate) or 3 (periodic), got " +
+          std::to_string(p));
   }
 }
 
