@@ -156,7 +156,8 @@ void check(const C& c, fuzz::bytes& in) {
     }
   }
   for (const double u : us) {
-    for (const auto b : {sk::boundary::error, sk::boundary::clamp, sk::boundary::extrapolate}) {
+    for (const auto b : {sk::boundary::error, sk::boundary::clamp, sk::boundary::extrapolate,
+                         sk::boundary::periodic}) {
       vec v;
       bool threw_domain = false;
       try {
@@ -164,7 +165,7 @@ void check(const C& c, fuzz::bytes& in) {
       } catch (const sk::out_of_domain&) {
         threw_domain = true;
       } catch (const sk::numerical_error&) {
-        if (d.contains(u) || b == sk::boundary::clamp)
+        if (d.contains(u) || b == sk::boundary::clamp || b == sk::boundary::periodic)
           fuzz::fail("numerical_error inside the domain");
         continue;  // extrapolation of a NURBS whose weight sum vanishes
       } catch (...) {
@@ -190,6 +191,12 @@ void check(const C& c, fuzz::bytes& in) {
         const vec end = c(u < d.lo ? d.lo : d.hi);
         for (std::size_t i = 0; i < v.size(); ++i)
           if (!(v[i] == end[i])) fuzz::fail("boundary::clamp differs from the value at the end");
+      }
+      if (b == sk::boundary::periodic) {
+        // wrapped into [lo, hi): finite values, as inside; infinities throw
+        if (std::isinf(u) != threw_domain)
+          fuzz::fail("boundary::periodic threw for a finite parameter or accepted an infinite one");
+        if (!threw_domain) fuzz::require_finite(v, "non-finite value under boundary::periodic");
       }
       if (b == sk::boundary::extrapolate && std::isinf(u) && !threw_domain) {
         // Extrapolating to infinity: any value (even inf) is allowed; only no crash.

@@ -7,6 +7,7 @@
 #include <memory>
 #include <splinekit/fit.hpp>
 #include <splinekit/interpolate.hpp>
+#include <splinekit/periodic.hpp>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -24,15 +25,24 @@ struct fit_options {
   int control_points = 0;
   long weights_column = -1;
   bool function = false;
+  bool closed = false;
   std::string parameterization = "chord";
   bool parameterization_given = false;
   std::string output;
 };
 
+parameterization parameterization_of(const fit_options& o) {
+  return o.parameterization == "uniform" ? parameterization::uniform
+         : o.parameterization == "chord" ? parameterization::chord_length
+                                         : parameterization::centripetal;
+}
+
 void run(const fit_options& o) {
   if (o.knots.empty() == (o.control_points == 0))
     throw usage_error("fit: give exactly one of --knots LIST and --control-points N");
   if (o.control_points < 0) throw usage_error("--control-points must be positive");
+  if (o.closed && !o.knots.empty())
+    throw usage_error("fit --closed takes --control-points N (N equal spans over one period)");
   if (o.function && o.parameterization_given)
     throw usage_error(
         "--parameterization sets curve parameters; with --function the parameters are x");
@@ -72,13 +82,19 @@ void run(const fit_options& o) {
     for (std::size_t i = 0; i < table.size(); ++i)
       for (std::size_t c = 0; c < table.dim; ++c)
         if (static_cast<long>(c) != wc) y.push_back(table.at(i, c));
-    const auto kind = o.parameterization == "uniform" ? parameterization::uniform
-                      : o.parameterization == "chord" ? parameterization::chord_length
-                                                      : parameterization::centripetal;
-    x = curve_parameters(std::span<const double>(y), dim, kind);
+    x = curve_parameters(std::span<const double>(y), dim, parameterization_of(o));
     meta["parameterization"] = o.parameterization;
   }
   const std::span<const double> xs(x), ys(y), ws(weights);
+  if (o.closed) {  // periodic: N free coefficients, C^{degree-1} across the seam
+    meta["periodic"] = true;
+    const auto n = static_cast<std::size_t>(o.control_points);
+    const bspline<double> s =
+        o.function ? fit_periodic<double>(xs, ys, dim, n, o.degree, ws)
+                   : fit_closed_curve<double>(ys, dim, n, o.degree, parameterization_of(o), ws);
+    write_output(o.output, dump_json(document_json(s, meta)));
+    return;
+  }
   bspline<double> s =
       o.knots.empty()
           ? fit<double>(xs, ys, dim, static_cast<std::size_t>(o.control_points), o.degree, ws)
@@ -103,6 +119,8 @@ void register_fit_command(CLI::App& app) {
                   "0-based column of residual weights (as SciPy: they multiply the residuals)")
       ->type_name("K");
   sub->add_flag("--function", o->function, "first column is x, the others y(x)");
+  sub->add_flag("--closed", o->closed,
+                "periodic (functions: period [x_0, x_last]; curves: closed, points not repeated)");
   sub->add_option("--parameterization", o->parameterization,
                   "curve parameters: uniform|chord|centripetal (default chord)")
       ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));

@@ -106,14 +106,7 @@ template <scalar Real>
     parameterization kind = parameterization::chord_length, int degree = 3) {
   detail::require_periodic_degree(degree);
   const std::size_t need = std::max<std::size_t>(2, static_cast<std::size_t>(degree));
-  const std::size_t m = detail::require_points(points, dim, "points", need);
-  std::vector<Real> closed(points.begin(), points.end());
-  closed.insert(closed.end(), points.begin(), points.begin() + static_cast<std::ptrdiff_t>(dim));
-  if (std::equal(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(dim),
-                 points.end() - static_cast<std::ptrdiff_t>(dim)))
-    throw invalid_input(detail::cat("points[0] and points[", m - 1,
-                                    "] are equal: a closed curve returns to points[0] by itself; "
-                                    "leave out the repeated last point"));
+  const auto closed = detail::closed_polygon(points, dim, need);
   const auto u = curve_parameters(std::span<const Real>(closed), dim, kind);
   return detail::interpolate_periodic_checked(std::span<const Real>(u),
                                               std::span<const Real>(closed), dim, degree);
@@ -178,14 +171,14 @@ template <std::floating_point Real>
 /// A closed least-squares curve through points P_0..P_{m-1} (flat, dim values each; not
 /// repeated) with `count` free coefficients: parameters by `kind` over the closed polygon in
 /// [0, 1), period [0, 1], count equal spans.
+/// @throws invalid_input  as fit_periodic(), fewer than 2 points, or the last point repeating
+///         the first
 template <std::floating_point Real>
 [[nodiscard]] bspline<Real> fit_closed_curve(
     std::span<const Real> points, std::size_t dim, std::size_t count, int degree,
     parameterization kind = parameterization::chord_length,
     std::span<const std::type_identity_t<Real>> weights = {}) {
-  (void)detail::require_points(points, dim, "points", 2);
-  std::vector<Real> closed(points.begin(), points.end());
-  closed.insert(closed.end(), points.begin(), points.begin() + static_cast<std::ptrdiff_t>(dim));
+  const auto closed = detail::closed_polygon(points, dim, 2);
   auto u = curve_parameters(std::span<const Real>(closed), dim, kind);
   u.pop_back();  // u_m = 1 is P_0 again
   return fit_periodic<Real>(std::span<const Real>(u), points, dim, count, degree, weights,

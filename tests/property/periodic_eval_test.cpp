@@ -137,6 +137,18 @@ TEST(periodic_eval, wrap_is_within_a_few_ulps_of_the_exact_remainder) {
   }
 }
 
+TEST(periodic_eval, a_period_that_overflows_still_wraps_finite_parameters) {
+  // hi - lo = inf: u is shifted by the (unrepresentable) period in two finite steps.
+  const sk::interval<double> d{-1.5e308, 1.5e308};
+  EXPECT_EQ(sk::detail::wrap_periodic(1.7e308, d), -1.5e308 + 0.2e308);
+  EXPECT_EQ(sk::detail::wrap_periodic(-1.7e308, d), 1.5e308 - 0.2e308);
+  EXPECT_EQ(sk::detail::wrap_periodic(1.5e308, d), -1.5e308);
+  EXPECT_EQ(sk::detail::wrap_periodic(0.5, d), 0.5);
+  const sk::bezier<double> line{std::vector<double>{0, 1}, 1};  // domain [0, 1]: T finite
+  EXPECT_EQ(line.value(1.75, 0, sk::boundary::periodic), 0.75);
+  EXPECT_EQ(line.value(-0.25, 0, sk::boundary::periodic), 0.75);
+}
+
 TEST(periodic_eval, exact_rationals_wrap_exactly) {
   using sk::rational;
   const std::vector<rational> x{0, 1, 3, 4, 6}, y{1, 2, 0, 5, 1};

@@ -68,6 +68,22 @@ template <scalar Real>
   return bspline<Real>(std::move(knots), std::move(cp), dim);
 }
 
+/// The points of a closed curve (at least min_points, finite) followed by points[0] again.
+/// @throws invalid_input  a last point equal to the first (the curve closes by itself)
+template <scalar Real>
+[[nodiscard]] std::vector<Real> closed_polygon(std::span<const Real> points, std::size_t dim,
+                                               std::size_t min_points) {
+  const std::size_t m = require_points(points, dim, "points", min_points);
+  const auto d = static_cast<std::ptrdiff_t>(dim);
+  if (std::equal(points.begin(), points.begin() + d, points.end() - d))
+    throw invalid_input(cat("points[0] and points[", m - 1,
+                            "] are equal: a closed curve returns to points[0] by itself; "
+                            "leave out the repeated last point"));
+  std::vector<Real> closed(points.begin(), points.end());
+  closed.insert(closed.end(), points.begin(), points.begin() + d);
+  return closed;
+}
+
 /// y_0 and y_{n-1} agree: exactly for exact types; in floating point as SciPy's np.allclose
 /// (|y_0 - y_{n-1}| <= 1e-15 + 1e-5 |y_{n-1}|), so that data SciPy accepts are accepted.
 template <scalar Real>

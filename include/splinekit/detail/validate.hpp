@@ -91,7 +91,8 @@ inline std::size_t derivative_order(int k) {
 /// the seam as at every knot. Floating point: r from std::fmod(u, T) - std::fmod(d.lo, T)
 /// (both remainders exact), so the result is within a few ulps of max(|d.lo|, |d.hi|) of
 /// the exact remainder of the given u however far u lies from the domain (u - d.lo would
-/// round at the scale of u first). Exact types: exactly. A domain of length 0 maps to d.lo.
+/// round at the scale of u first). Exact types: exactly. A domain of length 0 maps to d.lo;
+/// one whose length overflows shifts u by hi - lo in two exact-enough steps.
 template <scalar Real>
 [[nodiscard]] Real wrap_periodic(const Real& u, const interval<Real>& d) {
   if (d.lo <= u && u < d.hi) return u;
@@ -99,6 +100,12 @@ template <scalar Real>
   if (!(period > Real(0))) return d.lo;
   Real r;
   if constexpr (std::floating_point<Real>) {
+    if (!is_finite(period)) {
+      // hi - lo overflows (then lo < 0 < hi): every finite u lies within one period, and
+      // u - hi (u > hi) or lo - u (u < lo) is finite.
+      const Real v = u < d.lo ? d.hi - (d.lo - u) : d.lo + (u - d.hi);
+      return d.lo <= v && v < d.hi ? v : d.lo;
+    }
     r = std::fmod(std::fmod(u, period) - std::fmod(d.lo, period), period);
   } else {
     const Real q = (u - d.lo) / period;  // rational: numerator / denominator truncates
