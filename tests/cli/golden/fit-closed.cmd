@@ -1,0 +1,1 @@
+splinekit fit --closed --degree 2 --control-points 4 examples/data/points.csv
