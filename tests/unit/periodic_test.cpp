@@ -44,7 +44,7 @@ TEST(periodic, cubic_equals_the_periodic_cubic_spline) {
     const auto c = sk::cubic_spline<double>(x, y, 1, sk::cubic_end<double>::periodic(),
                                             sk::cubic_end<double>::periodic());
     for (int i = 0; i <= 400; ++i) {
-      const double u = x.front() + (x.back() - x.front()) * (i / 400.0);
+      const double u = i == 400 ? x.back() : x.front() + (x.back() - x.front()) * (i / 400.0);
       for (int k = 0; k <= 2; ++k)
         EXPECT_NEAR(s.value(u, k), c.value(u, k), 1e-12 * std::pow(4.0, k))
             << "n = " << n << " u = " << u << " k = " << k;
@@ -142,21 +142,29 @@ TEST(periodic, fit_reproduces_a_periodic_spline_of_its_own_space) {
   }
 }
 
-TEST(periodic, closed_curve_fit_of_a_circle_is_round) {
-  // 100 points on the unit circle, 12 cubic spans: the fit stays within 1e-4 of radius 1
-  // (cubic periodic splines approximate cos/sin on spans of 2 pi / 12 to ~ (h/2)^4 / 24).
+TEST(periodic, closed_curve_fit_of_a_circle_converges_at_fourth_order) {
+  // 400 points on the unit circle, 12 and 24 cubic spans: the radius error is below the
+  // interpolation bound 5/384 h^4 max|f| = 9.7e-4 (h = 2 pi / 12, |f| = 1), and halving
+  // h divides it by about 2^4 = 16 (between 12 and 20: least squares is near-best in the
+  // spline space, whose approximation order is 4).
   std::vector<double> pts;
-  for (int i = 0; i < 100; ++i) {
-    const double a = 2 * M_PI * i / 100.0;
+  for (int i = 0; i < 400; ++i) {
+    const double a = 2 * M_PI * i / 400.0;
     pts.push_back(std::cos(a));
     pts.push_back(std::sin(a));
   }
-  const auto c = sk::fit_closed_curve<double>(pts, 2, 12, 3);
-  for (int i = 0; i <= 1000; ++i) {
-    const auto q = c(i / 1000.0);
-    EXPECT_NEAR(std::hypot(q[0], q[1]), 1.0, 1e-4);
+  double err[2] = {0, 0};
+  for (int j = 0; j < 2; ++j) {
+    const auto c = sk::fit_closed_curve<double>(pts, 2, j == 0 ? 12 : 24, 3);
+    for (int i = 0; i <= 1000; ++i) {
+      const auto q = c(i / 1000.0);
+      err[j] = std::max(err[j], std::abs(std::hypot(q[0], q[1]) - 1.0));
+    }
+    EXPECT_NEAR(c.derivative(1.0, 2)[0], c.derivative(0.0, 2)[0], 1e-9);  // C2 at the seam
   }
-  EXPECT_NEAR(c.derivative(1.0, 2)[0], c.derivative(0.0, 2)[0], 1e-9);
+  EXPECT_LT(err[0], 9.7e-4);
+  EXPECT_GT(err[0] / err[1], 12.0);
+  EXPECT_LT(err[0] / err[1], 20.0);
 }
 
 TEST(periodic, cyclic_band_solve_matches_the_dense_solve) {
