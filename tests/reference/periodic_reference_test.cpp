@@ -88,14 +88,14 @@ TEST(periodic_reference, interpolation_matches_make_interp_spline) {
         EXPECT_EQ(s.knots()[i], knots[i]) << what << ": knot " << i;
       // Coefficients: both solve the same cyclic system (SciPy by Woodbury, splinekit by a
       // bordered band LU), backward stable; the collocation matrices here (spacing ratios
-      // below 7.5, degree <= 5) have condition numbers below ~1e3, so 1e-12 relative to the
-      // largest coefficient covers both roundings.
+      // below 7.5, degree <= 5) have condition numbers below ~1e3, so 1e-13 relative to the
+      // largest coefficient covers both roundings (measured on this data: 1.3e-15).
       const auto& coef = t.at("coef");
       const auto cp = s.control_points();
       ASSERT_EQ(cp.size(), coef.size()) << what;
       const double scale = max_abs(coef);
       for (std::size_t i = 0; i < coef.size(); ++i)
-        EXPECT_NEAR(cp[i], coef[i], 1e-12 * scale) << what << ": coefficient " << i;
+        EXPECT_NEAR(cp[i], coef[i], 1e-13 * scale) << what << ": coefficient " << i;
     }
     // Values: the same 1e-12, relative to each derivative order's scale.
     expect_values(s, t, 1e-12, what);
@@ -116,13 +116,14 @@ TEST(periodic_reference, fit_matches_dense_lstsq) {
                                                    k, t.at("weights"));
     const std::string what = "case " + std::to_string(ci) + " (k = " + std::to_string(k) + ")";
     // The normal equations square the design matrix's condition number (here below ~1e2:
-    // 40 data over at most 12 spans), and lstsq solves by SVD: 1e-11 relative to the largest
-    // coefficient leaves room for cond^2 eps plus the different summation orders.
+    // 40 data over at most 12 spans), and lstsq solves by SVD: 1e-12 relative to the largest
+    // coefficient leaves room for cond^2 eps plus the different summation orders (measured on
+    // this data: 1.9e-14).
     const auto& coef = t.at("coef");
     const auto cp = s.control_points();
     const double scale = max_abs(coef);
     for (std::size_t i = 0; i < coef.size(); ++i)
-      EXPECT_NEAR(cp[i], coef[i], 1e-11 * scale) << what << ": coefficient " << i;
+      EXPECT_NEAR(cp[i], coef[i], 1e-12 * scale) << what << ": coefficient " << i;
     expect_values(s, t, 1e-11, what);
   }
   EXPECT_EQ(count, 45);
