@@ -24,6 +24,11 @@ set(unit_archetype compile_archetype)
 set(property_threads robust_threads)  # alone, so that the TSan build compiles only this
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          property_threads)
+# smoothing splines: their own small executables, rebuilt alone
+set(unit_smoothing smoothing)
+set(property_smoothing smoothing)
+set(reference_smoothing smoothing_reference)
+list(APPEND splinekit_test_areas unit_smoothing property_smoothing reference_smoothing)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)

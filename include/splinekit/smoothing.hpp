@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Cubic smoothing splines: the natural cubic minimising sum_i w_i |y_i - s(x_i)|^2 +
+// lambda * integral |s''|^2, with lambda given or chosen by generalized cross-validation, in
+// O(n) per lambda (Reinsch's banded algorithm), for functions and for curves. The result is a
+// bspline<Real> on SciPy's knots, as scipy.interpolate.make_smoothing_spline returns.
+
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <splinekit/bspline.hpp>
+#include <splinekit/detail/format.hpp>
+#include <splinekit/detail/smoothing.hpp>
+#include <splinekit/detail/validate.hpp>
+#include <splinekit/error.hpp>
+#include <splinekit/knots.hpp>
+#include <splinekit/parameterization.hpp>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace splinekit {
+
+/// How smoothing_spline chooses lambda by GCV.
+enum class gcv_search {
+  /// SciPy 1.10's choice: minimize_scalar(method='bounded') on lambda in (0, n) with
+  /// xatol = 1e-5, replayed step for step, so that the same data give SciPy's lambda. Linear
+  /// in lambda and bounded by n: data whose natural lambda lies far outside (0, n) (x badly
+  /// scaled, tiny or huge weights) get a lambda at the bound, as in SciPy.
+  scipy,
+  /// Scale-free: a scan of 61 values of log lambda over 1e-12..1e12 times the balance
+  /// tr(R) / tr(Q^T W^-1 Q), then the same bounded Brent on log lambda around the best one.
+  log_scan
+};
+
+/// Options of the GCV search.
+struct smoothing_options {
+  gcv_search search = gcv_search::scipy;
+  /// The bounded Brent's absolute tolerance (on lambda for scipy, on ln lambda for log_scan).
+  double xatol = 1e-5;
+  /// At most this many GCV evaluations in the Brent phase (SciPy's maxiter).
+  int max_evaluations = 500;
+};
+
+/// A smoothing spline and the numbers that describe it.
+template <std::floating_point Real>
+struct smoothing_result {
+  /// The natural cubic on knots [x_0 (4 times), x_1, ..., x_{n-2}, x_{n-1} (4 times)] with
+  /// n + 2 control points of dim() coordinates (SciPy's BSpline layout).
+  bspline<Real> spline;
+  Real lambda;          ///< the lambda used (given or chosen)
+  Real gcv;             ///< SciPy's GCV at lambda: (sum_i |y_i - s(x_i)|^2 / n) / (1 - tr(A) / n)^2
+  Real dof;             ///< tr(A), the influence matrix's trace: effective degrees of freedom
+  Real residual;        ///< sum_i w_i |y_i - s(x_i)|^2
+  int evaluations = 1;  ///< how many solves the GCV search took (1 for a given lambda)
+};
+
+namespace detail {
+
+template <std::floating_point Real>
+void require_smoothing_data(std::span<const Real> x, std::span<const Real> y, std::size_t dim,
+                            std::span<const Real> weights) {
+  require_function_data(x, y, dim, 3, "smoothing spline");
+  if (!weights.empty() && weights.size() != x.size())
+    throw invalid_input(cat("weights has ", weights.size(), " values; expected ", x.size(),
+                            " (one per abscissa) or none"));
+  // W^-1 enters the system, so every weight must be positive (SciPy requires the same).
+  require_positive(weights, "weights");
+}
+
+template <std::floating_point Real>
+smoothing_result<Real> smoothing_finish(smoothing_system<Real>& sys, std::span<const Real> x,
+                                        std::size_t dim, Real lambda, int evaluations) {
+  const auto e = sys.solve(lambda, true);
+  std::vector<Real> t;
+  t.reserve(x.size() + 6);
+  t.insert(t.end(), 3, x.front());
+  t.insert(t.end(), x.begin(), x.end());
+  t.insert(t.end(), 3, x.back());
+  return {bspline<Real>(knot_vector<Real>(std::move(t), 3), sys.bspline_coefficients(), dim),
+          lambda,
+          e.gcv,
+          e.dof,
+          e.residual,
+          evaluations};
+}
+
+}  // namespace detail
+
+/// The cubic smoothing spline of function data with a given lambda: the natural cubic s
+/// minimising sum_i w_i |y_i - s(x_i)|^2 + lambda * integral_{x_0}^{x_{n-1}} |s''(u)|^2 du,
+/// with SciPy's convention (weights not squared; lambda as in make_smoothing_spline, so the
+/// same lambda gives the same spline). Several columns (dim > 1) share lambda; a curve
+/// through points with given parameters is this with x = the parameters.
+///
+/// lambda = 0 gives the natural interpolating cubic, lambda -> infinity the weighted
+/// least-squares line. O(n) time and memory: Reinsch's pentadiagonal system, LDL^T.
+/// @param x        finite, strictly increasing, at least 3 values
+/// @param y        dim values per abscissa (point-major), finite
+/// @param lambda   finite, >= 0
+/// @param weights  empty (all 1) or one finite w_i > 0 per abscissa
+/// @throws invalid_input    any rule above broken (the message names the value and index)
+/// @throws numerical_error  the system breaks down in rounding (a pivot is given)
+///
+///     std::vector<double> x{0, 1, 2, 3, 4}, y{0, 1.2, 1.9, 3.2, 3.9};
+///     auto r = splinekit::smoothing_spline(x, y, 1, 0.5);  // r.spline, r.gcv, r.dof
+///
+/// Reference: C. H. Reinsch, "Smoothing by spline functions", Numer. Math. 10 (1967);
+/// Green & Silverman, "Nonparametric Regression and GLMs", ch. 2.
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_spline(
+    std::span<const Real> x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    std::type_identity_t<Real> lambda, std::span<const std::type_identity_t<Real>> weights = {}) {
+  detail::require_smoothing_data(x, y, dim, weights);
+  if (!(lambda >= Real(0)) || !detail::is_finite(lambda))
+    throw invalid_input(detail::cat("lambda = ", lambda, " must be finite and >= 0"));
+  detail::smoothing_system<Real> sys(x, y, dim, weights);
+  return detail::smoothing_finish(sys, x, dim, lambda, 1);
+}
+
+/// The cubic smoothing spline with lambda chosen by generalized cross-validation: lambda
+/// minimises GCV(lambda) = (sum_i |y_i - s(x_i)|^2 / n) / (1 - tr(A(lambda)) / n)^2, A the
+/// influence matrix (its trace from the band of the inverse, Hutchinson & de Hoog), exactly
+/// SciPy 1.10's criterion (its numerator is unweighted even with weights; several columns
+/// sum their residuals). By default the search is SciPy's (gcv_search::scipy), so the same
+/// data give SciPy's lambda; gcv_search::log_scan is scale-free. O(n) per evaluation, about
+/// 20-40 evaluations.
+/// @throws invalid_input    as smoothing_spline; o.xatol not positive or o.max_evaluations < 1
+/// @throws numerical_error  the system breaks down in rounding
+///
+/// Reference: Wahba, "Spline Models for Observational Data" (1990), ch. 4; Hutchinson & de
+/// Hoog, "Smoothing noisy data with spline functions", Numer. Math. 47 (1985).
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_spline_gcv(
+    std::span<const Real> x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
+  detail::require_smoothing_data(x, y, dim, weights);
+  if (!(o.xatol > 0) || !std::isfinite(o.xatol))
+    throw invalid_input(detail::cat("xatol = ", o.xatol, " must be finite and positive"));
+  if (o.max_evaluations < 1)
+    throw invalid_input(detail::cat("max_evaluations = ", o.max_evaluations, " must be >= 1"));
+  detail::smoothing_system<Real> sys(x, y, dim, weights);
+  int evaluations = 0;
+  Real lambda(0);
+  const Real xatol = static_cast<Real>(o.xatol);
+  if (o.search == gcv_search::scipy) {
+    auto f = [&](Real lam) { return sys.solve(lam, true).gcv; };
+    lambda = detail::scipy_bounded_minimum<Real>(f, Real(0), static_cast<Real>(x.size()), xatol,
+                                                 o.max_evaluations, evaluations)
+                 .first;
+  } else {
+    const Real centre = std::log(sys.balance());
+    const Real half = Real(12) * std::log(Real(10));
+    constexpr int grid = 61;
+    auto f = [&](Real rho) { return sys.solve(std::exp(rho), true).gcv; };
+    int best = 0;
+    Real fbest = std::numeric_limits<Real>::infinity();
+    for (int k = 0; k < grid; ++k) {
+      const Real rho = centre - half + Real(2) * half * Real(k) / Real(grid - 1);
+      const Real v = f(rho);
+      if (v < fbest) {  // NaN-free: every value is a finite ratio of positive sums
+        fbest = v;
+        best = k;
+      }
+    }
+    const Real step = Real(2) * half / Real(grid - 1);
+    const Real rho0 = centre - half + step * Real(best);
+    int brent = 0;
+    const auto m = detail::scipy_bounded_minimum<Real>(f, rho0 - step, rho0 + step, xatol,
+                                                       o.max_evaluations, brent);
+    lambda = m.second <= fbest ? std::exp(m.first) : std::exp(rho0);
+    evaluations = grid + brent;
+  }
+  return detail::smoothing_finish(sys, x, dim, lambda, evaluations + 1);
+}
+
+/// A smoothing curve through points (flat, dim values each): parameters by `kind` in
+/// [0, 1] (docs/vocabulary.md), then smoothing_spline with one lambda for every coordinate.
+/// Consecutive points must differ (chord and centripetal parameters must increase).
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_curve(
+    std::span<const Real> points, std::size_t dim, std::type_identity_t<Real> lambda,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}) {
+  const auto u = curve_parameters(points, dim, kind);
+  return smoothing_spline(std::span<const Real>(u), points, dim, lambda, weights);
+}
+
+/// smoothing_curve with lambda by GCV on the residuals summed over the coordinates.
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_curve_gcv(
+    std::span<const Real> points, std::size_t dim,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
+  const auto u = curve_parameters(points, dim, kind);
+  return smoothing_spline_gcv(std::span<const Real>(u), points, dim, weights, o);
+}
+
+/// The same functions deduce Real from a std::vector (docs/vocabulary.md).
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_spline(
+    const std::vector<Real>& x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    std::type_identity_t<Real> lambda, std::span<const std::type_identity_t<Real>> weights = {}) {
+  return smoothing_spline(std::span<const Real>(x), y, dim, lambda, weights);
+}
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_spline_gcv(
+    const std::vector<Real>& x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
+  return smoothing_spline_gcv(std::span<const Real>(x), y, dim, weights, o);
+}
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_curve(
+    const std::vector<Real>& points, std::size_t dim, std::type_identity_t<Real> lambda,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}) {
+  return smoothing_curve(std::span<const Real>(points), dim, lambda, kind, weights);
+}
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_curve_gcv(
+    const std::vector<Real>& points, std::size_t dim,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
+  return smoothing_curve_gcv(std::span<const Real>(points), dim, kind, weights, o);
+}
+
+}  // namespace splinekit
