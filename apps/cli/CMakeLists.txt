@@ -32,6 +32,7 @@ set(splinekit_cli_sources
     cmd_segment.cpp
     cmd_interpolate.cpp
     cmd_fit.cpp
+    cmd_smooth.cpp
     cmd_eval.cpp
     cmd_sample.cpp
     cmd_convert.cpp

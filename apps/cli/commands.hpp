@@ -11,6 +11,7 @@ void register_basis_command(CLI::App& app);
 void register_segment_command(CLI::App& app);
 void register_interpolate_command(CLI::App& app);
 void register_fit_command(CLI::App& app);
+void register_smooth_command(CLI::App& app);
 void register_eval_command(CLI::App& app);
 void register_sample_command(CLI::App& app);
 void register_convert_command(CLI::App& app);

@@ -96,6 +96,7 @@ int main(int argc, char** argv) {
     cli::register_segment_command(app);
     cli::register_interpolate_command(app);
     cli::register_fit_command(app);
+    cli::register_smooth_command(app);
     cli::register_eval_command(app);
     cli::register_sample_command(app);
     cli::register_convert_command(app);

@@ -24,10 +24,11 @@ from ._interp import (Akima1DInterpolator, CubicSpline, PchipInterpolator, make_
                       make_lsq_spline)
 from ._json import from_json
 from ._scipy import from_scipy
+from ._smoothing import make_smoothing_spline, smoothing_curve
 
 __all__ = [
     "BSpline", "PPoly", "NURBS", "Bezier", "Curve", "CubicSpline", "PchipInterpolator",
     "Akima1DInterpolator", "make_interp_spline", "make_lsq_spline", "hermite", "cardinal",
     "catmull_rom", "kochanek_bartels", "nurbs", "bezier", "uniform_cubic", "from_json",
-    "from_scipy", "InvalidInputError", "OutOfDomainError", "NumericalError", "__version__",
+    "from_scipy", "make_smoothing_spline", "smoothing_curve", "InvalidInputError", "OutOfDomainError", "NumericalError", "__version__",
 ]
