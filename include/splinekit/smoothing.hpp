@@ -127,8 +127,10 @@ template <std::floating_point Real>
 /// sum their residuals). By default the search is SciPy's (gcv_search::scipy), so the same
 /// data give SciPy's lambda; gcv_search::log_scan is scale-free. O(n) per evaluation, about
 /// 20-40 evaluations.
+/// A trial lambda at which the system breaks down in rounding (lambda so large against the
+/// spacing of x that the matrix is not positive definite in double precision) scores +inf.
 /// @throws invalid_input    as smoothing_spline; o.xatol not positive or o.max_evaluations < 1
-/// @throws numerical_error  the system breaks down in rounding
+/// @throws numerical_error  the system breaks down at the chosen lambda (every trial did)
 ///
 /// Reference: Wahba, "Spline Models for Observational Data" (1990), ch. 4; Hutchinson & de
 /// Hoog, "Smoothing noisy data with spline functions", Numer. Math. 47 (1985).
@@ -145,22 +147,35 @@ template <std::floating_point Real>
   int evaluations = 0;
   Real lambda(0);
   const Real xatol = static_cast<Real>(o.xatol);
+  // A trial lambda whose system breaks down in rounding (lambda Q^T W^-1 Q dominating R by
+  // ~1/eps: the pentadiagonal matrix is no longer positive definite in double precision)
+  // scores worse than any solvable one, and worse the larger lambda is (the breakdown grows
+  // with lambda), so that the search moves towards smaller lambda; the chosen one must solve.
+  const Real hi = static_cast<Real>(x.size());
+  auto gcv_at = [&](Real lam) {
+    try {
+      return sys.solve(lam, true).gcv;
+    } catch (const numerical_error&) {
+      const Real big = std::numeric_limits<Real>::max() / Real(4);
+      return big + big * (lam / (lam + hi));
+    }
+  };
   if (o.search == gcv_search::scipy) {
-    auto f = [&](Real lam) { return sys.solve(lam, true).gcv; };
-    lambda = detail::scipy_bounded_minimum<Real>(f, Real(0), static_cast<Real>(x.size()), xatol,
-                                                 o.max_evaluations, evaluations)
-                 .first;
+    auto f = [&](Real lam) { return gcv_at(lam); };
+    lambda =
+        detail::scipy_bounded_minimum<Real>(f, Real(0), hi, xatol, o.max_evaluations, evaluations)
+            .first;
   } else {
     const Real centre = std::log(sys.balance());
     const Real half = Real(12) * std::log(Real(10));
     constexpr int grid = 61;
-    auto f = [&](Real rho) { return sys.solve(std::exp(rho), true).gcv; };
+    auto f = [&](Real rho) { return gcv_at(std::exp(rho)); };
     int best = 0;
     Real fbest = std::numeric_limits<Real>::infinity();
     for (int k = 0; k < grid; ++k) {
       const Real rho = centre - half + Real(2) * half * Real(k) / Real(grid - 1);
       const Real v = f(rho);
-      if (v < fbest) {  // NaN-free: every value is a finite ratio of positive sums
+      if (v < fbest) {  // NaN-free: a ratio of positive sums, or the breakdown score
         fbest = v;
         best = k;
       }

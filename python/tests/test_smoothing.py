@@ -7,9 +7,11 @@ in double precision by different formulations (SciPy a natural-spline basis, spl
 Reinsch's second-derivative system) that round differently by ~1e-13 of the scale on these
 well-conditioned data (n <= 200, lam near the GCV optimum). GCV: splinekit replays SciPy's
 bounded Brent on (0, n); while the GCV values agree in their leading digits the searches
-make the same steps, so lam agrees to 1e-6 relative (parabolic steps amplify the last
-digits), and the splines then to 1e-10 of max|y| plus the lam difference times the
-sensitivity (bounded here by the difference of the two splines at lam and 1.001 lam).
+make the same steps; a parabolic step's vertex moves with the last digits of the values, so
+beyond n ~ 100 the two end at different points of the flat minimum: lam within 1e-4
+relative, a GCV no worse than at SciPy's lam (1e-8 relative slack), and the splines within
+1e-10 of max|y| plus the lam difference times the sensitivity (the difference of the
+splines at lam and 1.001 lam, per 1e-3 of lam, doubled: s is not linear in lam).
 """
 
 import numpy as np
@@ -55,7 +57,8 @@ def test_given_lam_matches_scipy(seed, lam):
     rng = np.random.default_rng(seed)
     x, y = data(rng, 8 + 15 * seed)
     w = rng.uniform(0.2, 3.0, x.size) if seed % 2 else None
-    a, b = sk.make_smoothing_spline(x, y, w=w, lam=lam), si.make_smoothing_spline(x, y, w=w, lam=lam)
+    a = sk.make_smoothing_spline(x, y, w=w, lam=lam)
+    b = si.make_smoothing_spline(x, y, w=w, lam=lam)
     u = grid(x)
     assert np.max(np.abs(a(u) - b(u))) <= 1e-10 * np.max(np.abs(y))
     assert np.array_equal(a.t, b.t)
@@ -70,10 +73,14 @@ def test_gcv_matches_scipy(seed):
     w = rng.uniform(0.2, 3.0, x.size) if seed % 2 else None
     b, lam_scipy = scipy_lam(x, y, w)
     a, info = sk.make_smoothing_spline(x, y, w=w, full_output=True)
-    assert abs(info["lam"] - lam_scipy) <= 1e-6 * lam_scipy
+    assert abs(info["lam"] - lam_scipy) <= 1e-4 * lam_scipy + 1e-4
+    _, at_scipy = sk.make_smoothing_spline(x, y, w=w, lam=lam_scipy, full_output=True)
+    assert info["gcv"] <= at_scipy["gcv"] * (1 + 1e-8)
     u = grid(x)
     sens = np.max(np.abs(sk.make_smoothing_spline(x, y, w=w, lam=1.001 * lam_scipy)(u) - b(u)))
-    bound = 1e-10 * np.max(np.abs(y)) + sens * abs(info["lam"] - lam_scipy) / (1e-3 * lam_scipy)
+    # x2: the spline is not linear in lam over that step
+    step = abs(info["lam"] - lam_scipy) / (1e-3 * lam_scipy)
+    bound = 1e-10 * np.max(np.abs(y)) + 2 * sens * step
     assert np.max(np.abs(a(u) - b(u))) <= bound
 
 
