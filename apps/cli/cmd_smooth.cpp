@@ -92,6 +92,7 @@ void run(const smooth_options& o) {
   meta["gcv"] = r.gcv;
   meta["dof"] = r.dof;
   meta["residual"] = r.residual;
+  meta["condition"] = r.condition;
   write_output(o.output, dump_json(document_json(r.spline, meta)));
 }
 

@@ -55,6 +55,10 @@ struct smoothing_result {
   Real dof;             ///< tr(A), the influence matrix's trace: effective degrees of freedom
   Real residual;        ///< sum_i w_i |y_i - s(x_i)|^2
   int evaluations = 1;  ///< how many solves the GCV search took (1 for a given lambda)
+  /// A bound on the condition number of the pentadiagonal system at lambda (Gershgorin),
+  /// about 16 lambda / (w h^3) for spacing h and weight w: s'' carries a relative rounding
+  /// error up to ~eps * condition, the values much less (docs/smoothing.md, Robustness).
+  Real condition = Real(1);
 };
 
 namespace detail {
@@ -84,7 +88,8 @@ smoothing_result<Real> smoothing_finish(smoothing_system<Real>& sys, std::span<c
           e.gcv,
           e.dof,
           e.residual,
-          evaluations};
+          evaluations,
+          sys.condition(lambda)};
 }
 
 }  // namespace detail
@@ -127,8 +132,10 @@ template <std::floating_point Real>
 /// sum their residuals). By default the search is SciPy's (gcv_search::scipy), so the same
 /// data give SciPy's lambda; gcv_search::log_scan is scale-free. O(n) per evaluation, about
 /// 20-40 evaluations.
-/// A trial lambda at which the system breaks down in rounding (lambda so large against the
-/// spacing of x that the matrix is not positive definite in double precision) scores +inf.
+/// A trial lambda whose system is too ill-conditioned for Real (the result's `condition`
+/// bound beyond 1 / eps: lambda so large against the spacing of x, ~16 lambda / (w h^3),
+/// that s'' would carry no correct digit) scores worse than any usable one, so the search
+/// returns the best usable lambda; SciPy evaluates those too and may return one of them.
 /// @throws invalid_input    as smoothing_spline; o.xatol not positive or o.max_evaluations < 1
 /// @throws numerical_error  the system breaks down at the chosen lambda (every trial did)
 ///
@@ -147,16 +154,18 @@ template <std::floating_point Real>
   int evaluations = 0;
   Real lambda(0);
   const Real xatol = static_cast<Real>(o.xatol);
-  // A trial lambda whose system breaks down in rounding (lambda Q^T W^-1 Q dominating R by
-  // ~1/eps: the pentadiagonal matrix is no longer positive definite in double precision)
-  // scores worse than any solvable one, and worse the larger lambda is (the breakdown grows
-  // with lambda), so that the search moves towards smaller lambda; the chosen one must solve.
+  // A trial lambda whose system is too ill-conditioned for Real (condition() beyond 1 / eps,
+  // where the solution carries no correct digit of s'', or an LDL^T pivot lost to rounding)
+  // scores worse than any usable one, and worse the larger lambda is (the condition grows
+  // with lambda), so that the search moves towards smaller lambda.
   const Real hi = static_cast<Real>(x.size());
+  const Real unusable = Real(1) / std::numeric_limits<Real>::epsilon();
   auto gcv_at = [&](Real lam) {
+    const Real big = std::numeric_limits<Real>::max() / Real(4);
+    if (!(sys.condition(lam) <= unusable)) return big + big * (lam / (lam + hi));
     try {
       return sys.solve(lam, true).gcv;
     } catch (const numerical_error&) {
-      const Real big = std::numeric_limits<Real>::max() / Real(4);
       return big + big * (lam / (lam + hi));
     }
   };

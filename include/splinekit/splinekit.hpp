@@ -31,6 +31,7 @@
 #include <splinekit/kochanek_bartels.hpp>
 #include <splinekit/monotone.hpp>
 #include <splinekit/segment.hpp>
+#include <splinekit/smoothing.hpp>
 
 // geometry
 #include <splinekit/arc_length.hpp>

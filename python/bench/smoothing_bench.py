@@ -56,10 +56,10 @@ def main():
     for e in (int(v) for v in a.sizes.split(",")):
         n = 10**e
         rng = np.random.default_rng(15 + e)
+        # unit spacing: the GCV search's (0, n) stays well-conditioned (docs/smoothing.md)
         x = np.cumsum(rng.uniform(0.5, 1.5, n))
-        x = (x - x[0]) / (x[-1] - x[0]) * 10
-        y = np.sin(0.6 * x) + 0.1 * x + rng.normal(0, 0.25, n)
-        lam = 1e-4
+        y = np.sin(x * 0.01) + rng.normal(0, 0.25, n)
+        lam = 100.0
         t_sk, s_sk = timed(lambda: sk.make_smoothing_spline(x, y, lam=lam), a.repeat)
         t_sp, s_sp = timed(lambda: si.make_smoothing_spline(x, y, lam=lam))
         d = np.max(np.abs(s_sk(x) - s_sp(x))) / np.max(np.abs(y))

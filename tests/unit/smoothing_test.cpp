@@ -119,6 +119,29 @@ TEST(smoothing, names_bad_abscissas_and_sizes) {
               HasSubstr("xatol = 0"));
 }
 
+TEST(smoothing, gcv_search_skips_lambdas_too_ill_conditioned_for_double) {
+  // 2000 points spaced ~1e-5: the system's condition is ~16 lambda / h^3, beyond 1 / eps
+  // for lambda above ~1e-3, where s'' carries no correct digit. A given lambda there is
+  // solved and its `condition` reported; the GCV search (SciPy's range (0, n) reaches far
+  // beyond) scores such lambdas as worse than any usable one and picks a usable lambda.
+  vec x, y;
+  double t = 0;
+  for (int i = 0; i < 2000; ++i) {
+    t += 1e-5 * (0.5 + std::fmod(0.618034 * i, 1.0));
+    x.push_back(t);
+    y.push_back(std::sin(300.0 * t) + 0.2 * std::cos(7.3 * i * i));
+  }
+  const double unusable = 1 / std::numeric_limits<double>::epsilon();
+  EXPECT_GT(splinekit::smoothing_spline(x, y, 1, 1000.0).condition, unusable);
+  const auto r = splinekit::smoothing_spline_gcv(x, y, 1);
+  EXPECT_TRUE(std::isfinite(r.gcv));
+  EXPECT_LE(r.condition, unusable);
+  EXPECT_LT(r.lambda, 1e-3);
+  // the condition bound grows with lambda
+  EXPECT_LT(splinekit::smoothing_spline(x, y, 1, 1e-9).condition,
+            splinekit::smoothing_spline(x, y, 1, 1e-6).condition);
+}
+
 TEST(smoothing, curve_needs_distinct_consecutive_points) {
   const vec pts{0, 0, 1, 1, 1, 1, 2, 0};  // points 1 and 2 coincide
   EXPECT_THROW((void)splinekit::smoothing_curve(pts, 2, 0.1), splinekit::invalid_input);

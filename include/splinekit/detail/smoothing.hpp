@@ -74,6 +74,25 @@ class smoothing_system {
       for (std::size_t c = 0; c < dim; ++c)
         qty_[r * dim + c] =
             qa_[r] * y[r * dim + c] + qb_[r] * y[(r + 1) * dim + c] + qc_[r] * y[(r + 2) * dim + c];
+    rmax_ = Real(0);
+    pmax_ = Real(0);
+    rmin_ = std::numeric_limits<Real>::infinity();
+    for (std::size_t r = 0; r < m; ++r) {
+      Real rr = std::fabs(r0_[r]), pr = std::fabs(p0_[r]);
+      if (r >= 1) {
+        rr += std::fabs(r1_[r - 1]);
+        pr += std::fabs(p1_[r - 1]);
+      }
+      if (r + 1 < m) {
+        rr += std::fabs(r1_[r]);
+        pr += std::fabs(p1_[r]);
+      }
+      if (r >= 2) pr += std::fabs(p2_[r - 2]);
+      if (r + 2 < m) pr += std::fabs(p2_[r]);
+      rmax_ = std::max(rmax_, rr);
+      pmax_ = std::max(pmax_, pr);
+      rmin_ = std::min(rmin_, (h_[r] + h_[r + 1]) / Real(6));
+    }
     d_.resize(m);
     l1_.assign(m, Real(0));
     l2_.assign(m, Real(0));
@@ -91,6 +110,11 @@ class smoothing_system {
     }
     return tr / tp;
   }
+
+  /// An upper bound on the 2-norm condition number of R + lambda P by Gershgorin: the
+  /// largest absolute row sums of R and of lambda P over min (h_{i-1} + h_i) / 6, a lower
+  /// bound of R's smallest eigenvalue (diagonal dominance; P is positive semidefinite). O(1).
+  [[nodiscard]] Real condition(Real lambda) const { return (rmax_ + lambda * pmax_) / rmin_; }
 
   /// Solves at `lambda` >= 0: gamma and g are updated; with `trace`, the GCV terms as well.
   /// @throws numerical_error  a pivot of the LDL^T factorisation is not positive against
@@ -210,6 +234,7 @@ class smoothing_system {
   std::span<const Real> x_, y_;
   std::vector<Real> h_, w_, winv_, qa_, qb_, qc_, r0_, r1_, p0_, p1_, p2_, qty_;
   std::vector<Real> d_, l1_, l2_, gamma_, g_;
+  Real rmax_, pmax_, rmin_;  // condition(): R's and P's largest row sums, R's eigenvalue bound
 };
 
 /// Minimises f on [lo, hi] by SciPy 1.10's bounded Brent method (scipy.optimize.
