@@ -58,8 +58,8 @@ def main():
         rng = np.random.default_rng(15 + e)
         # unit spacing: the GCV search's (0, n) stays well-conditioned (docs/smoothing.md)
         x = np.cumsum(rng.uniform(0.5, 1.5, n))
-        y = np.sin(x * 0.01) + rng.normal(0, 0.25, n)
-        lam = 100.0
+        y = np.sin(x * 0.2) + rng.normal(0, 0.25, n)  # wiggly enough for a GCV lam inside (0, n)
+        lam = 1.0
         t_sk, s_sk = timed(lambda: sk.make_smoothing_spline(x, y, lam=lam), a.repeat)
         t_sp, s_sp = timed(lambda: si.make_smoothing_spline(x, y, lam=lam))
         d = np.max(np.abs(s_sk(x) - s_sp(x))) / np.max(np.abs(y))
