@@ -36,7 +36,7 @@ class smoothing_system {
  public:
   smoothing_system(std::span<const Real> x, std::span<const Real> y, std::size_t dim,
                    std::span<const Real> weights)
-      : n_(x.size()), m_(x.size() - 2), dim_(dim), x_(x), y_(y) {
+      : n_(x.size()), m_(x.size() - 2), dim_(dim), y_(y) {
     const std::size_t n = n_, m = m_;
     h_.resize(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) h_[i] = x[i + 1] - x[i];
@@ -231,7 +231,7 @@ class smoothing_system {
 
  private:
   std::size_t n_, m_, dim_;
-  std::span<const Real> x_, y_;
+  std::span<const Real> y_;  // the caller's data: the system lives inside one call
   std::vector<Real> h_, w_, winv_, qa_, qb_, qc_, r0_, r1_, p0_, p1_, p2_, qty_;
   std::vector<Real> d_, l1_, l2_, gamma_, g_;
   Real rmax_, pmax_, rmin_;  // condition(): R's and P's largest row sums, R's eigenvalue bound
