@@ -31,6 +31,11 @@ set(unit_periodic periodic)
 set(property_periodic periodic_eval)
 set(reference_periodic periodic_reference)
 list(APPEND splinekit_test_areas unit_periodic property_periodic reference_periodic)
+# smoothing splines: their own small executables, rebuilt alone
+set(unit_smoothing smoothing)
+set(property_smoothing smoothing)
+set(reference_smoothing smoothing_reference)
+list(APPEND splinekit_test_areas unit_smoothing property_smoothing reference_smoothing)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)

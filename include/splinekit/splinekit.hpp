@@ -33,6 +33,7 @@
 #include <splinekit/monotone.hpp>
 #include <splinekit/periodic.hpp>
 #include <splinekit/segment.hpp>
+#include <splinekit/smoothing.hpp>
 
 // geometry
 #include <splinekit/arc_length.hpp>

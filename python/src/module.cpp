@@ -17,4 +17,5 @@ PYBIND11_MODULE(_core, m) {
   splinekit_py::bind_geometry(m);
   splinekit_py::bind_exact(m);
   splinekit_py::bind_fitting(m);
+  splinekit_py::bind_smoothing(m);
 }
