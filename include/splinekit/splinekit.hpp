@@ -35,6 +35,7 @@
 // geometry
 #include <splinekit/arc_length.hpp>
 #include <splinekit/bounds.hpp>
+#include <splinekit/calculus.hpp>
 #include <splinekit/curve_form.hpp>
 #include <splinekit/flatten.hpp>
 #include <splinekit/frames.hpp>
