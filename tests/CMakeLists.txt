@@ -21,9 +21,11 @@ set(unit_batch batch batch_stores)
 # compile_archetype explicitly instantiates every form for four scalar types (it checks that
 # each member compiles); explicit instantiations may not sit in a wrapping namespace.
 set(unit_archetype compile_archetype)
+set(unit_calculus calculus calculus_property)
+set(reference_calculus calculus_reference)
 set(property_threads robust_threads)  # alone, so that the TSan build compiles only this
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
-                         property_threads)
+                         unit_calculus reference_calculus property_threads)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)

@@ -572,15 +572,32 @@ template <std::floating_point Real>
   std::sort(r.roots.begin(), r.roots.end());
   std::vector<Real> kept;
   const Real eps = std::numeric_limits<Real>::epsilon();
+  // |s - y| at u relative to its piece's tolerance (<= 1: at the rounding level)
+  auto level = [&](const Real& u) {
+    auto it = std::lower_bound(
+        ps.begin(), ps.end(), u,
+        [](const splinekit::bezier_piece<Real>& p, const Real& x) { return p.range.hi < x; });
+    if (it == ps.end()) --it;
+    const Real tol = component_coefficients(*it, comp, y, q);
+    const Real t = (u - it->range.lo) / (it->range.hi - it->range.lo);
+    return std::abs(eng.value(std::span<const Real>(q), std::clamp(t, Real(0), Real(1)))) /
+           std::max(tol, std::numeric_limits<Real>::min());
+  };
   for (const Real& u : r.roots) {
-    // one root per place: the same breakpoint from both of its pieces, or a root a few ulps
-    // from it found on each side
-    if (!kept.empty() &&
-        u - kept.back() <= Real(4) * eps * std::max(std::abs(u), std::abs(kept.back())))
-      continue;
     const bool in_flat = std::any_of(r.intervals.begin(), r.intervals.end(),
                                      [&](const interval<Real>& iv) { return iv.contains(u); });
-    if (!in_flat) kept.push_back(u);
+    if (in_flat) continue;
+    if (!kept.empty()) {
+      // One root per place: the same breakpoint from both of its pieces, a root a few ulps
+      // from it found on each side, or two reports a hair apart (one at a breakpoint within
+      // tol, one bracketed beside it) with s - y at the rounding level between them.
+      const Real prev = kept.back(), gap = u - prev;
+      if (gap <= Real(4) * eps * std::max(std::abs(u), std::abs(prev))) continue;
+      if (gap <= std::sqrt(eps) * (ps.back().range.hi - ps.front().range.lo) &&
+          level(prev + gap / 2) <= Real(1))
+        continue;
+    }
+    kept.push_back(u);
   }
   r.roots = std::move(kept);
   return r;
