@@ -31,7 +31,7 @@ endif
 
 py.extension_module('_core',
   'src/module.cpp', 'src/forms.cpp', 'src/constructors.cpp', 'src/geometry.cpp',
-  'src/exact.cpp',
+  'src/exact.cpp', 'src/calculus.cpp',
   dependencies : [pybind11_dep, splinekit_inc],
   cpp_args : cpp_args,
   override_options : ['unity=off'],
@@ -41,5 +41,5 @@ py.extension_module('_core',
 py.install_sources(
   'splinekit/__init__.py', 'splinekit/_forms.py', 'splinekit/_interp.py',
   'splinekit/_families.py', 'splinekit/_json.py', 'splinekit/_scipy.py',
-  'splinekit/dask.py', 'splinekit/exact.py', 'splinekit/__init__.pyi', 'splinekit/py.typed',
+  'splinekit/dask.py', 'splinekit/exact.py', 'splinekit/_calculus.py', 'splinekit/__init__.pyi', 'splinekit/py.typed',
   subdir : 'splinekit')

@@ -47,6 +47,9 @@ set(splinekit_cli_sources
     ${embedded})
 # splinekit bench: the runner of bench/workloads.hpp (register_bench_command).
 list(APPEND splinekit_cli_sources cmd_bench.cpp)
+# calculus: integrate, antiderivative, solve, extrema (calculus_common.hpp).
+list(APPEND splinekit_cli_sources cmd_integrate.cpp cmd_antiderivative.cpp cmd_solve.cpp
+     cmd_extrema.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

@@ -23,6 +23,10 @@ void register_split_command(CLI::App& app);
 void register_elevate_command(CLI::App& app);
 void register_plot_command(CLI::App& app);
 void register_gallery_command(CLI::App& app);
+void register_integrate_command(CLI::App& app);
+void register_antiderivative_command(CLI::App& app);
+void register_solve_command(CLI::App& app);
+void register_extrema_command(CLI::App& app);
 
 }  // namespace splinekit::cli
 

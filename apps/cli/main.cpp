@@ -108,6 +108,10 @@ int main(int argc, char** argv) {
     cli::register_elevate_command(app);
     cli::register_plot_command(app);
     cli::register_gallery_command(app);
+    cli::register_integrate_command(app);
+    cli::register_antiderivative_command(app);
+    cli::register_solve_command(app);
+    cli::register_extrema_command(app);
     register_bench_command(app);
     // CLI11 reports an unknown command only as a missing one; name it.
     if (argc > 1 && argv[1][0] != '-') {

@@ -176,6 +176,40 @@ class Curve:
         """(u_self, u_other, points) where this curve meets `other` (2-D curves)."""
         return _core.intersections(self._core, other._core, tolerance)
 
+    # -- calculus (docs/calculus.md; SciPy's names and arguments) -------------------------
+    def integrate(self, a, b, extrapolate=None, *, full_output=False, tolerance=None):
+        """Definite integral from a to b (see splinekit._calculus.integrate)."""
+        from ._calculus import integrate
+
+        return integrate(self, a, b, extrapolate, full_output=full_output, tolerance=tolerance)
+
+    def antiderivative(self, nu=1):
+        """The nu-th antiderivative, a curve of the same kind (zero at the domain's start)."""
+        from ._calculus import antiderivative
+
+        return antiderivative(self, nu)
+
+    def solve(self, y=0.0, discontinuity=True, extrapolate=None, *, component=None,
+              full_output=False):
+        """Parameters where the curve equals y (see splinekit._calculus.solve)."""
+        from ._calculus import solve
+
+        return solve(self, y, discontinuity, extrapolate, component=component,
+                     full_output=full_output)
+
+    def roots(self, discontinuity=True, extrapolate=None, *, component=None, full_output=False):
+        """The zeros: solve(0)."""
+        from ._calculus import roots
+
+        return roots(self, discontinuity, extrapolate, component=component,
+                     full_output=full_output)
+
+    def extrema(self, a=None, b=None, *, component=None, ends=False):
+        """(minima, maxima): parameters of the local extrema (interior unless ends=True)."""
+        from ._calculus import extrema
+
+        return extrema(self, a, b, component=component, ends=ends)
+
     def to_json(self, **meta):
         """The CLI's JSON spline document (docs/format.md) of this curve."""
         from ._json import to_json
@@ -292,8 +326,8 @@ class PPoly(Curve):
     def derivative(self, nu=1):
         """The nu-th derivative as a PPoly (SciPy's layout: order k - nu)."""
         nu = _order(nu)
-        if nu < 0:
-            raise ValueError("nu must be >= 0 (antiderivatives are not provided)")
+        if nu < 0:  # as SciPy: a negative order is an antiderivative
+            return self.antiderivative(-nu)
         return _wrap(self._core.derivative_curve(nu), self.extrapolate, self._trailing, self.axis)
 
     def to_bspline(self, bezier=False, tolerance=None):
@@ -399,8 +433,8 @@ class BSpline(Curve):
     def derivative(self, nu=1):
         """The nu-th derivative as a BSpline of degree k - nu."""
         nu = _order(nu)
-        if nu < 0:
-            raise ValueError("nu must be >= 0 (antiderivatives are not provided)")
+        if nu < 0:  # as SciPy: a negative order is an antiderivative
+            return self.antiderivative(-nu)
         return _wrap(self._core.derivative_curve(nu), self.extrapolate, self._trailing, self.axis)
 
     def insert_knot(self, u, times=1):

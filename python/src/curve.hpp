@@ -135,5 +135,6 @@ void bind_forms(py::module_& m);
 void bind_constructors(py::module_& m);
 void bind_geometry(py::module_& m);
 void bind_exact(py::module_& m);
+void bind_calculus(py::module_& m);
 
 }  // namespace splinekit_py

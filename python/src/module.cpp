@@ -16,4 +16,5 @@ PYBIND11_MODULE(_core, m) {
   splinekit_py::bind_constructors(m);
   splinekit_py::bind_geometry(m);
   splinekit_py::bind_exact(m);
+  splinekit_py::bind_calculus(m);
 }

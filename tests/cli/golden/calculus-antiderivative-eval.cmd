@@ -1,0 +1,1 @@
+splinekit antiderivative examples/data/bspline_clamped.json | splinekit eval - --at 0,1,3 --format csv

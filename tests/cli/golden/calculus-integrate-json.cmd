@@ -1,0 +1,1 @@
+splinekit integrate examples/data/bspline_clamped.json --format json
