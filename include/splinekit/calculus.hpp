@@ -80,7 +80,7 @@ template <polynomial_form S>
                                                        boundary bd = boundary::error) {
   using Real = calculus_real_t<S>;
   auto v = detail::polynomial_integral(
-      detail::pieces_on(s.bezier_segments(), s.domain(), a, b, bd, "integral"), s.dim());
+      detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, bd, "integral"), s.dim());
   if (b < a)
     for (Real& x : v) x = -x;
   return v;
@@ -120,7 +120,8 @@ template <std::floating_point Real>
   if (!(tolerance == tolerance))
     throw invalid_input(detail::cat("integral: tolerance = ", tolerance, " is not a number"));
   auto r = detail::rational_integral(
-      detail::pieces_on(s.bezier_segments(), s.domain(), a, b, bd, "integral"), s.dim(), tolerance);
+      detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, bd, "integral"), s.dim(),
+      tolerance);
   if (b < a)
     for (Real& x : r.value) x = -x;
   return {std::move(r.value), r.error, r.intervals};
@@ -133,7 +134,7 @@ requires std::floating_point<calculus_real_t<S>>
     const S& s, calculus_real_t<S> a, calculus_real_t<S> b,
     calculus_real_t<S> tolerance = calculus_real_t<S>(-1), boundary bd = boundary::error) {
   (void)tolerance;
-  auto ps = detail::pieces_on(s.bezier_segments(), s.domain(), a, b, bd, "integral");
+  auto ps = detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, bd, "integral");
   auto v = detail::polynomial_integral(ps, s.dim());
   if (b < a)
     for (auto& x : v) x = -x;
@@ -252,6 +253,11 @@ struct extrema_result {
 };
 
 namespace detail {
+/// Forms stored in the power basis (their Bézier pieces carry the conversion's rounding).
+template <class S>
+inline constexpr bool power_basis_form = std::is_same_v<S, ppoly<calculus_real_t<S>>> ||
+                                         std::is_same_v<S, hermite_spline<calculus_real_t<S>>>;
+
 template <calculus_form S>
 [[nodiscard]] std::size_t calculus_component(const S& s, const std::optional<std::size_t>& c,
                                              std::string_view what) {
@@ -295,7 +301,8 @@ requires std::floating_point<calculus_real_t<S>>
   using Real = calculus_real_t<S>;
   const std::size_t c = detail::calculus_component(s, o.component, "solve");
   if (!detail::is_finite(y)) throw invalid_input(detail::cat("solve: y = ", y, " is not finite"));
-  const auto ps = detail::pieces_on(s.bezier_segments(), s.domain(), a, b, o.bounds, "solve");
+  const auto ps =
+      detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, o.bounds, "solve");
   if (ps.empty()) {  // a == b: the one point
     const Real v = s(a, o.bounds)[c];
     const Real tol =
@@ -304,7 +311,7 @@ requires std::floating_point<calculus_real_t<S>>
     if (std::abs(v - y) <= tol) r.roots.push_back(a);
     return r;
   }
-  auto r = detail::solve_pieces(ps, c, y, o.discontinuity);
+  auto r = detail::solve_pieces(ps, c, y, o.discontinuity, detail::power_basis_form<S>);
   return {std::move(r.roots), std::move(r.intervals)};
 }
 /// solve over the whole domain.
@@ -336,8 +343,9 @@ requires std::floating_point<calculus_real_t<S>>
                                                          calculus_real_t<S> b,
                                                          const extrema_options& o = {}) {
   const std::size_t c = detail::calculus_component(s, o.component, "extrema");
-  const auto ps = detail::pieces_on(s.bezier_segments(), s.domain(), a, b, o.bounds, "extrema");
-  auto r = detail::extrema_pieces(ps, c, o.ends);
+  const auto ps =
+      detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, o.bounds, "extrema");
+  auto r = detail::extrema_pieces(ps, c, o.ends, detail::power_basis_form<S>);
   return {std::move(r.minima), std::move(r.maxima)};
 }
 /// extrema over the whole domain.

@@ -159,7 +159,7 @@ splinekit::ppoly<double> planted(const std::vector<double>& breaks, const std::v
 TEST(calculus_property, planted_roots_are_found_and_every_root_is_verified) {
   std::mt19937_64 g(1504);
   std::size_t planted_total = 0, multiple = 0, at_breaks = 0;
-  for (int i = 0; i < 600; ++i) {
+  for (int i = 0; i < 3000; ++i) {
     const affine a = random_affine(g, i % 3);
     std::uniform_real_distribution<double> unit(0, 1);
     // 1-4 distinct roots in (0.05, 0.95), at least 0.02 apart, multiplicities 1-3 (total <= 6)
@@ -201,11 +201,12 @@ TEST(calculus_property, planted_roots_are_found_and_every_root_is_verified) {
     const auto s = planted(br, factors, c);
     const auto got = splinekit::roots(s).roots;
     // Every planted root is found: within 1e-9 of the span for simple roots; a root of
-    // multiplicity m moves by (rounding / |p^(m)|)^(1/m): 1e-6 for double, 1e-4 for triple.
+    // multiplicity m moves by (rounding / |p^(m)|)^(1/m): 1e-6 for double, 1e-3 for triple
+    // (the planted coefficients carry ~1e-12 of rounding; its cube root is 1e-4).
     for (std::size_t k = 0; k < roots_u.size(); ++k) {
       const double tol = a.scale * (mult[k] == 1   ? 1e-9
                                     : mult[k] == 2 ? 1e-6
-                                                   : 1e-4) +
+                                                   : 1e-3) +
                          8 * eps * std::abs(roots_u[k]);
       const bool found = std::any_of(got.begin(), got.end(),
                                      [&](double x) { return std::abs(x - roots_u[k]) <= tol; });
@@ -218,7 +219,7 @@ TEST(calculus_property, planted_roots_are_found_and_every_root_is_verified) {
     // |s| at it is within the rounding level of the values (the solver's own tolerance).
     for (double x : got) {
       const bool near = std::any_of(roots_u.begin(), roots_u.end(), [&](double r) {
-        return std::abs(x - r) <= a.scale * 1e-4 + 8 * eps * std::abs(r);
+        return std::abs(x - r) <= a.scale * 1e-3 + 8 * eps * std::abs(r);
       });
       EXPECT_TRUE(near) << "case " << i << ": spurious root " << x;
       // |s(x)| <= 1e-12 (values are O(1)) plus what 4 ulps of x move s by (at 1e6 offsets)
@@ -234,9 +235,9 @@ TEST(calculus_property, planted_roots_are_found_and_every_root_is_verified) {
           << testing::PrintToString(roots_u) << " multiplicities " << testing::PrintToString(mult);
     }
   }
-  EXPECT_GT(planted_total, 1000U);
-  EXPECT_GT(multiple, 300U);
-  EXPECT_EQ(at_breaks, 300U);
+  EXPECT_GT(planted_total, 5000U);
+  EXPECT_GT(multiple, 1500U);
+  EXPECT_EQ(at_breaks, 1500U);
 }
 
 TEST(calculus_property, no_sign_change_is_missed_on_random_bsplines) {

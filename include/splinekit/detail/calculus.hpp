@@ -102,6 +102,53 @@ template <scalar Real>
   return q;
 }
 
+/// The Bézier pieces of a piecewise polynomial, as ppoly::bezier_segments computes them
+/// (P_i = sum_{j <= i} C(i, j) / C(p, j) a_j h^j) but with the table of C(i, j) / C(p, j) made
+/// once instead of once per segment: the root finder's 10^5-piece inputs spend most of their
+/// time here otherwise.
+template <scalar Real>
+[[nodiscard]] std::vector<splinekit::bezier_piece<Real>> ppoly_pieces(const ppoly<Real>& pp) {
+  const std::size_t ord = pp.order(), dim = pp.dim(), p = ord - 1;
+  const auto x = pp.breakpoints();
+  const auto cp = binomial_row<Real>(p);
+  std::vector<Real> table(ord * ord, Real(0));  // table[i * ord + j] = C(i, j) / C(p, j)
+  for (std::size_t j = 0; j <= p; ++j) {
+    Real cij(1);
+    for (std::size_t i = j; i <= p; ++i) {
+      table[i * ord + j] = cij / cp[j];
+      cij = cij * from_int<Real>(i + 1) / from_int<Real>(i + 1 - j);
+    }
+  }
+  std::vector<splinekit::bezier_piece<Real>> out(pp.segments());
+  std::vector<Real> ah(ord);
+  for (std::size_t k = 0; k < pp.segments(); ++k) {
+    const Real h = x[k + 1] - x[k];
+    auto& piece = out[k];
+    piece.range = {x[k], x[k + 1]};
+    piece.dim = dim;
+    piece.control_points.assign(ord * dim, Real(0));
+    for (std::size_t c = 0; c < dim; ++c) {
+      Real hj(1);
+      for (std::size_t j = 0; j <= p; ++j, hj *= h) ah[j] = pp.coefficient(k, j, c) * hj;
+      for (std::size_t i = 0; i <= p; ++i) {
+        Real v(0);
+        for (std::size_t j = 0; j <= i; ++j) v += table[i * ord + j] * ah[j];
+        piece.control_points[i * dim + c] = v;
+      }
+    }
+  }
+  return out;
+}
+
+/// A form's Bézier pieces: ppoly_pieces for the power-basis forms, bezier_segments otherwise.
+template <class S>
+[[nodiscard]] auto calculus_pieces(const S& s) {
+  if constexpr (requires { s.coefficient(0, 0, 0); })
+    return ppoly_pieces(s);
+  else
+    return s.bezier_segments();
+}
+
 /// The Bézier pieces of a form covering [lo, hi] (lo <= hi): cut at lo and hi; beyond the
 /// domain `b` decides: error throws out_of_domain, clamp adds a constant piece (the end value,
 /// as eval clamps), extrapolate continues the end piece (as eval extrapolates). `a_name` and
@@ -119,8 +166,7 @@ template <scalar Real>
                               " is outside the domain [", d.lo, ", ", d.hi,
                               "] (boundary::clamp or boundary::extrapolate extend it)"));
   const Real lo = a < b ? a : b, hi = a < b ? b : a;
-  std::vector<splinekit::bezier_piece<Real>> out;
-  if (!(lo < hi)) return out;
+  if (!(lo < hi)) return {};
   if (lo < d.lo) {
     auto& f = segs.front();
     if (bd == boundary::clamp) {
@@ -139,7 +185,10 @@ template <scalar Real>
       l.range.hi = hi;
     }
   }
-  for (auto& p : segs) {
+  // in place: the pieces that meet [lo, hi], cut at its ends (no copy of the others)
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    auto& p = segs[k];
     if (!(p.range.hi > lo) || !(p.range.lo < hi)) continue;
     if (p.range.lo < lo) {
       cut_piece(p, (lo - p.range.lo) / (p.range.hi - p.range.lo), true);
@@ -149,9 +198,11 @@ template <scalar Real>
       cut_piece(p, (hi - p.range.lo) / (p.range.hi - p.range.lo), false);
       p.range.hi = hi;
     }
-    out.push_back(std::move(p));
+    if (kept != k) segs[kept] = std::move(p);
+    ++kept;
   }
-  return out;
+  segs.erase(segs.begin() + static_cast<std::ptrdiff_t>(kept), segs.end());
+  return segs;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -498,10 +549,13 @@ class bernstein_root_finder {
 
 /// One component of a piece as a scalar Bernstein polynomial: the numerator q_i = w_i (P_i - y)
 /// (w_i = 1 for polynomial pieces; weights are positive, so q has the sign of x_c - y) and the
-/// rounding tolerance of the values, 8 (n + 1) eps max(|w_i P_i|, |w_i y|).
+/// rounding tolerance of its values, 8 (n + 1) eps times the scale max(|w_i P_i|, |w_i y|).
+/// For pieces converted from the power basis (`monomial`: ppoly, Hermite) the conversion's
+/// own rounding counts too: the scale is at least sum_j |a_j h^j| + |y|, the power
+/// coefficients' size, computed from the forward differences (a_j h^j = C(n, j) D^j P_0).
 template <std::floating_point Real>
 [[nodiscard]] Real component_coefficients(const splinekit::bezier_piece<Real>& p, std::size_t c,
-                                          Real y, std::vector<Real>& q) {
+                                          Real y, std::vector<Real>& q, bool monomial = false) {
   const std::size_t n = p.size();
   q.resize(n);
   Real scale(0);
@@ -510,6 +564,18 @@ template <std::floating_point Real>
     const Real wp = w * p.control_points[i * p.dim + c], wy = w * y;
     q[i] = wp - wy;
     scale = std::max({scale, std::abs(wp), std::abs(wy)});
+  }
+  if (monomial && !p.is_rational() && n > 1) {
+    thread_local std::vector<Real> d;
+    d.resize(n);
+    for (std::size_t i = 0; i < n; ++i) d[i] = p.control_points[i * p.dim + c];
+    Real sum = std::abs(d[0]) + std::abs(y), binom(1);
+    for (std::size_t j = 1; j < n; ++j) {
+      for (std::size_t i = 0; i + j < n; ++i) d[i] = d[i + 1] - d[i];   // D^j P_0 in d[0]
+      binom = binom * static_cast<Real>(n - j) / static_cast<Real>(j);  // C(n - 1, j)
+      sum += binom * std::abs(d[0]);
+    }
+    scale = std::max(scale, sum);
   }
   return Real(8) * static_cast<Real>(n + 1) * std::numeric_limits<Real>::epsilon() * scale;
 }
@@ -538,7 +604,7 @@ struct solve_pieces_result {
 template <std::floating_point Real>
 [[nodiscard]] solve_pieces_result<Real> solve_pieces(
     const std::vector<splinekit::bezier_piece<Real>>& ps, std::size_t comp, Real y,
-    bool discontinuity) {
+    bool discontinuity, bool monomial = false) {
   solve_pieces_result<Real> r;
   bernstein_root_finder<Real> eng;
   std::vector<Real> q, ts;
@@ -546,7 +612,7 @@ template <std::floating_point Real>
   bool prev_flat = true;
   for (std::size_t k = 0; k < ps.size(); ++k) {
     const auto& p = ps[k];
-    const Real tol = component_coefficients(p, comp, y, q);
+    const Real tol = component_coefficients(p, comp, y, q, monomial);
     const bool flat =
         std::all_of(q.begin(), q.end(), [&](const Real& v) { return std::abs(v) <= tol; });
     if (discontinuity && k > 0 && !flat && !prev_flat) {
@@ -578,7 +644,7 @@ template <std::floating_point Real>
         ps.begin(), ps.end(), u,
         [](const splinekit::bezier_piece<Real>& p, const Real& x) { return p.range.hi < x; });
     if (it == ps.end()) --it;
-    const Real tol = component_coefficients(*it, comp, y, q);
+    const Real tol = component_coefficients(*it, comp, y, q, monomial);
     const Real t = (u - it->range.lo) / (it->range.hi - it->range.lo);
     return std::abs(eng.value(std::span<const Real>(q), std::clamp(t, Real(0), Real(1)))) /
            std::max(tol, std::numeric_limits<Real>::min());
@@ -615,7 +681,8 @@ struct extrema_pieces_result {
 /// the function rises away from an end, a maximum where it falls away).
 template <std::floating_point Real>
 [[nodiscard]] extrema_pieces_result<Real> extrema_pieces(
-    const std::vector<splinekit::bezier_piece<Real>>& ps, std::size_t comp, bool ends) {
+    const std::vector<splinekit::bezier_piece<Real>>& ps, std::size_t comp, bool ends,
+    bool monomial = false) {
   struct run {
     Real lo, hi;
     int dir;
@@ -628,7 +695,7 @@ template <std::floating_point Real>
   for (std::size_t k = 0; k < ps.size(); ++k) {
     const auto& p = ps[k];
     const std::size_t n = p.size();
-    const Real tol = component_coefficients(p, comp, Real(0), q);  // q: numerator N
+    const Real tol = component_coefficients(p, comp, Real(0), q, monomial);  // q: numerator N
     den.assign(n, Real(1));
     if (p.is_rational()) den.assign(p.weights.begin(), p.weights.end());
     auto f = [&](Real t) {
