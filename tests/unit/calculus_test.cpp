@@ -305,4 +305,15 @@ TEST(calculus, solve_beyond_the_domain) {
       HasSubstr("a = -3 is outside the domain [0, 1]"));
 }
 
+TEST(calculus, coordinates_near_the_largest_double_do_not_overflow) {
+  // Valid input never gives inf or NaN: the mean of the pieces' control points term by term
+  // where their sum overflows.
+  const double big = std::numeric_limits<double>::max();
+  const splinekit::bspline<double> b(1, {0, 0, 1, 1}, {big, big}, 1);
+  EXPECT_EQ(splinekit::integral(b)[0], big);
+  EXPECT_EQ(splinekit::integral(b, 0.25, 0.75)[0], big / 2);
+  const splinekit::bspline<double> c(1, {0, 0, 1, 1}, {big, -big}, 1);
+  EXPECT_THAT(splinekit::roots(c).roots, ElementsAre(0.5));
+}
+
 }  // namespace

@@ -220,7 +220,13 @@ template <scalar Real>
     for (std::size_t c = 0; c < dim; ++c) {
       Real s(0);
       for (std::size_t i = 0; i < n; ++i) s += p.control_points[i * dim + c];
-      sum[c] += f * s;
+      if (is_finite(s)) {
+        sum[c] += f * s;
+      } else {  // coordinates near the largest double: the mean term by term, no overflow
+        Real m(0);
+        for (std::size_t i = 0; i < n; ++i) m += p.control_points[i * dim + c] / from_int<Real>(n);
+        sum[c] += (p.range.hi - p.range.lo) * m;
+      }
     }
   }
   return sum;
