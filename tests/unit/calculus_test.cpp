@@ -311,7 +311,7 @@ TEST(calculus, coordinates_near_the_largest_double_do_not_overflow) {
   const double big = std::numeric_limits<double>::max();
   const splinekit::bspline<double> b(1, {0, 0, 1, 1}, {big, big}, 1);
   EXPECT_EQ(splinekit::integral(b)[0], big);
-  EXPECT_EQ(splinekit::integral(b, 0.25, 0.75)[0], big / 2);
+  EXPECT_DOUBLE_EQ(splinekit::integral(b, 0.25, 0.75)[0], big / 2);  // to 4 ulps: a cut piece
   const splinekit::bspline<double> c(1, {0, 0, 1, 1}, {big, -big}, 1);
   EXPECT_THAT(splinekit::roots(c).roots, ElementsAre(0.5));
 }
