@@ -26,7 +26,9 @@ struct extrema_cli_options {
 
 void run(const extrema_cli_options& o) {
   const document doc = load_document(o.spline);
-  const auto [a, b] = calculus_range(doc, o.spline == "-" ? "<stdin>" : o.spline, o.from, o.to);
+  const auto range = calculus_range(doc, o.spline == "-" ? "<stdin>" : o.spline, o.from, o.to);
+  // not a structured binding: the lambdas below capture a and b (Clang 14 cannot)
+  const double a = range.first, b = range.second;
   extrema_options eo;
   eo.component = component_of(doc, o.component, "extrema");
   eo.ends = o.ends;

@@ -45,7 +45,9 @@ void run(const integrate_options& o) {
     if (t.empty()) return std::nullopt;
     return parse_option_number<double>(t, opt);
   };
-  const auto [a, b] = calculus_range(doc, in.name, given(o.from, "--from"), given(o.to, "--to"));
+  const auto range = calculus_range(doc, in.name, given(o.from, "--from"), given(o.to, "--to"));
+  // not a structured binding: the lambdas below capture a and b (Clang 14 cannot)
+  const double a = range.first, b = range.second;
   if (o.exact) {
     const exact_curve c = read_exact_curve(in, doc, "integrate");
     const auto v = std::visit(

@@ -26,7 +26,9 @@ struct solve_cli_options {
 
 void run(const solve_cli_options& o) {
   const document doc = load_document(o.spline);
-  const auto [a, b] = calculus_range(doc, o.spline == "-" ? "<stdin>" : o.spline, o.from, o.to);
+  const auto range = calculus_range(doc, o.spline == "-" ? "<stdin>" : o.spline, o.from, o.to);
+  // not a structured binding: the lambdas below capture a and b (Clang 14 cannot)
+  const double a = range.first, b = range.second;
   solve_options so;
   so.component = component_of(doc, o.component, "solve");
   const auto r = std::visit([&](const auto& s) { return solve(s, o.y, a, b, so); }, doc.shape);
