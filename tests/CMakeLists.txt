@@ -22,20 +22,14 @@ set(unit_batch batch batch_stores)
 # each member compiles); explicit instantiations may not sit in a wrapping namespace.
 set(unit_archetype compile_archetype)
 set(property_threads robust_threads)  # alone, so that the TSan build compiles only this
-set(unit_fit_auto fit_auto)  # fit_auto.hpp: its own executables, rebuilt alone
-set(reference_fit_auto fit_auto_reference)
-set(splinekit_test_areas unit_fit_auto reference_fit_auto unit_forms unit_interp unit_geometry unit_batch unit_archetype
-                         property_threads)
-# Periodic evaluation, interpolation and fitting: small executables of their own.
-set(unit_periodic periodic)
-set(property_periodic periodic_eval)
-set(reference_periodic periodic_reference)
-list(APPEND splinekit_test_areas unit_periodic property_periodic reference_periodic)
-# smoothing splines: their own small executables, rebuilt alone
-set(unit_smoothing smoothing)
-set(property_smoothing smoothing)
-set(reference_smoothing smoothing_reference)
-list(APPEND splinekit_test_areas unit_smoothing property_smoothing reference_smoothing)
+# Calculus, periodic splines, smoothing splines and automatic knots (issue 15): one area per
+# kind of test, so that each adds one executable, not one per feature.
+set(unit_analysis calculus calculus_property fit_auto periodic smoothing)
+set(property_analysis periodic_eval smoothing)
+set(reference_analysis calculus_reference fit_auto_reference periodic_reference
+                       smoothing_reference)
+set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
+                         unit_analysis property_analysis reference_analysis property_threads)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)

@@ -18,4 +18,5 @@ PYBIND11_MODULE(_core, m) {
   splinekit_py::bind_exact(m);
   splinekit_py::bind_fitting(m);
   splinekit_py::bind_smoothing(m);
+  splinekit_py::bind_calculus(m);
 }
