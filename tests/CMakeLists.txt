@@ -18,12 +18,14 @@ set(unit_interp cardinal catmull_rom cubic_lanes cubic_spline cubic_stream fit h
 set(unit_geometry arc_length bounds flatten frames geometry_forms intersect project reparam
                   self_intersect_cusp zero_speed_geometry)
 set(unit_batch batch batch_stores)
+# the interpolants' values at their keys through every evaluation path (issue 19)
+set(unit_keys interpolant_keys)
 # compile_archetype explicitly instantiates every form for four scalar types (it checks that
 # each member compiles); explicit instantiations may not sit in a wrapping namespace.
 set(unit_archetype compile_archetype)
 set(property_threads robust_threads)  # alone, so that the TSan build compiles only this
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
-                         property_threads)
+                         property_threads unit_keys)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)
@@ -75,7 +77,8 @@ if(splinekit_has_march_native)
   splinekit_test_executable(unit_native OWN_PCH GROUP_SIZE ${SPLINEKIT_TEST_GROUP_SIZE}
                             TEST_PREFIX native. LABELS unit unit_native
                             SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/unit/batch_stores_test.cpp
-                                    ${CMAKE_CURRENT_SOURCE_DIR}/unit/uniform_cubic_spline_test.cpp)
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/unit/uniform_cubic_spline_test.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/unit/interpolant_keys_test.cpp)
   target_compile_options(unit_native PRIVATE -march=native)
 endif()
 

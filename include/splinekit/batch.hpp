@@ -78,12 +78,18 @@ class batch_evaluator {
   explicit batch_evaluator(const ppoly<Real>& p, int derivative = 0)
       : dom_(p.domain()), dim_(p.dim()) {
     const std::size_t m = check_order(derivative);
-    const std::size_t s = p.segments(), o = p.order(), d = p.dim();
+    const std::size_t o = p.order(), d = p.dim();
     x_.assign(p.breakpoints().begin(), p.breakpoints().end());
+    // A copy, not a pointer into p: the evaluator must not outlive what it reads
+    // (batch_evaluator<double> ev(natural_cubic_spline(x, y)) binds a temporary).
+    std::vector<Real> c(p.coefficients().begin(), p.coefficients().end());
+    // An interpolant's end expansion (detail/ppoly.hpp) becomes one more table segment from
+    // x_n on, as ppoly::eval uses it: its last key exactly, here too.
+    const auto tail = detail::end_expansion(p);
+    if (!tail.empty() && extend_table(x_)) c.insert(c.end(), tail.begin(), tail.end());
+    const std::size_t s = x_.size() - 1;
     if (m == 0) {
-      // A copy, not a pointer into p: the evaluator must not outlive what it reads
-      // (batch_evaluator<double> ev(natural_cubic_spline(x, y)) binds a temporary).
-      own_.assign(p.coefficients().begin(), p.coefficients().end());
+      own_ = std::move(c);
       table_.order = o;
     } else if (m >= o) {
       own_.assign(s * d, Real(0));
@@ -94,8 +100,8 @@ class batch_evaluator {
         for (std::size_t j = m; j < o; ++j) {
           Real f(1);  // j! / (j - m)!, exact in Real, multiplied in the order ppoly uses
           for (std::size_t q = j; q > j - m; --q) f *= static_cast<Real>(q);
-          for (std::size_t c = 0; c < d; ++c)
-            own_[(k * (o - m) + j - m) * d + c] = f * p.coefficient(k, j, c);
+          for (std::size_t cc = 0; cc < d; ++cc)
+            own_[(k * (o - m) + j - m) * d + cc] = f * c[(k * o + j) * d + cc];
         }
       table_.order = o - m;
     }
@@ -128,6 +134,7 @@ class batch_evaluator {
         rational_order_(o.rational_order_),
         x_(o.x_),
         own_(o.own_),
+        extended_(o.extended_),
         below_(o.below_),
         fallback_(o.fallback_),
         fallback_count_(o.fallback_count_),
@@ -150,7 +157,7 @@ class batch_evaluator {
   [[nodiscard]] std::size_t dim() const noexcept { return dim_; }
   [[nodiscard]] interval<Real> domain() const noexcept { return dom_; }
   /// Number of polynomial segments (non-empty knot spans).
-  [[nodiscard]] std::size_t segments() const noexcept { return table_.segments; }
+  [[nodiscard]] std::size_t segments() const noexcept { return table_.segments - extended_; }
   /// True when the breakpoints are uniform enough for the two-compare locator.
   [[nodiscard]] bool uniform() const noexcept { return table_.uniform; }
   /// Number of segments evaluated by the curve itself (de Boor) because their Taylor
@@ -233,6 +240,17 @@ class batch_evaluator {
 
   static std::size_t check_order(int m) { return detail::derivative_order(m); }
 
+  // Appends the breakpoint that closes the end segment [x_n, x_n + (x_n - x_{n-1})] (its
+  // width keeps a uniform table uniform; the locator sends every u >= x_n there). False,
+  // and nothing appended, when that breakpoint is not finite.
+  bool extend_table(std::vector<Real>& x) {
+    const Real next = x.back() + (x.back() - x[x.size() - 2]);
+    if (!detail::is_finite(next) || !(next > x.back())) return false;
+    x.push_back(next);
+    extended_ = 1;
+    return true;
+  }
+
   void build_from_bspline(const bspline<Real>& c, std::size_t m) {
     const auto& t = c.knots();
     const auto p = static_cast<std::size_t>(t.degree());
@@ -273,12 +291,41 @@ class batch_evaluator {
         ++fallback_count_;
       }
     }
+    // The domain's start: the curve's own value there (de Boor's, what c(x_0) returns: an
+    // interpolant's first point), not the Taylor sum's rounding of it.
+    if (m == 0 && (fallback_.empty() || fallback_[0] == 0))
+      c.eval(x_[0], std::span<Real>(own_.data(), d));
+    // The end expansion: the curve's Taylor polynomial at x_n, with the curve's own value
+    // there (de Boor's: what c(x_n) returns, the interpolant's last point), as one more table
+    // segment from x_n on (extend_table); spans evaluated by the curve need none.
+    if (m <= p && p <= max_taylor_degree && (fallback_.empty() || fallback_[s - 1] == 0)) {
+      const std::size_t span = t.find_span(x_[s]);
+      const Real* first = cp.data() + (span - p) * d;
+      std::vector<Real> tail(o * d);
+      basis_derivatives(t, span, x_[s], static_cast<int>(p), std::span<Real>(ders));
+      Real fact(1);
+      bool finite = true;
+      for (std::size_t i = 0; i < o; ++i) {
+        if (i > 0) fact *= static_cast<Real>(i);
+        for (std::size_t cc = 0; cc < d; ++cc) {
+          Real v(0);
+          for (std::size_t j = 0; j <= p; ++j) v += ders[(i + m) * w + j] * first[j * d + cc];
+          tail[i * d + cc] = v / fact;
+          finite = finite && detail::is_finite(tail[i * d + cc]);
+        }
+      }
+      if (m == 0) c.eval(x_[s], std::span<Real>(tail.data(), d));
+      if (finite && extend_table(x_)) {
+        own_.insert(own_.end(), tail.begin(), tail.end());
+        if (!fallback_.empty()) fallback_.push_back(0);
+      }
+    }
     if (fallback_count_ != 0) {
       curve_.emplace(c);
       curve_order_ = m;
     }
     table_.order = o;
-    finish(s, d);
+    finish(x_.size() - 1, d);
   }
 
   // The points of u[begin, end) that lie on fallback segments, again by the curve itself
@@ -384,6 +431,7 @@ class batch_evaluator {
   std::size_t rational_order_ = 0;
   std::vector<Real> x_;
   std::vector<Real> own_;
+  std::size_t extended_ = 0;  // 1: the table's last segment is the end expansion (x_n on)
   std::vector<std::uint32_t> below_;
   std::vector<std::uint8_t> fallback_;  // per segment: 1 = evaluated by curve_ (empty: none)
   std::size_t fallback_count_ = 0;

@@ -9,6 +9,7 @@
 #include <splinekit/detail/cubic_hermite.hpp>
 #include <splinekit/detail/form_verbs.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/ppoly.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -241,7 +242,10 @@ class hermite_spline : public detail::form_verbs<hermite_spline<Real>, Real> {
                                               j, " overflows"));
       }
     }
-    return ppoly<Real>(std::move(x), std::move(coef), 4, dim);
+    ppoly<Real> r(std::move(x), std::move(coef), 4, dim);
+    // the last key exactly, as every other (detail/ppoly.hpp)
+    detail::pin_last_key(r, std::span<const Real>(p_).subspan(segs * dim, dim));
+    return r;
   }
 
   std::size_t dim_;

@@ -147,6 +147,23 @@ namespace detail {
 /// default), or always the generic one (for the tests that compare the two bit for bit).
 enum class interpolation_solver { any, generic };
 
+/// The B-spline of the solved control points, its ends exactly the first and last points:
+/// where the knots are clamped at x_0 (or x_{n-1}) the curve there is its first (last)
+/// control point, whose collocation row reads P = y exactly; the solvers round it (by an
+/// ulp; issue 19), the other rows are unchanged to rounding.
+template <scalar Real>
+[[nodiscard]] bspline<Real> interpolant_with_ends(knot_vector<Real> knots, std::vector<Real> cp,
+                                                  std::span<const Real> x, std::span<const Real> y,
+                                                  std::size_t dim) {
+  const auto p = static_cast<std::size_t>(knots.degree());
+  const std::size_t nt = knots.size(), n = x.size(), m = cp.size() / dim;
+  if (knots[0] == knots[p] && x.front() == knots[p])
+    for (std::size_t c = 0; c < dim; ++c) cp[c] = y[c];
+  if (knots[nt - 1] == knots[nt - 1 - p] && x.back() == knots[nt - 1])
+    for (std::size_t c = 0; c < dim; ++c) cp[(m - 1) * dim + c] = y[(n - 1) * dim + c];
+  return {std::move(knots), std::move(cp), dim};
+}
+
 /// interpolate() after x (finite, strictly increasing) and y (finite, x.size() * dim values)
 /// have been checked; every other check and exception as interpolate().
 template <scalar Real>
@@ -181,19 +198,19 @@ template <scalar Real>
                           : dim == 2 ? interpolate_cubic_not_a_knot<Real, 2>(knots, x, y, dim, cp)
                           : dim == 1 ? interpolate_cubic_not_a_knot<Real, 1>(knots, x, y, dim, cp)
                                      : interpolate_cubic_not_a_knot<Real>(knots, x, y, dim, cp);
-        if (done) return bspline<Real>(std::move(knots), std::move(cp), dim);
+        if (done) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
       }
       // Any other cubic knots: banded elimination without pivoting (totally positive).
       const bool banded = dim == 3   ? interpolate_cubic_banded<Real, 3>(knots, x, y, cp)
                           : dim == 2 ? interpolate_cubic_banded<Real, 2>(knots, x, y, cp)
                           : dim == 1 ? interpolate_cubic_banded<Real, 1>(knots, x, y, cp)
                                      : false;
-      if (banded) return bspline<Real>(std::move(knots), std::move(cp), dim);
+      if (banded) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
       const bool done = dim == 3   ? interpolate_cubic_values<Real, 3>(knots, x, y, dim, cp)
                         : dim == 2 ? interpolate_cubic_values<Real, 2>(knots, x, y, dim, cp)
                         : dim == 1 ? interpolate_cubic_values<Real, 1>(knots, x, y, dim, cp)
                                    : interpolate_cubic_values<Real>(knots, x, y, dim, cp);
-      if (done) return bspline<Real>(std::move(knots), std::move(cp), dim);
+      if (done) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
     }
     if (solver == interpolation_solver::any && degree == 3 && ns == 1 && ne == 1 &&
         is_augmented_cubic(knots, x)) {
@@ -209,7 +226,7 @@ template <scalar Real>
           : dim == 1
               ? interpolate_cubic_ends<Real, 1>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp)
               : interpolate_cubic_ends<Real>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp);
-      if (done) return bspline<Real>(std::move(knots), std::move(cp), dim);
+      if (done) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
     }
   } else {
     (void)solver;
@@ -253,7 +270,7 @@ template <scalar Real>
       b[i * dim + c] = rw.value ? (*rw.value)[c] : y[rw.point * dim + c];
   }
   detail::banded_lu_solve(a, std::span<Real>(b), dim, "B-spline interpolation");
-  return bspline<Real>(std::move(knots), std::move(b), dim);
+  return interpolant_with_ends(std::move(knots), std::move(b), x, y, dim);
 }
 
 }  // namespace detail

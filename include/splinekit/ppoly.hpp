@@ -26,7 +26,16 @@
 
 namespace splinekit {
 
+template <scalar Real>
+class ppoly;
+
 namespace detail {
+/// The interpolants' last-key rule (detail/ppoly.hpp): p's end expansion through y.
+template <scalar Real>
+void pin_last_key(ppoly<Real>& p, std::span<const Real> y);
+template <scalar Real>
+std::span<const Real> end_expansion(const ppoly<Real>& p) noexcept;
+
 /// Tag of ppoly's unchecked constructor (not API; see there).
 struct ppoly_trusted {
   explicit ppoly_trusted() = default;
@@ -80,6 +89,10 @@ void segment_to_bernstein(const PP& pp, std::size_t k, std::span<Real> out) {
 /// Guarantees: evaluation by Horner's rule, exact for exact Real; at a breakpoint the segment
 /// to its right is used, at the last breakpoint the last segment. No continuity is implied:
 /// constructors state what they guarantee. Evaluation O(log n + order dim).
+/// The interpolating constructors (cubic splines, PCHIP, Akima, Hermite forms) also store the
+/// last segment expanded about x_n with their last data point as its constant term, and
+/// evaluate from x_n on with it: every key, the last included, comes back exactly (the
+/// same polynomial; beyond x_n it extrapolates as the last segment does, to rounding).
 /// @throws invalid_input  breakpoints not finite or not strictly increasing, fewer than 2,
 ///         two consecutive breakpoints further apart than the largest finite value,
 ///         a coefficient count other than segments * order * dim, a non-finite coefficient.
@@ -165,22 +178,17 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
     const std::size_t m = detail::derivative_order(k);
     detail::require_output(out, 1, dim_);
     u = detail::resolve_parameter(u, domain(), b);
+    if (!tail_.empty() && !(u < x_.back())) {  // the end expansion (detail/ppoly.hpp)
+      horner_on(tail_.data(), u - x_.back(), out, m);
+      return;
+    }
     const std::size_t seg = find_segment(u);
     eval_segment(seg, u - x_[seg], out, m);
   }
   /// The m-th derivative of segment k at local s = u - x_k, without any domain check: for
   /// left limits at x_{k+1} (s = x_{k+1} - x_k) and for batch kernels.
   void eval_segment(std::size_t k, const Real& s, std::span<Real> out, std::size_t m = 0) const {
-    const Real* a = c_.data() + k * order_ * dim_;
-    for (std::size_t c = 0; c < dim_; ++c) {
-      Real v(0);
-      for (std::size_t j = order_; j-- > m;) {
-        Real f(1);  // j! / (j - m)!
-        for (std::size_t q = j; q > j - m; --q) f *= detail::from_int<Real>(q);
-        v = v * s + f * a[j * dim_ + c];
-      }
-      out[c] = v;
-    }
+    horner_on(c_.data() + k * order_ * dim_, s, out, m);
   }
 
   /// The k-th derivative as a piecewise polynomial of order - k (at least order 1; orders
@@ -191,6 +199,7 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
     for (std::size_t i = 0; i < m; ++i) {
       if (r.order_ == 1) {
         std::fill(r.c_.begin(), r.c_.end(), Real(0));
+        std::fill(r.tail_.begin(), r.tail_.end(), Real(0));
         break;
       }
       storage d(r.segments() * (r.order_ - 1) * dim_);  // every value written below
@@ -199,7 +208,15 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
           for (std::size_t c = 0; c < dim_; ++c)
             d[(q * (r.order_ - 1) + j - 1) * dim_ + c] =
                 detail::from_int<Real>(j) * r.coefficient(q, j, c);
+      storage t;  // the end expansion, differentiated the same way
+      if (!r.tail_.empty()) {
+        t.resize((r.order_ - 1) * dim_);
+        for (std::size_t j = 1; j < r.order_; ++j)
+          for (std::size_t c = 0; c < dim_; ++c)
+            t[(j - 1) * dim_ + c] = detail::from_int<Real>(j) * r.tail_[j * dim_ + c];
+      }
       r = ppoly(r.x_, std::move(d), r.order_ - 1, dim_);
+      r.tail_ = std::move(t);
     }
     return r;
   }
@@ -232,7 +249,9 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
           for (std::size_t j = order_ - 1; j > r; --j)
             rc[(j - 1) * dim_ + c] += s0 * rc[j * dim_ + c];
     }
-    return {ppoly(lx, lc, order_, dim_), ppoly(rx, rc, order_, dim_)};
+    ppoly right(rx, rc, order_, dim_);
+    right.tail_ = tail_;  // the same end
+    return {ppoly(lx, lc, order_, dim_), std::move(right)};
   }
 
   /// The same piecewise polynomial with its order raised by `times` (zero coefficients on
@@ -251,7 +270,12 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
     for (std::size_t q = 0; q < segments(); ++q)
       for (std::size_t j = 0; j < order_ * dim_; ++j)
         c[q * o * dim_ + j] = c_[(q * order_) * dim_ + j];
-    return ppoly(x_, std::move(c), o, dim_);
+    ppoly r(x_, std::move(c), o, dim_);
+    if (!tail_.empty()) {
+      r.tail_.assign(o * dim_, Real(0));
+      std::copy(tail_.begin(), tail_.end(), r.tail_.begin());
+    }
+    return r;
   }
 
   /// Segment k on [x_k, x_{k+1}] as the Bézier curve of the same degree on its own parameter
@@ -269,6 +293,19 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
   }
 
  private:
+  // Horner's rule on the order x dim coefficients a (m-th derivative) at local s.
+  void horner_on(const Real* a, const Real& s, std::span<Real> out, std::size_t m) const {
+    for (std::size_t c = 0; c < dim_; ++c) {
+      Real v(0);
+      for (std::size_t j = order_; j-- > m;) {
+        Real f(1);  // j! / (j - m)!
+        for (std::size_t q = j; q > j - m; --q) f *= detail::from_int<Real>(q);
+        v = v * s + f * a[j * dim_ + c];
+      }
+      out[c] = v;
+    }
+  }
+
   // The checked constructors' tests.
   void validate() const {
     detail::require_dim(dim_, "coefficients");
@@ -298,10 +335,18 @@ class ppoly : public detail::form_verbs<ppoly<Real>, Real> {
     detail::require_finite(std::span<const Real>(c_), "coefficients");
   }
 
+  template <scalar R>
+  friend void detail::pin_last_key(ppoly<R>& p, std::span<const R> y);
+  template <scalar R>
+  friend std::span<const R> detail::end_expansion(const ppoly<R>& p) noexcept;
+
   storage x_;
   storage c_;
   std::size_t order_;
   std::size_t dim_;
+  // The last segment expanded about x_n, the last key as its constant terms (order * dim
+  // values, or none): the interpolants' exact last key (detail/ppoly.hpp).
+  storage tail_;
 };
 
 }  // namespace splinekit

@@ -137,7 +137,10 @@ TYPED_TEST(interpolate_fast_test, equals_the_generic_path) {
           ASSERT_TRUE(fast);
           const auto g = splinekit::detail::interpolate_checked<T>(u, pts, dim, o,
                                                                    interpolation_solver::generic);
-          expect_same<T>(cp, g.control_points());
+          // both with the interpolant's exact end points (interpolant_with_ends, issue 19)
+          const auto fast_curve = splinekit::detail::interpolant_with_ends<T>(
+              knots, cp, std::span<const T>(u), std::span<const T>(pts), dim);
+          expect_same<T>(fast_curve.control_points(), g.control_points());
           const auto s = splinekit::interpolate_curve<T>(pts, dim, kind, o);
           // Not-a-knot knots (SciPy's, and the averaged ones of uniform parameters wherever the
           // average of three equally spaced values rounds to the middle one) take the

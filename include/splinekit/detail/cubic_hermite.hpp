@@ -10,6 +10,7 @@
 #include <limits>
 #include <span>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/ppoly.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -186,7 +187,9 @@ template <scalar Real>
       }
     }
   }
-  return checked_hermite_ppoly(std::move(x), std::move(coef), cols, method);
+  auto p = checked_hermite_ppoly(std::move(x), std::move(coef), cols, method);
+  pin_last_key(p, y.subspan(n * cols, cols));  // the last key exactly (detail/ppoly.hpp)
+  return p;
 }
 
 /// hermite_ppoly for breakpoints the caller keeps (copied once).

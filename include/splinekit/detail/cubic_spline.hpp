@@ -16,6 +16,7 @@
 #include <splinekit/detail/cubic_lanes.hpp>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/platform.hpp>
+#include <splinekit/detail/ppoly.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/tridiagonal.hpp>
 #include <splinekit/detail/validate.hpp>
@@ -368,16 +369,20 @@ template <scalar Real>
       hi = cubic_end<Real>::first_derivative(chord);
   }
   if (!(periodic && n >= 2)) {
-    switch (cols) {
-      case 1:
-        return cubic_spline_stream<1>(x, std::move(owned_x), y, cols, lo, hi, tuning, validate);
-      case 2:
-        return cubic_spline_stream<2>(x, std::move(owned_x), y, cols, lo, hi, tuning, validate);
-      case 3:
-        return cubic_spline_stream<3>(x, std::move(owned_x), y, cols, lo, hi, tuning, validate);
-      default:
-        return cubic_spline_stream<0>(x, std::move(owned_x), y, cols, lo, hi, tuning, validate);
-    }
+    auto s = [&] {
+      switch (cols) {
+        case 1:
+          return cubic_spline_stream<1>(x, std::move(owned_x), y, cols, lo, hi, tuning, validate);
+        case 2:
+          return cubic_spline_stream<2>(x, std::move(owned_x), y, cols, lo, hi, tuning, validate);
+        case 3:
+          return cubic_spline_stream<3>(x, std::move(owned_x), y, cols, lo, hi, tuning, validate);
+        default:
+          return cubic_spline_stream<0>(x, std::move(owned_x), y, cols, lo, hi, tuning, validate);
+      }
+    }();
+    pin_last_key(s, y.subspan(n * cols, cols));  // the last key exactly (detail/ppoly.hpp)
+    return s;
   }
 
   std::vector<Real> dx(n), slope(n * cols);
