@@ -18,8 +18,8 @@ set(unit_interp cardinal catmull_rom cubic_lanes cubic_spline cubic_stream fit h
 set(unit_geometry arc_length bounds flatten frames geometry_forms intersect project reparam
                   self_intersect_cusp zero_speed_geometry)
 set(unit_batch batch batch_stores)
-# the interpolants' values at their keys through every evaluation path (issue 19)
-set(unit_keys interpolant_keys)
+# issues 12 and 19's last edges: interpolants' keys through every evaluation path, elevation
+set(unit_keys interpolant_keys elevation)
 # compile_archetype explicitly instantiates every form for four scalar types (it checks that
 # each member compiles); explicit instantiations may not sit in a wrapping namespace.
 set(unit_archetype compile_archetype)

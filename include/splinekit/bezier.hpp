@@ -126,10 +126,11 @@ class bezier : public detail::form_verbs<bezier<Real>, Real> {
   }
 
   /// The same curve with its degree raised by `times`.
-  /// @throws invalid_input  if degree() + times exceeds max_elevated_degree (knots.hpp).
+  /// @throws invalid_input  if degree() + times exceeds max_elevated_degree_for<Real>()
+  ///         (knots.hpp: 1000, float 120).
   [[nodiscard]] bezier elevate(std::size_t times = 1) const {
     if (times == 0) return *this;
-    detail::check_elevation(size() - 1, times);
+    detail::check_elevation<Real>(size() - 1, times);
     return bezier(detail::elevate_bezier(std::span<const Real>(cp_), dim_, size() - 1, times),
                   dim_);
   }

@@ -219,11 +219,12 @@ class bspline : public detail::form_verbs<bspline<Real>, Real> {
   /// the continuity at every knot is kept. Knots outside the domain are dropped: the result
   /// is clamped at the domain's ends. (Bézier extraction, elevation, knot removal:
   /// The NURBS Book, sec. 5.5.)
-  /// @throws invalid_input  if degree() + times exceeds max_elevated_degree (knots.hpp).
+  /// @throws invalid_input  if degree() + times exceeds max_elevated_degree_for<Real>()
+  ///         (knots.hpp: 1000, float 120).
   [[nodiscard]] bspline elevate(std::size_t times = 1) const {
     if (times == 0) return *this;
     const auto p = static_cast<std::size_t>(degree());
-    detail::check_elevation(p, times);
+    detail::check_elevation<Real>(p, times);
     const std::size_t q = p + times;
     const auto segments = bezier_segments();
     std::vector<Real> knots, cp;
@@ -243,15 +244,17 @@ class bspline : public detail::form_verbs<bspline<Real>, Real> {
       cp.insert(cp.end(), e.begin() + static_cast<std::ptrdiff_t>(skip * dim_), e.end());
     }
     for (std::size_t i = 0; i <= q; ++i) knots.push_back(segments.back().range.hi);
-    knot_vector<Real> t(std::move(knots), static_cast<int>(q));
-    // Bring each interior knot down to its original multiplicity + times (exact removal).
+    // Bring each interior knot down to its original multiplicity + times (exact removal),
+    // in one O(n q^2) pass.
+    std::vector<Real> us;
+    std::vector<std::size_t> want;
     for (std::size_t s = 1; s < segments.size(); ++s) {
-      const Real u = segments[s].range.lo;
-      const std::size_t want = std::min(t_.multiplicity(u) + times, q + 1);
-      const std::size_t have = t.multiplicity(u);
-      if (have > want) detail::remove_knot(t, cp, dim_, u, have - want, Real(0), true);
+      us.push_back(segments[s].range.lo);
+      want.push_back(std::min(t_.multiplicity(us.back()) + times, q + 1));
     }
-    return bspline(std::move(t), std::move(cp), dim_);
+    detail::remove_knots_in_windows(knots, cp, dim_, static_cast<int>(q), std::span<const Real>(us),
+                                    std::span<const std::size_t>(want));
+    return bspline(knot_vector<Real>(std::move(knots), static_cast<int>(q)), std::move(cp), dim_);
   }
 
   /// Removes the interior knot u up to `times` times, as long as the curve moves by at most

@@ -14,6 +14,7 @@
 #include <splinekit/interval.hpp>
 #include <splinekit/scalar.hpp>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -25,14 +26,31 @@ namespace splinekit {
 /// segment. Constructors are not limited by it: their degree is bounded by the knots given.
 inline constexpr std::size_t max_elevated_degree = 1000;
 
+/// The largest degree elevation builds in Real: max_elevated_degree, but 120 for float,
+/// whose range the binomial weights leave above degree 124 (C(125, 62) * 125 > FLT_MAX).
+template <scalar Real>
+[[nodiscard]] constexpr std::size_t max_elevated_degree_for() noexcept {
+  return std::is_same_v<Real, float> ? std::size_t{120} : max_elevated_degree;
+}
+
 namespace detail {
-/// An invalid_input unless degree p raised by `times` stays within max_elevated_degree
-/// (checked without forming p + times, which wraps around for huge counts).
-inline void check_elevation(std::size_t p, std::size_t times) {
-  if (p > max_elevated_degree || times > max_elevated_degree - p)
-    throw invalid_input(
-        cat("elevating degree ", p, " by times = ", times,
-            " exceeds the largest elevated degree, max_elevated_degree = ", max_elevated_degree));
+/// An invalid_input unless degree p raised by `times` stays within
+/// max_elevated_degree_for<Real>() (checked without forming p + times, which wraps around
+/// for huge counts).
+template <scalar Real>
+void check_elevation(std::size_t p, std::size_t times) {
+  constexpr std::size_t most = max_elevated_degree_for<Real>();
+  if (p > most || times > most - p) {
+    if constexpr (most == max_elevated_degree)
+      throw invalid_input(
+          cat("elevating degree ", p, " by times = ", times,
+              " exceeds the largest elevated degree, max_elevated_degree = ", most));
+    else
+      throw invalid_input(cat("elevating degree ", p, " by times = ", times,
+                              " exceeds the largest elevated degree in float, ", most,
+                              " (max_elevated_degree_for<float>(): above it the binomial "
+                              "weights of elevation overflow float; use double)"));
+  }
 }
 
 /// "inserting knot u N time(s) exceeds ...: it has multiplicity H, so at most M more fit", for

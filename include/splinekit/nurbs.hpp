@@ -180,7 +180,8 @@ class nurbs : public detail::form_verbs<nurbs<Real>, Real> {
     auto [l, r] = hom_.split(u);
     return {nurbs(std::move(l)), nurbs(std::move(r))};
   }
-  /// @throws invalid_input  if degree() + times exceeds max_elevated_degree (knots.hpp).
+  /// @throws invalid_input  if degree() + times exceeds max_elevated_degree_for<Real>()
+  ///         (knots.hpp: 1000, float 120).
   [[nodiscard]] nurbs elevate(std::size_t times = 1) const { return nurbs(hom_.elevate(times)); }
   /// Knot removal on the homogeneous curve; the tolerance applies to homogeneous points
   /// (for a bound on the curve, divide by (1 + max |P|) / min w: The NURBS Book, eq. 5.30).

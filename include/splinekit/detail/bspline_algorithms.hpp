@@ -188,6 +188,52 @@ std::size_t remove_knot(knot_vector<Real>& t, std::vector<Real>& cp, std::size_t
   return static_cast<std::size_t>(removed);
 }
 
+/// Brings each interior knot us[k] (ascending, knots of `knots`) down to multiplicity
+/// want[k] by forced removal (A5.8), each on a window of the curve around it: A5.8 reads
+/// and writes only the points and knots within p + multiplicity + 2 places of the knot, so
+/// the window (p + 3 knots on each side of u's block) gives the same result bit for bit as
+/// the whole curve, and the pass costs O(n p^2) instead of copying every knot and point
+/// once per knot (O(n^2); bspline::elevate of a long curve).
+template <scalar Real>
+void remove_knots_in_windows(std::vector<Real>& knots, std::vector<Real>& cp, std::size_t dim,
+                             int degree, std::span<const Real> us,
+                             std::span<const std::size_t> want) {
+  const auto q = static_cast<std::size_t>(degree);
+  const std::size_t npts = cp.size() / dim;
+  std::vector<Real> rk, rc;  // the result so far: its tail is the next knot's window
+  rk.reserve(knots.size());
+  rc.reserve(cp.size());
+  std::size_t ik = 0, ic = 0;  // the next knot and point of the input to take
+  auto pull_points = [&] {     // the points of the knots taken (point i: knots i..i+q+1)
+    for (; rc.size() / dim + q + 1 < rk.size() && ic < npts; ++ic)
+      rc.insert(rc.end(), cp.begin() + static_cast<std::ptrdiff_t>(ic * dim),
+                cp.begin() + static_cast<std::ptrdiff_t>((ic + 1) * dim));
+  };
+  for (std::size_t k = 0; k < us.size(); ++k) {
+    const Real u = us[k];
+    while (ik < knots.size() && !(u < knots[ik])) rk.push_back(knots[ik++]);
+    const auto lo = std::lower_bound(rk.begin(), rk.end(), u);
+    const auto f = static_cast<std::size_t>(lo - rk.begin());
+    const auto have = static_cast<std::size_t>(std::upper_bound(lo, rk.end(), u) - lo);
+    while (rk.size() < f + have + q + 3 && ik < knots.size()) rk.push_back(knots[ik++]);
+    pull_points();
+    if (have <= want[k]) continue;
+    const std::size_t a = f >= q + 3 ? f - q - 3 : 0;
+    knot_vector<Real> lt(std::vector<Real>(rk.begin() + static_cast<std::ptrdiff_t>(a), rk.end()),
+                         degree);
+    std::vector<Real> lc(rc.begin() + static_cast<std::ptrdiff_t>(a * dim), rc.end());
+    (void)remove_knot(lt, lc, dim, u, have - want[k], Real(0), true);
+    rk.resize(a);
+    rk.insert(rk.end(), lt.values().begin(), lt.values().end());
+    rc.resize(a * dim);
+    rc.insert(rc.end(), lc.begin(), lc.end());
+  }
+  rk.insert(rk.end(), knots.begin() + static_cast<std::ptrdiff_t>(ik), knots.end());
+  pull_points();
+  knots = std::move(rk);
+  cp = std::move(rc);
+}
+
 /// Degree elevation of one Bézier segment (p + 1 points) by `times`:
 /// Q_i = sum_j C(p,j) C(times,i-j) / C(p+times,i) P_j.
 template <scalar Real>
