@@ -80,16 +80,21 @@ class batch_evaluator {
     const std::size_t m = check_order(derivative);
     const std::size_t o = p.order(), d = p.dim();
     x_.assign(p.breakpoints().begin(), p.breakpoints().end());
-    // A copy, not a pointer into p: the evaluator must not outlive what it reads
-    // (batch_evaluator<double> ev(natural_cubic_spline(x, y)) binds a temporary).
-    std::vector<Real> c(p.coefficients().begin(), p.coefficients().end());
     // An interpolant's end expansion (detail/ppoly.hpp) becomes one more table segment from
     // x_n on, as ppoly::eval uses it: its last key exactly, here too.
     const auto tail = detail::end_expansion(p);
-    if (!tail.empty() && extend_table(x_)) c.insert(c.end(), tail.begin(), tail.end());
-    const std::size_t s = x_.size() - 1;
+    const bool extended = !tail.empty() && extend_table(x_);
+    const std::size_t s = x_.size() - 1, n = p.segments();
+    // coefficient j of coordinate cc on table segment k (k = n: the end expansion)
+    auto coef = [&](std::size_t k, std::size_t j, std::size_t cc) -> const Real& {
+      return k < n ? p.coefficient(k, j, cc) : tail[j * d + cc];
+    };
     if (m == 0) {
-      own_ = std::move(c);
+      // A copy, not a pointer into p: the evaluator must not outlive what it reads
+      // (batch_evaluator<double> ev(natural_cubic_spline(x, y)) binds a temporary).
+      own_.reserve(s * o * d);
+      own_.assign(p.coefficients().begin(), p.coefficients().end());
+      if (extended) own_.insert(own_.end(), tail.begin(), tail.end());
       table_.order = o;
     } else if (m >= o) {
       own_.assign(s * d, Real(0));
@@ -101,7 +106,7 @@ class batch_evaluator {
           Real f(1);  // j! / (j - m)!, exact in Real, multiplied in the order ppoly uses
           for (std::size_t q = j; q > j - m; --q) f *= static_cast<Real>(q);
           for (std::size_t cc = 0; cc < d; ++cc)
-            own_[(k * (o - m) + j - m) * d + cc] = f * c[(k * o + j) * d + cc];
+            own_[(k * (o - m) + j - m) * d + cc] = f * coef(k, j, cc);
         }
       table_.order = o - m;
     }

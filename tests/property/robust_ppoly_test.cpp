@@ -210,6 +210,12 @@ TEST(robust_ppoly, streamed_result_equals_the_checked_construction) {
     EXPECT_EQ(checked.segments(), n - 1);
     EXPECT_EQ(s.dim(), cols);
     EXPECT_EQ(s.order(), 4u);
-    for (double u : {0.0, 1.3, 150.5, x.back()}) EXPECT_EQ(s(u), checked(u));
+    for (double u : {0.0, 1.3, 150.5}) EXPECT_EQ(s(u), checked(u));
+    // At the last key the interpolant returns its datum exactly (its end expansion,
+    // detail/ppoly.hpp); the ppoly rebuilt from the coefficients has none and rounds there
+    // by Horner's rule at s = h: a few ulps of the terms (|y| <= 6), held to 1e-13.
+    const std::vector<double> last(y.end() - static_cast<std::ptrdiff_t>(cols), y.end());
+    EXPECT_EQ(s(x.back()), last);
+    for (std::size_t k = 0; k < cols; ++k) EXPECT_NEAR(checked(x.back())[k], last[k], 1e-13);
   }
 }
