@@ -6,7 +6,7 @@
 # includes by absolute path), then includes each file inside a namespace named after it:
 #
 #   #include <gtest/gtest.h>               // the union of the files' #include lines
-#   #include "/src/tests/unit/message_of.hpp"  // quoted includes beside the file: by path
+#   #include "/src/tests/unit/random_values.hpp"  // quoted includes beside the file: by path
 #   namespace splinekit_tu_unit_bspline_test {
 #   #include "/src/tests/unit/bspline_test.cpp"  // its own #includes are now no-ops
 #   }

@@ -24,16 +24,11 @@
 #include <utility>
 #include <vector>
 
-#include "../unit/message_of.hpp"
-
 namespace sk = splinekit;
 
 namespace {
-// The message of the invalid_input that f throws ("" and a test failure if it throws none).
-template <class F>
-std::string message_of(F&& f) {
-  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
-}
+
+using ::testing::ThrowsMessage;
 }  // namespace
 
 // K1 (fuzz_construct): bspline::remove_knot(u, times, tol) with times larger than the
@@ -44,15 +39,15 @@ std::string message_of(F&& f) {
 // code fails here with a heap-buffer-overflow.
 TEST(robust_regression, K1_remove_knot_more_times_than_its_multiplicity) {
   const sk::bspline<double> c(3, {0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4}, {0, 1, 2, 3, 4, 5, 6}, 1);
-  EXPECT_THAT(
-      message_of([&] { (void)c.remove_knot(2.0, 5, 1e300); }),
-      ::testing::AllOf(::testing::HasSubstr("times = 5"), ::testing::HasSubstr("multiplicity 1"),
-                       ::testing::HasSubstr("u = 2")));
+  EXPECT_THAT([&] { (void)c.remove_knot(2.0, 5, 1e300); },
+              ThrowsMessage<splinekit::invalid_input>(::testing::AllOf(
+                  ::testing::HasSubstr("times = 5"), ::testing::HasSubstr("multiplicity 1"),
+                  ::testing::HasSubstr("u = 2"))));
   // A knot of multiplicity 2 asked for 3 removals; and the NURBS form, which removes on the
   // homogeneous curve.
   const auto twice = c.insert_knot(2.0);
-  EXPECT_THAT(message_of([&] { (void)twice.remove_knot(2.0, 3, 1e300); }),
-              ::testing::HasSubstr("multiplicity 2"));
+  EXPECT_THAT([&] { (void)twice.remove_knot(2.0, 3, 1e300); },
+              ThrowsMessage<splinekit::invalid_input>(::testing::HasSubstr("multiplicity 2")));
   const sk::nurbs<double> n(c.knots(), {0, 1, 2, 3, 4, 5, 6}, {1, 2, 1, 2, 1, 2, 1}, 1);
   EXPECT_THROW((void)n.remove_knot(2.0, SIZE_MAX, 1e300), sk::invalid_input);
   // Exactly the multiplicity is allowed (with a huge tolerance every round succeeds).
@@ -80,17 +75,20 @@ TEST(robust_regression, remove_knot_within_its_multiplicity) {
 // knot_vector::inserted.
 TEST(robust_regression, K3_insert_knot_with_a_huge_count_is_invalid_input) {
   const sk::bspline<double> c(3, {0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4}, {0, 1, 2, 3, 4, 5, 6}, 1);
-  EXPECT_THAT(message_of([&] { (void)c.insert_knot(1.5, SIZE_MAX); }),
-              ::testing::HasSubstr("inserting knot 1.5 18446744073709551615 time(s) exceeds the "
-                                   "largest multiplicity, degree + 1 = 4: it has multiplicity "
-                                   "0, so at most 4 more insertion(s) fit"));
+  EXPECT_THAT([&] { (void)c.insert_knot(1.5, SIZE_MAX); },
+              ThrowsMessage<splinekit::invalid_input>(::testing::HasSubstr(
+                  "inserting knot 1.5 18446744073709551615 time(s) exceeds the "
+                  "largest multiplicity, degree + 1 = 4: it has multiplicity "
+                  "0, so at most 4 more insertion(s) fit")));
   // Knot 1 has multiplicity 1: 1 + SIZE_MAX would wrap to 0; no sum appears in the message.
-  const auto wrapped = message_of([&] { (void)c.insert_knot(1.0, SIZE_MAX); });
-  EXPECT_THAT(wrapped, ::testing::HasSubstr("it has multiplicity 1, so at most 3 more"));
-  EXPECT_THAT(wrapped, ::testing::Not(::testing::HasSubstr("multiplicity 0")));
-  EXPECT_THAT(message_of([&] { (void)c.insert_knot(1.0, 4); }),
-              ::testing::HasSubstr("4 time(s) exceeds the largest multiplicity, degree + 1 = 4: "
-                                   "it has multiplicity 1, so at most 3 more insertion(s) fit"));
+  EXPECT_THAT([&] { (void)c.insert_knot(1.0, SIZE_MAX); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  ::testing::AllOf(::testing::HasSubstr("it has multiplicity 1, so at most 3 more"),
+                                   ::testing::Not(::testing::HasSubstr("multiplicity 0")))));
+  EXPECT_THAT([&] { (void)c.insert_knot(1.0, 4); },
+              ThrowsMessage<splinekit::invalid_input>(::testing::HasSubstr(
+                  "4 time(s) exceeds the largest multiplicity, degree + 1 = 4: "
+                  "it has multiplicity 1, so at most 3 more insertion(s) fit")));
   EXPECT_THROW((void)c.knots().inserted(1.5, SIZE_MAX), sk::invalid_input);
   const sk::nurbs<double> n(c.knots(), {0, 1, 2, 3, 4, 5, 6}, {1, 2, 1, 2, 1, 2, 1}, 1);
   EXPECT_THROW((void)n.insert_knot(1.5, SIZE_MAX), sk::invalid_input);
@@ -105,9 +103,10 @@ TEST(robust_regression, K3_insert_knot_with_a_huge_count_is_invalid_input) {
 // max_elevated_degree (knots.hpp), for bspline, nurbs and bezier alike.
 TEST(robust_regression, K4_elevate_with_a_huge_count_is_invalid_input) {
   const sk::bspline<double> c(3, {0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4}, {0, 1, 2, 3, 4, 5, 6}, 1);
-  EXPECT_THAT(message_of([&] { (void)c.elevate(SIZE_MAX); }),
-              ::testing::HasSubstr("elevating degree 3 by times = 18446744073709551615 exceeds "
-                                   "the largest elevated degree, max_elevated_degree = 1000"));
+  EXPECT_THAT([&] { (void)c.elevate(SIZE_MAX); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  ::testing::HasSubstr("elevating degree 3 by times = 18446744073709551615 exceeds "
+                                       "the largest elevated degree, max_elevated_degree = 1000")));
   EXPECT_THROW((void)c.elevate(std::size_t{1} << 31), sk::invalid_input);
   EXPECT_THROW((void)c.elevate(sk::max_elevated_degree - 2), sk::invalid_input);
   const sk::nurbs<double> n(c.knots(), {0, 1, 2, 3, 4, 5, 6}, {1, 2, 1, 2, 1, 2, 1}, 1);
@@ -156,14 +155,16 @@ TEST(robust_regression, K6_hermite_key_span_that_overflows_is_rejected) {
   sk::hermite_options<double> o;
   o.keys = {-1e308, 1e308};
   const std::vector<double> p{0, 1}, m{1, 1};
-  EXPECT_THAT(message_of([&] { (void)sk::hermite_spline<double>(p, m, 1, o); }),
-              ::testing::AllOf(::testing::HasSubstr("keys[0] = -1e+308 and keys[1] = 1e+308"),
-                               ::testing::HasSubstr("is not finite")));
+  EXPECT_THAT([&] { (void)sk::hermite_spline<double>(p, m, 1, o); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  ::testing::AllOf(::testing::HasSubstr("keys[0] = -1e+308 and keys[1] = 1e+308"),
+                                   ::testing::HasSubstr("is not finite"))));
   // The overflowing span in the middle of longer keys is named by its index.
   const std::vector<double> p4{0, 1, 2, 3}, m4{0, 0, 0, 0};
   o.keys = {-1.7e308, -1e308, 1e308, 1.7e308};
-  EXPECT_THAT(message_of([&] { (void)sk::hermite_spline<double>(p4, m4, 1, o); }),
-              ::testing::HasSubstr("keys[1] = -1e+308 and keys[2] = 1e+308"));
+  EXPECT_THAT([&] { (void)sk::hermite_spline<double>(p4, m4, 1, o); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  ::testing::HasSubstr("keys[1] = -1e+308 and keys[2] = 1e+308")));
   // Finite spans stay accepted even where the domain's length overflows (flat data: every
   // coefficient is exactly 0).
   const std::vector<double> flat{5, 5, 5}, m3{0, 0, 0};
@@ -375,9 +376,9 @@ TEST(robust_regression, K13_knot_range_that_overflows_is_invalid_input) {
 // (5000 points with one gap of 1e110: the lanes notice and rerun the serial sweep).
 TEST(robust_regression, K8_underflow_is_numerical_error_in_the_function_constructors) {
   const std::vector<double> x{0, 1e110, 2e110}, y{0, 1, 0};
-  EXPECT_THAT(splinekit_test::message_of<sk::numerical_error>(
-                  [&] { (void)sk::natural_cubic_spline<double>(x, y); }),
-              ::testing::HasSubstr("cubic_spline: segment 0 from x = 0 to 1e+110"));
+  EXPECT_THAT([&] { (void)sk::natural_cubic_spline<double>(x, y); },
+              ThrowsMessage<sk::numerical_error>(
+                  ::testing::HasSubstr("cubic_spline: segment 0 from x = 0 to 1e+110")));
   // PCHIP: either numerical_error or the curve of the data with x scaled to 0..2, to rounding
   // (through these points its pieces are quadratics, a_3 = 0 exactly: it builds, and is right)
   for (const std::vector<double>& yy : {y, std::vector<double>{0, 1, 3}}) {
@@ -395,9 +396,9 @@ TEST(robust_regression, K8_underflow_is_numerical_error_in_the_function_construc
     xl[k] = static_cast<double>(k) * 1e110;
     yl[k] = std::sin(static_cast<double>(k));
   }
-  EXPECT_THAT(splinekit_test::message_of<sk::numerical_error>(
-                  [&] { (void)sk::natural_cubic_spline<double>(xl, yl); }),
-              ::testing::HasSubstr("underflow the double range; rescale x"));
+  EXPECT_THAT([&] { (void)sk::natural_cubic_spline<double>(xl, yl); },
+              ThrowsMessage<sk::numerical_error>(
+                  ::testing::HasSubstr("underflow the double range; rescale x")));
   // 1e100 apart they are ~1e-300, normal: the lanes build it, the same curve as on x / 1e100
   for (std::size_t k = 0; k < xl.size(); ++k) xl[k] = static_cast<double>(k) * 1e100;
   const auto wide = sk::natural_cubic_spline<double>(xl, yl);

@@ -20,6 +20,7 @@ namespace {
 
 using splinekit::rational;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 rational q(int a, int b = 1) { return rational(a) / rational(b); }
 
@@ -233,26 +234,18 @@ TEST(basis_errors, messages_name_the_value_and_index) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> withnan{0, 1, nan, 3};
   const std::vector<double> ok{0, 1, 2, 3};
-  auto msg = [](auto f) -> std::string {
-    try {
-      f();
-    } catch (const std::exception& e) {
-      return e.what();
-    }
-    return "nothing thrown";
-  };
-  EXPECT_THAT(msg([&] { (void)splinekit::basis(std::span<const double>(bad), 1, 0, 0.5); }),
-              HasSubstr("knots[1] = 2 and knots[2] = 1"));
-  EXPECT_THAT(msg([&] { (void)splinekit::basis(std::span<const double>(withnan), 1, 0, 0.5); }),
-              HasSubstr("knots[2] = nan"));
-  EXPECT_THAT(msg([&] { (void)splinekit::basis(std::span<const double>(ok), -1, 0, 0.5); }),
-              HasSubstr("degree = -1"));
-  EXPECT_THAT(msg([&] { (void)splinekit::basis(std::span<const double>(ok), 1, 2, 0.5); }),
-              HasSubstr("basis index 2 is out of range"));
-  EXPECT_THAT(msg([&] { (void)splinekit::basis(std::span<const double>(ok), 3, 0, 0.5); }),
-              HasSubstr("degree 3 needs at least 5 knots, got 4"));
-  EXPECT_THAT(msg([&] { (void)splinekit::basis_polynomial(std::span<const double>(ok), 1, 5); }),
-              HasSubstr("basis index 5"));
+  EXPECT_THAT([&] { (void)splinekit::basis(std::span<const double>(bad), 1, 0, 0.5); },
+              ThrowsMessage<std::exception>(HasSubstr("knots[1] = 2 and knots[2] = 1")));
+  EXPECT_THAT([&] { (void)splinekit::basis(std::span<const double>(withnan), 1, 0, 0.5); },
+              ThrowsMessage<std::exception>(HasSubstr("knots[2] = nan")));
+  EXPECT_THAT([&] { (void)splinekit::basis(std::span<const double>(ok), -1, 0, 0.5); },
+              ThrowsMessage<std::exception>(HasSubstr("degree = -1")));
+  EXPECT_THAT([&] { (void)splinekit::basis(std::span<const double>(ok), 1, 2, 0.5); },
+              ThrowsMessage<std::exception>(HasSubstr("basis index 2 is out of range")));
+  EXPECT_THAT([&] { (void)splinekit::basis(std::span<const double>(ok), 3, 0, 0.5); },
+              ThrowsMessage<std::exception>(HasSubstr("degree 3 needs at least 5 knots, got 4")));
+  EXPECT_THAT([&] { (void)splinekit::basis_polynomial(std::span<const double>(ok), 1, 5); },
+              ThrowsMessage<std::exception>(HasSubstr("basis index 5")));
   EXPECT_THROW((void)splinekit::basis(std::span<const double>(ok), 1, 0, nan),
                splinekit::out_of_domain);
   EXPECT_THROW((void)splinekit::basis(std::span<const double>(bad), 1, 0, 0.5),

@@ -17,6 +17,7 @@ namespace {
 
 using splinekit::rational;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 std::vector<double> random_points(std::mt19937& rng, std::size_t n, std::size_t dim) {
   std::vector<double> v(n * dim);
@@ -128,30 +129,31 @@ TEST(bezier, exact_in_rational) {
 }
 
 TEST(bezier, errors_and_boundary_policies) {
-  auto msg = [](auto f) -> std::string {
-    try {
-      f();
-    } catch (const std::exception& e) {
-      return e.what();
-    }
-    return "nothing thrown";
-  };
-  EXPECT_THAT(msg([] { splinekit::bezier<double>({}, 2); }),
-              HasSubstr("control_points has 0 points"));
-  EXPECT_THAT(msg([] {
-                splinekit::bezier<double>({1, 2, 3}, 2);
-              }),
-              HasSubstr("not a multiple of dim = 2"));
-  EXPECT_THAT(msg([] { splinekit::bezier<double>({1, 2}, 0); }), HasSubstr("dim = 0"));
-  EXPECT_THAT(msg([] {
-                splinekit::bezier<double>({1, 2, std::numeric_limits<double>::infinity(), 0}, 2);
-              }),
-              HasSubstr("control_points[1][0] = inf is not finite"));
+  EXPECT_THAT([] { splinekit::bezier<double>({}, 2); },
+              ThrowsMessage<std::exception>(HasSubstr("control_points has 0 points")));
+  EXPECT_THAT(
+      [] {
+        splinekit::bezier<double>({1, 2, 3}, 2);
+      },
+      ThrowsMessage<std::exception>(HasSubstr("not a multiple of dim = 2")));
+  EXPECT_THAT(
+      [] {
+        splinekit::bezier<double>({1, 2}, 0);
+      },
+      ThrowsMessage<std::exception>(HasSubstr("dim = 0")));
+  EXPECT_THAT(
+      [] {
+        splinekit::bezier<double>({1, 2, std::numeric_limits<double>::infinity(), 0}, 2);
+      },
+      ThrowsMessage<std::exception>(HasSubstr("control_points[1][0] = inf is not finite")));
   const splinekit::bezier<double> b({0, 2, 4}, 1);
-  EXPECT_THAT(msg([&] { (void)b(1.5); }), HasSubstr("u = 1.5 is outside the domain [0, 1]"));
+  EXPECT_THAT([&] { (void)b(1.5); },
+              ThrowsMessage<std::exception>(HasSubstr("u = 1.5 is outside the domain [0, 1]")));
   EXPECT_THROW((void)b(1.5), splinekit::out_of_domain);
-  EXPECT_THAT(msg([&] { (void)b.split(1.0); }), HasSubstr("split parameter u = 1"));
-  EXPECT_THAT(msg([&] { (void)b.derivative_curve(-1); }), HasSubstr("derivative order = -1"));
+  EXPECT_THAT([&] { (void)b.split(1.0); },
+              ThrowsMessage<std::exception>(HasSubstr("split parameter u = 1")));
+  EXPECT_THAT([&] { (void)b.derivative_curve(-1); },
+              ThrowsMessage<std::exception>(HasSubstr("derivative order = -1")));
   EXPECT_EQ(b(2.0, splinekit::boundary::clamp)[0], 4.0);
   EXPECT_EQ(b(2.0, splinekit::boundary::extrapolate)[0], 8.0);  // the line 4u, continued
   EXPECT_THROW((void)b(std::numeric_limits<double>::quiet_NaN(), splinekit::boundary::clamp),

@@ -13,13 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "message_of.hpp"
-
 namespace {
 
 using ::testing::HasSubstr;
-
-using splinekit_test::message_of;
+using ::testing::ThrowsMessage;
 
 template <class T>
 class bspline_test : public ::testing::Test {};
@@ -69,15 +66,15 @@ TYPED_TEST(bspline_test, boundary_policies) {
   EXPECT_EQ(c(T(10), splinekit::boundary::clamp)[0], T(-2));
   EXPECT_EQ(c(T(0.5), splinekit::boundary::extrapolate)[0], T(0));  // the first line, continued
   EXPECT_EQ(c(T(4), splinekit::boundary::extrapolate)[0], T(-10));
-  EXPECT_THAT(message_of<splinekit::out_of_domain>([&] { (void)c(T(3.5)); }),
-              HasSubstr("u = 3.5 is outside the domain [1, 3]"));
-  EXPECT_THAT(message_of<splinekit::out_of_domain>([&] { (void)c(std::nextafter(T(1), T(0))); }),
-              HasSubstr("outside the domain [1, 3]"));
+  EXPECT_THAT([&] { (void)c(T(3.5)); }, ThrowsMessage<splinekit::out_of_domain>(
+                                            HasSubstr("u = 3.5 is outside the domain [1, 3]")));
+  EXPECT_THAT([&] { (void)c(std::nextafter(T(1), T(0))); },
+              ThrowsMessage<splinekit::out_of_domain>(HasSubstr("outside the domain [1, 3]")));
   const T nan = std::numeric_limits<T>::quiet_NaN();
   for (auto b :
        {splinekit::boundary::error, splinekit::boundary::clamp, splinekit::boundary::extrapolate}) {
-    EXPECT_THAT(message_of<splinekit::out_of_domain>([&] { (void)c(nan, b); }),
-                HasSubstr("is not finite"));
+    EXPECT_THAT([&] { (void)c(nan, b); },
+                ThrowsMessage<splinekit::out_of_domain>(HasSubstr("is not finite")));
     EXPECT_THROW((void)c.derivative(nan, 1, b), splinekit::out_of_domain);
   }
 }
@@ -166,68 +163,84 @@ TEST(bspline_robustness, valid_input_never_yields_nan) {
 // --- errors ---------------------------------------------------------------------------------
 
 TEST(bspline_errors, control_point_count_must_fit_knots_and_degree) {
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                splinekit::bspline<double>(1, {0, 1, 2, 3, 4}, {1, 2, 3, 4}, 1);
-              }),
-              HasSubstr("5 knots of degree 1 need 3 control points, got 4"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                splinekit::bspline<double>(1, {0, 1, 2, 3, 4}, {1, 2, 3, 4, 5}, 2);
-              }),
-              HasSubstr("control_points has 5 values, not a multiple of dim = 2"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                splinekit::bspline<double>(1, {0, 1, 2, 3, 4}, {1, 2, 3}, 0);
-              }),
-              HasSubstr("dim = 0"));
+  EXPECT_THAT(
+      [] {
+        splinekit::bspline<double>(1, {0, 1, 2, 3, 4}, {1, 2, 3, 4}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(
+          HasSubstr("5 knots of degree 1 need 3 control points, got 4")));
+  EXPECT_THAT(
+      [] {
+        splinekit::bspline<double>(1, {0, 1, 2, 3, 4}, {1, 2, 3, 4, 5}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(
+          HasSubstr("control_points has 5 values, not a multiple of dim = 2")));
+  EXPECT_THAT(
+      [] {
+        splinekit::bspline<double>(1, {0, 1, 2, 3, 4}, {1, 2, 3}, 0);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("dim = 0")));
 }
 
 TEST(bspline_errors, degree_at_least_the_number_of_control_points) {
   // Degree 3 and 3 control points: needs 7 knots but 8 are required for degree 3.
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                splinekit::bspline<double>(3, {0, 0, 0, 1, 1, 1, 1}, {1, 2, 3}, 1);
-              }),
-              HasSubstr("degree 3 needs at least 8 knots"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                splinekit::bspline<double>(-1, {0, 1}, {1}, 1);
-              }),
-              HasSubstr("degree = -1 must be >= 0"));
+  EXPECT_THAT(
+      [] {
+        splinekit::bspline<double>(3, {0, 0, 0, 1, 1, 1, 1}, {1, 2, 3}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("degree 3 needs at least 8 knots")));
+  EXPECT_THAT(
+      [] {
+        splinekit::bspline<double>(-1, {0, 1}, {1}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("degree = -1 must be >= 0")));
 }
 
 TEST(bspline_errors, non_finite_control_point_is_named) {
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                splinekit::bspline<double>(1, {0, 0, 1, 2, 2}, {0, 0, 1, inf, 2, 2}, 2);
-              }),
-              HasSubstr("control_points[1][1] = inf is not finite"));
+  EXPECT_THAT(
+      [&] {
+        splinekit::bspline<double>(1, {0, 0, 1, 2, 2}, {0, 0, 1, inf, 2, 2}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(
+          HasSubstr("control_points[1][1] = inf is not finite")));
 }
 
 TEST(bspline_errors, decreasing_knots) {
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                splinekit::bspline<double>(1, {0, 1, 0.5, 3, 4}, {1, 2, 3}, 1);
-              }),
-              HasSubstr("knots[1] = 1 and knots[2] = 0.5"));
+  EXPECT_THAT(
+      [] {
+        splinekit::bspline<double>(1, {0, 1, 0.5, 3, 4}, {1, 2, 3}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("knots[1] = 1 and knots[2] = 0.5")));
 }
 
 TEST(bspline_errors, operations_check_their_arguments) {
   const splinekit::bspline<double> c(2, {0, 0, 0, 1, 2, 2, 2}, {0, 1, 3, 2}, 1);
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.insert_knot(2.5); }),
-              HasSubstr("knot to insert 2.5 is outside the domain [0, 2]"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.insert_knot(1, 3); }),
-              HasSubstr("inserting knot 1 3 time(s) exceeds the largest multiplicity, degree + 1 = "
-                        "3: it has multiplicity 1, so at most 2 more insertion(s) fit"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.split(0); }),
-              HasSubstr("split parameter u = 0 must lie strictly inside (0, 2)"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.remove_knot(0.5, 1, 0.0); }),
-              HasSubstr("u = 0.5 is not an interior knot"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.remove_knot(1, 1, -1.0); }),
-              HasSubstr("tolerance = -1 must be finite and >= 0"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.derivative(1.0, -1); }),
-              HasSubstr("derivative order = -1"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)c.derivative_curve(-2); }),
-              HasSubstr("derivative order = -2"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                (void)splinekit::bspline<double>::closed(2, {0, 1, 2}, 2);
-              }),
-              HasSubstr("not a multiple of dim = 2"));
+  EXPECT_THAT([&] { (void)c.insert_knot(2.5); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("knot to insert 2.5 is outside the domain [0, 2]")));
+  EXPECT_THAT([&] { (void)c.insert_knot(1, 3); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr(
+                  "inserting knot 1 3 time(s) exceeds the largest multiplicity, degree + 1 = "
+                  "3: it has multiplicity 1, so at most 2 more insertion(s) fit")));
+  EXPECT_THAT([&] { (void)c.split(0); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("split parameter u = 0 must lie strictly inside (0, 2)")));
+  EXPECT_THAT(
+      [&] { (void)c.remove_knot(0.5, 1, 0.0); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("u = 0.5 is not an interior knot")));
+  EXPECT_THAT(
+      [&] { (void)c.remove_knot(1, 1, -1.0); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("tolerance = -1 must be finite and >= 0")));
+  EXPECT_THAT([&] { (void)c.derivative(1.0, -1); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("derivative order = -1")));
+  EXPECT_THAT([&] { (void)c.derivative_curve(-2); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("derivative order = -2")));
+  EXPECT_THAT(
+      [] {
+        (void)splinekit::bspline<double>::closed(2, {0, 1, 2}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("not a multiple of dim = 2")));
 }
 
 TEST(bspline_remove, a_needed_knot_is_not_removed) {

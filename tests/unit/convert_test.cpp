@@ -11,12 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "message_of.hpp"
-
 namespace {
 
 using splinekit::rational;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 using pp = splinekit::ppoly<rational>;
 
 std::vector<rational> q(std::initializer_list<long long> v) {
@@ -101,52 +100,56 @@ TEST(convert, bspline_to_ppoly_round_trip) {
   EXPECT_EQ(std::vector<rational>(cp.begin(), cp.end()), q({1, 3, -2, 0, 5, 1, 2}));
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
-}
-
 TEST(convert, errors) {
   using list = std::vector<splinekit::bezier_piece<double>>;
   using piece = splinekit::bezier_piece<double>;
   const auto one = [](double lo, double hi, std::vector<double> cp, std::size_t dim) {
     return piece{{lo, hi}, dim, std::move(cp), {}};
   };
-  EXPECT_THAT(message_of([] { (void)splinekit::to_ppoly(list{}); }), HasSubstr("no Bézier"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 0)});
-              }),
-              HasSubstr("dim = 0"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2, 3}, 2)});
-              }),
-              HasSubstr("not a positive multiple of dim = 2"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1.5, 2, {2, 3}, 1)});
-              }),
-              HasSubstr("segments[1] starts at 1.5 but segments[0] ends at 1"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1, 2, {2, 3, 4}, 1)});
-              }),
-              HasSubstr("segments[1] has 3 control values, but segments[0] has 2"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::to_ppoly(list{one(1, 1, {1, 2}, 1)});
-              }),
-              HasSubstr("it must have lo < hi"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1, 2, {2, 3}, 2)});
-              }),
-              HasSubstr("segments[1] has dim = 2"));
-  EXPECT_THAT(message_of([&] {
+  EXPECT_THAT([] { (void)splinekit::to_ppoly(list{}); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("no Bézier")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 0)});
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("dim = 0")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::to_ppoly(list{one(0, 1, {1, 2, 3}, 2)});
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("not a positive multiple of dim = 2")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1.5, 2, {2, 3}, 1)});
+      },
+      ThrowsMessage<splinekit::invalid_input>(
+          HasSubstr("segments[1] starts at 1.5 but segments[0] ends at 1")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1, 2, {2, 3, 4}, 1)});
+      },
+      ThrowsMessage<splinekit::invalid_input>(
+          HasSubstr("segments[1] has 3 control values, but segments[0] has 2")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::to_ppoly(list{one(1, 1, {1, 2}, 1)});
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("it must have lo < hi")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::to_ppoly(list{one(0, 1, {1, 2}, 1), one(1, 2, {2, 3}, 2)});
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("segments[1] has dim = 2")));
+  EXPECT_THAT(([&] {
                 auto r = one(0, 1, {1, 2}, 1);
                 r.weights = {1, 2};
                 (void)splinekit::to_ppoly(list{r});
               }),
-              HasSubstr("is rational"));
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("is rational")));
   const splinekit::ppoly<double> p({0, 1}, {0, 1}, 2, 1);
   EXPECT_THAT(
-      message_of([&] { (void)splinekit::to_bspline(p, splinekit::bspline_knots::minimal, -1.0); }),
-      HasSubstr("tolerance = -1 must be finite and >= 0"));
+      [&] { (void)splinekit::to_bspline(p, splinekit::bspline_knots::minimal, -1.0); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("tolerance = -1 must be finite and >= 0")));
 }
 
 }  // namespace

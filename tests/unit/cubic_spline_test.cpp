@@ -13,12 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "message_of.hpp"
-
 namespace {
 
 using splinekit::rational;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 using end = splinekit::cubic_end<rational>;
 
 std::vector<rational> q(std::initializer_list<long long> v) {
@@ -155,11 +154,6 @@ TEST(cubic_spline, curve_parameters) {
   EXPECT_EQ(loop(rational(1, 2)), q({1, 1}));
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
-}
-
 TEST(cubic_spline, errors) {
   using e = splinekit::cubic_end<double>;
   const auto build = [](std::vector<double> x, std::vector<double> y, std::size_t cols = 1,
@@ -167,59 +161,71 @@ TEST(cubic_spline, errors) {
     return [=] { (void)splinekit::cubic_spline<double>(x, y, cols, lo, hi); };
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THAT(message_of(build({0, 2, 1}, {0, 0, 0})),
-              HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)"));
-  EXPECT_THAT(message_of(build({0, 1, 1}, {0, 0, 0})),
-              HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)"));
-  EXPECT_THAT(message_of(build({0, nan, 1}, {0, 0, 0})), HasSubstr("x[1] = nan is not finite"));
-  EXPECT_THAT(message_of(build({0, 1, 2}, {0, 0, 0, 1, nan, 2}, 2)),
-              HasSubstr("y[2][0] = nan is not finite"));
-  EXPECT_THAT(message_of(build({0}, {0})), HasSubstr("needs at least 2 points, got 1"));
-  EXPECT_THAT(message_of(build({0, 1, 2}, {0, 1})),
-              HasSubstr("y has 2 values, but 3 points of 1 columns need 3"));
-  EXPECT_THAT(message_of(build({0, 1, 2}, {0, 1, 2}, 0)), HasSubstr("columns = 0"));
-  EXPECT_THAT(message_of(build({0, 1, 2}, {0, 1, 0.5}, 1, e::periodic(), e::periodic())),
-              HasSubstr("first and last values equal, but y[0][0] = 0 and y[2][0] = 0.5"));
-  EXPECT_THAT(message_of(build({0, 1, 2}, {0, 1, 0}, 1, e::periodic(), e::natural())),
-              HasSubstr("periodic end condition must be given at both ends"));
-  EXPECT_THAT(message_of(build({0, 1, 2}, {0, 1, 0}, 1, e::first_derivative({1, 2}))),
-              HasSubstr("left end condition has 2 values, but y has 1 columns"));
-  EXPECT_THAT(message_of(build({0, 1, 2}, {0, 1, 0}, 1, {}, e::second_derivative({nan}))),
-              HasSubstr("right end value[0] = nan is not finite"));
-  EXPECT_THAT(message_of(build({0, 1, 2}, {0, 1, 0}, 1, {splinekit::cubic_end_kind::natural, {1}})),
-              HasSubstr("only first_derivative and second_derivative take one"));
+  EXPECT_THAT(build({0, 2, 1}, {0, 0, 0}), ThrowsMessage<splinekit::invalid_input>(
+                                               HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)")));
+  EXPECT_THAT(build({0, 1, 1}, {0, 0, 0}), ThrowsMessage<splinekit::invalid_input>(
+                                               HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)")));
+  EXPECT_THAT(build({0, nan, 1}, {0, 0, 0}),
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("x[1] = nan is not finite")));
+  EXPECT_THAT(build({0, 1, 2}, {0, 0, 0, 1, nan, 2}, 2),
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("y[2][0] = nan is not finite")));
+  EXPECT_THAT(build({0}, {0}),
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("needs at least 2 points, got 1")));
+  EXPECT_THAT(build({0, 1, 2}, {0, 1}), ThrowsMessage<splinekit::invalid_input>(HasSubstr(
+                                            "y has 2 values, but 3 points of 1 columns need 3")));
+  EXPECT_THAT(build({0, 1, 2}, {0, 1, 2}, 0),
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("columns = 0")));
+  EXPECT_THAT(build({0, 1, 2}, {0, 1, 0.5}, 1, e::periodic(), e::periodic()),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("first and last values equal, but y[0][0] = 0 and y[2][0] = 0.5")));
+  EXPECT_THAT(build({0, 1, 2}, {0, 1, 0}, 1, e::periodic(), e::natural()),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("periodic end condition must be given at both ends")));
+  EXPECT_THAT(build({0, 1, 2}, {0, 1, 0}, 1, e::first_derivative({1, 2})),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("left end condition has 2 values, but y has 1 columns")));
+  EXPECT_THAT(
+      build({0, 1, 2}, {0, 1, 0}, 1, {}, e::second_derivative({nan})),
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("right end value[0] = nan is not finite")));
+  EXPECT_THAT(build({0, 1, 2}, {0, 1, 0}, 1, {splinekit::cubic_end_kind::natural, {1}}),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("only first_derivative and second_derivative take one")));
 }
 
 TEST(cubic_spline, curve_errors) {
   const std::vector<double> p{0, 0, 1, 1, 1, 1, 2, 0};
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::cubic_spline_curve<double>(
-                    p, 2, splinekit::parameterization::chord_length);
-              }),
-              HasSubstr("points[1] and points[2] are equal"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::cubic_spline_curve<double>(
-                    p, 2, splinekit::parameterization::centripetal);
-              }),
-              HasSubstr("points[1] and points[2] are equal"));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::cubic_spline_curve<double>(p, 2,
+                                                    splinekit::parameterization::chord_length);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("points[1] and points[2] are equal")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::cubic_spline_curve<double>(p, 2, splinekit::parameterization::centripetal);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("points[1] and points[2] are equal")));
   // uniform parameters do not divide by chords: a repeated point is allowed there
   EXPECT_NO_THROW(
       (void)splinekit::cubic_spline_curve<double>(p, 2, splinekit::parameterization::uniform));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::cubic_spline_curve<double>(std::vector<double>{0, 1, 2}, 2,
-                                                            splinekit::parameterization::uniform);
-              }),
-              HasSubstr("not a multiple of dim = 2"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::cubic_spline_curve<double>(std::vector<double>{0, 1}, 2,
-                                                            splinekit::parameterization::uniform);
-              }),
-              HasSubstr("at least 2 points, got 1"));
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::cubic_spline_curve<rational>(
-                    q({0, 0, 1, 1}), 2, splinekit::parameterization::chord_length);
-              }),
-              HasSubstr("need square roots"));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::cubic_spline_curve<double>(std::vector<double>{0, 1, 2}, 2,
+                                                    splinekit::parameterization::uniform);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("not a multiple of dim = 2")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::cubic_spline_curve<double>(std::vector<double>{0, 1}, 2,
+                                                    splinekit::parameterization::uniform);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("at least 2 points, got 1")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::cubic_spline_curve<rational>(q({0, 0, 1, 1}), 2,
+                                                      splinekit::parameterization::chord_length);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("need square roots")));
 }
 
 }  // namespace

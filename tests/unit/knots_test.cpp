@@ -13,16 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "message_of.hpp"
-
 namespace {
 
 using ::testing::HasSubstr;
-
-template <class F>
-std::string message_of(F&& f) {
-  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
-}
+using ::testing::ThrowsMessage;
 
 template <class T>
 class knots_test : public ::testing::Test {};
@@ -143,88 +137,102 @@ TYPED_TEST(knots_test, inserted_adds_the_knot_in_order) {
   const splinekit::knot_vector<T> t({0, 0, 1, 2, 2}, 1);
   EXPECT_EQ(t.inserted(T(0.5)).vector(), (std::vector<T>{0, 0, T(0.5), 1, 2, 2}));
   EXPECT_EQ(t.inserted(T(1), 1).multiplicity(T(1)), 2U);
-  EXPECT_THAT(message_of([&] { (void)t.inserted(T(1), 2); }),
-              HasSubstr("it has multiplicity 1, so at most 1 more insertion(s) fit"));
+  EXPECT_THAT([&] { (void)t.inserted(T(1), 2); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("it has multiplicity 1, so at most 1 more insertion(s) fit")));
   // Regression: a knot outside the domain was accepted, against the documented contract.
-  EXPECT_THAT(message_of([&] { (void)t.inserted(T(5)); }),
-              HasSubstr("knot to insert 5 is outside the domain [0, 2]"));
-  EXPECT_THAT(message_of([&] { (void)t.inserted(std::nextafter(T(0), T(-1))); }),
-              HasSubstr("is outside the domain [0, 2]"));
+  EXPECT_THAT([&] { (void)t.inserted(T(5)); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("knot to insert 5 is outside the domain [0, 2]")));
+  EXPECT_THAT([&] { (void)t.inserted(std::nextafter(T(0), T(-1))); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("is outside the domain [0, 2]")));
 }
 
 // --- errors ---------------------------------------------------------------------------------
 
 TEST(knots_errors, decreasing_knot_names_both_values_and_indices) {
-  EXPECT_THAT(message_of([] {
-                splinekit::knot_vector<double>({0, 1, 3, 2, 4, 5}, 1);
-              }),
-              HasSubstr("knots[2] = 3 and knots[3] = 2"));
+  EXPECT_THAT(
+      [] {
+        splinekit::knot_vector<double>({0, 1, 3, 2, 4, 5}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("knots[2] = 3 and knots[3] = 2")));
 }
 
 TEST(knots_errors, nan_and_inf_are_named_with_their_index) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_THAT(message_of([&] {
-                splinekit::knot_vector<double>({0, 1, nan, 3}, 1);
-              }),
-              HasSubstr("knots[2] = nan is not finite"));
-  EXPECT_THAT(message_of([&] {
-                splinekit::knot_vector<double>({0, 1, 2, inf}, 1);
-              }),
-              HasSubstr("knots[3] = inf is not finite"));
-  EXPECT_THAT(message_of([&] {
-                splinekit::knot_vector<double>({-inf, 1, 2, 3}, 1);
-              }),
-              HasSubstr("knots[0] = -inf is not finite"));
+  EXPECT_THAT(
+      [&] {
+        splinekit::knot_vector<double>({0, 1, nan, 3}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("knots[2] = nan is not finite")));
+  EXPECT_THAT(
+      [&] {
+        splinekit::knot_vector<double>({0, 1, 2, inf}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("knots[3] = inf is not finite")));
+  EXPECT_THAT(
+      [&] {
+        splinekit::knot_vector<double>({-inf, 1, 2, 3}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("knots[0] = -inf is not finite")));
 }
 
 TEST(knots_errors, negative_degree) {
-  EXPECT_THAT(message_of([] {
-                splinekit::knot_vector<double>({0, 1, 2}, -1);
-              }),
-              HasSubstr("degree = -1 must be >= 0"));
-  EXPECT_THAT(message_of([] { (void)splinekit::knot_vector<double>::uniform(4, -2); }),
-              HasSubstr("degree = -2"));
-  EXPECT_THAT(message_of([] { (void)splinekit::knot_vector<double>::clamped(4, -1); }),
-              HasSubstr("degree = -1"));
+  EXPECT_THAT(
+      [] {
+        splinekit::knot_vector<double>({0, 1, 2}, -1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("degree = -1 must be >= 0")));
+  EXPECT_THAT([] { (void)splinekit::knot_vector<double>::uniform(4, -2); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("degree = -2")));
+  EXPECT_THAT([] { (void)splinekit::knot_vector<double>::clamped(4, -1); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("degree = -1")));
 }
 
 TEST(knots_errors, too_few_knots_for_the_degree) {
   // Degree 3 with 6 knots would mean 2 control points: degree >= number of control points.
-  EXPECT_THAT(message_of([] {
-                splinekit::knot_vector<double>({0, 0, 0, 1, 1, 1}, 3);
-              }),
-              HasSubstr("degree 3 needs at least 8 knots"));
-  EXPECT_THAT(message_of([] { (void)splinekit::knot_vector<double>::clamped(3, 3); }),
-              HasSubstr("degree 3 needs at least 4 control points, got 3"));
+  EXPECT_THAT(
+      [] {
+        splinekit::knot_vector<double>({0, 0, 0, 1, 1, 1}, 3);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("degree 3 needs at least 8 knots")));
+  EXPECT_THAT([] { (void)splinekit::knot_vector<double>::clamped(3, 3); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("degree 3 needs at least 4 control points, got 3")));
 }
 
 TEST(knots_errors, multiplicity_above_order_and_empty_domain) {
-  EXPECT_THAT(message_of([] {
-                splinekit::knot_vector<double>({0, 1, 1, 1, 2, 3}, 1);
-              }),
-              HasSubstr("knots[1] = 1 has multiplicity 3, above degree + 1 = 2"));
-  EXPECT_THAT(message_of([] {
-                splinekit::knot_vector<double>({0, 1, 1, 1, 1, 2}, 2);
-              }),
-              HasSubstr("knots[1] = 1 has multiplicity 4"));
+  EXPECT_THAT(
+      [] {
+        splinekit::knot_vector<double>({0, 1, 1, 1, 2, 3}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(
+          HasSubstr("knots[1] = 1 has multiplicity 3, above degree + 1 = 2")));
+  EXPECT_THAT(
+      [] {
+        splinekit::knot_vector<double>({0, 1, 1, 1, 1, 2}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("knots[1] = 1 has multiplicity 4")));
   // [t_p, t_n] empty: degree 1 on {0, 1, 1, 2} has domain [1, 1].
-  EXPECT_THAT(message_of([] {
-                splinekit::knot_vector<double>({0, 1, 1, 2}, 1);
-              }),
-              HasSubstr("is empty"));
+  EXPECT_THAT(
+      [] {
+        splinekit::knot_vector<double>({0, 1, 1, 2}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("is empty")));
 }
 
 TEST(knots_errors, bad_constructor_arguments) {
-  EXPECT_THAT(message_of([] { (void)splinekit::knot_vector<double>::uniform(4, 2, 0.0, 0.0); }),
-              HasSubstr("knot step = 0"));
-  EXPECT_THAT(message_of([] { (void)splinekit::knot_vector<double>::clamped(4, 2, 1.0, 1.0); }),
-              HasSubstr("[1, 1]"));
+  EXPECT_THAT([] { (void)splinekit::knot_vector<double>::uniform(4, 2, 0.0, 0.0); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("knot step = 0")));
+  EXPECT_THAT([] { (void)splinekit::knot_vector<double>::clamped(4, 2, 1.0, 1.0); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("[1, 1]")));
   const std::vector<double> params{0, 2, 1};
-  EXPECT_THAT(message_of([&] { (void)splinekit::knot_vector<double>::averaging(params, 1); }),
-              HasSubstr("parameters[1] = 2 and parameters[2] = 1"));
-  EXPECT_THAT(message_of([] { (void)splinekit::knot_vector<double>::periodic(1, 1); }),
-              HasSubstr("got 1"));
+  EXPECT_THAT([&] { (void)splinekit::knot_vector<double>::averaging(params, 1); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("parameters[1] = 2 and parameters[2] = 1")));
+  EXPECT_THAT([] { (void)splinekit::knot_vector<double>::periodic(1, 1); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("got 1")));
 }
 
 TEST(knots_rational, exact_clamped_knots_and_spans) {

@@ -13,12 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "message_of.hpp"
-
 namespace {
 
 using splinekit::rational;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 std::vector<rational> q(std::initializer_list<long long> v) {
   std::vector<rational> out;
@@ -129,25 +128,25 @@ TYPED_TEST(monotone_typed, all_reproduce_linear_data_and_interpolate) {
   }
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
-}
-
 TEST(monotone, errors) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> x3{0, 1, 2}, bad{0, 2, 1}, dup{0, 1, 1}, y3{0, 1, 0}, y2{0, 1};
   const std::vector<double> ynan{0, nan, 0}, one{0};
-  EXPECT_THAT(message_of([&] { (void)splinekit::pchip(bad, y3); }), HasSubstr("(unsorted)"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::akima(dup, y3); }),
-              HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::makima(x3, ynan); }),
-              HasSubstr("y[1][0] = nan is not finite"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::pchip(one, one); }),
-              HasSubstr("pchip needs at least 2 points, got 1"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::akima(x3, y2); }),
-              HasSubstr("akima: y has 2 values, but 3 points of 1 columns need 3"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::makima(x3, y3, 0); }), HasSubstr("columns = 0"));
+  EXPECT_THAT([&] { (void)splinekit::pchip(bad, y3); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("(unsorted)")));
+  EXPECT_THAT(
+      [&] { (void)splinekit::akima(dup, y3); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)")));
+  EXPECT_THAT([&] { (void)splinekit::makima(x3, ynan); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("y[1][0] = nan is not finite")));
+  EXPECT_THAT(
+      [&] { (void)splinekit::pchip(one, one); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("pchip needs at least 2 points, got 1")));
+  EXPECT_THAT([&] { (void)splinekit::akima(x3, y2); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("akima: y has 2 values, but 3 points of 1 columns need 3")));
+  EXPECT_THAT([&] { (void)splinekit::makima(x3, y3, 0); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("columns = 0")));
 }
 
 }  // namespace

@@ -14,13 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "message_of.hpp"
-
 namespace {
 
 using ::testing::HasSubstr;
-
-using splinekit_test::message_of;
+using ::testing::ThrowsMessage;
 
 TEST(nurbs_circle, radius_is_exact_to_1e_15_relative_at_many_u) {
   const double r = 2.5, cx = -1, cy = 3;
@@ -113,53 +110,60 @@ TEST(nurbs_exact, rational_quarter_circle_with_rational_weight_is_exact) {
 
 TEST(nurbs_errors, weights_must_be_positive_and_finite) {
   const std::vector<double> t{0, 0, 0, 1, 1, 1}, cp{0, 0, 1, 1, 2, 0};
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                splinekit::nurbs<double>(2, t, cp, {1, 0, 1}, 2);
-              }),
-              HasSubstr("weights[1] = 0 must be positive"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                splinekit::nurbs<double>(2, t, cp, {1, 1, -0.5}, 2);
-              }),
-              HasSubstr("weights[2] = -0.5 must be positive"));
   EXPECT_THAT(
-      message_of<splinekit::invalid_input>([&] {
+      [&] {
+        splinekit::nurbs<double>(2, t, cp, {1, 0, 1}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("weights[1] = 0 must be positive")));
+  EXPECT_THAT(
+      [&] {
+        splinekit::nurbs<double>(2, t, cp, {1, 1, -0.5}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("weights[2] = -0.5 must be positive")));
+  EXPECT_THAT(
+      [&] {
         splinekit::nurbs<double>(2, t, cp, {std::numeric_limits<double>::quiet_NaN(), 1, 1}, 2);
-      }),
-      HasSubstr("weights[0] = nan is not finite"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                splinekit::nurbs<double>(2, t, cp, {1, 1}, 2);
-              }),
-              HasSubstr("weights has 2 values for 3 control points"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                splinekit::nurbs<double>(2, t, {0, 0, 1, 1, 2}, {1, 1, 1}, 2);
-              }),
-              HasSubstr("not a multiple of dim = 2"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                splinekit::nurbs<double>(2, {0, 0, 0, 1, 0.5, 1}, cp, {1, 1, 1}, 2);
-              }),
-              HasSubstr("knots[3] = 1 and knots[4] = 0.5"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                (void)splinekit::nurbs<double>::circle({0, 0}, -1);
-              }),
-              HasSubstr("radius = -1 must be positive"));
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("weights[0] = nan is not finite")));
+  EXPECT_THAT(
+      [&] {
+        splinekit::nurbs<double>(2, t, cp, {1, 1}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(
+          HasSubstr("weights has 2 values for 3 control points")));
+  EXPECT_THAT(
+      [&] {
+        splinekit::nurbs<double>(2, t, {0, 0, 1, 1, 2}, {1, 1, 1}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("not a multiple of dim = 2")));
+  EXPECT_THAT(
+      [&] {
+        splinekit::nurbs<double>(2, {0, 0, 0, 1, 0.5, 1}, cp, {1, 1, 1}, 2);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("knots[3] = 1 and knots[4] = 0.5")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::nurbs<double>::circle({0, 0}, -1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("radius = -1 must be positive")));
   // From a homogeneous curve: the last coordinate is the weight.
   const splinekit::bspline<double> hom(1, {0, 0, 1, 1}, {1, 1, 2, -2}, 2);
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { splinekit::nurbs<double> n(hom); }),
-              HasSubstr("weights[1] = -2 must be positive"));
+  EXPECT_THAT(
+      [&] { splinekit::nurbs<double> n(hom); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("weights[1] = -2 must be positive")));
 }
 
 TEST(nurbs_errors, outside_the_domain_and_a_vanishing_extrapolated_weight) {
   // w(u) = 1 + 2u on [0, 1]: positive inside, zero at u = -1/2.
   const splinekit::nurbs<double> c(1, {0, 0, 1, 1}, {0, 2}, {1, 3}, 1);
-  EXPECT_THAT(message_of<splinekit::out_of_domain>([&] { (void)c(1.5); }),
-              HasSubstr("u = 1.5 is outside the domain [0, 1]"));
-  EXPECT_THAT(message_of<splinekit::out_of_domain>(
-                  [&] { (void)c(std::numeric_limits<double>::quiet_NaN()); }),
-              HasSubstr("is not finite"));
+  EXPECT_THAT([&] { (void)c(1.5); }, ThrowsMessage<splinekit::out_of_domain>(
+                                         HasSubstr("u = 1.5 is outside the domain [0, 1]")));
+  EXPECT_THAT([&] { (void)c(std::numeric_limits<double>::quiet_NaN()); },
+              ThrowsMessage<splinekit::out_of_domain>(HasSubstr("is not finite")));
   EXPECT_EQ(c(-1, splinekit::boundary::clamp), c(0));
-  EXPECT_THAT(message_of<splinekit::numerical_error>(
-                  [&] { (void)c(-1, splinekit::boundary::extrapolate); }),
-              HasSubstr("the weight sum at u = -1 is -1"));
+  EXPECT_THAT(
+      [&] { (void)c(-1, splinekit::boundary::extrapolate); },
+      ThrowsMessage<splinekit::numerical_error>(HasSubstr("the weight sum at u = -1 is -1")));
   // Extrapolation where the weight stays positive is fine: C(-1/4) = (3 * 2 * -1/4... ) exact:
   // A(u) = 6u, w(u) = 1 + 2u, so C(-1/4) = -1.5 / 0.5 = -3.
   EXPECT_EQ(c(-0.25, splinekit::boundary::extrapolate)[0], -3.0);

@@ -14,13 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "message_of.hpp"
-
 namespace {
 
 using ::testing::HasSubstr;
-
-using splinekit_test::message_of;
+using ::testing::ThrowsMessage;
 
 TEST(ppoly, scope_text_boundary_condition_example) {
   // Q(u) = (u, u^2 - u): Q(0) = 0, Q'(0) = (1, -1), Q(1) = (1, 0). Coefficients ascending.
@@ -53,7 +50,8 @@ TEST(ppoly, segments_are_half_open_and_the_last_is_closed) {
   EXPECT_EQ(q(-1.0, splinekit::boundary::extrapolate)[0], 0.0);
   EXPECT_EQ(q(4.0, splinekit::boundary::extrapolate)[0], -1.0);
   EXPECT_EQ(q(4.0, splinekit::boundary::clamp)[0], 1.0);
-  EXPECT_THAT(message_of([&] { (void)q(3.5); }), HasSubstr("u = 3.5 is outside the domain [0, 3]"));
+  EXPECT_THAT([&] { (void)q(3.5); },
+              ThrowsMessage<std::exception>(HasSubstr("u = 3.5 is outside the domain [0, 3]")));
   EXPECT_THROW((void)q(std::numeric_limits<double>::quiet_NaN(), splinekit::boundary::extrapolate),
                splinekit::out_of_domain);
 }
@@ -111,39 +109,49 @@ TEST(ppoly, exact_in_rational) {
 }
 
 TEST(ppoly, errors_name_the_value_and_index) {
-  EXPECT_THAT(message_of([] {
-                splinekit::ppoly<double>({0, 1, 1}, {0, 0}, 1, 1);
-              }),
-              HasSubstr("breakpoints[1] = 1 and breakpoints[2] = 1 (duplicate)"));
-  EXPECT_THAT(message_of([] {
-                splinekit::ppoly<double>({0, 2, 1}, {0, 0}, 1, 1);
-              }),
-              HasSubstr("breakpoints[1] = 2 and breakpoints[2] = 1 (unsorted)"));
-  EXPECT_THAT(message_of([] {
-                splinekit::ppoly<double>({0, std::numeric_limits<double>::quiet_NaN()}, {0}, 1, 1);
-              }),
-              HasSubstr("breakpoints[1] = nan is not finite"));
-  EXPECT_THAT(message_of([] {
-                splinekit::ppoly<double>({0, 1}, {0, 0, 0}, 2, 1);
-              }),
-              HasSubstr("coefficients has 3 values; 1 segments of order 2 in 1 dimensions need 2"));
   EXPECT_THAT(
-      message_of([] {
+      [] {
+        splinekit::ppoly<double>({0, 1, 1}, {0, 0}, 1, 1);
+      },
+      ThrowsMessage<std::exception>(
+          HasSubstr("breakpoints[1] = 1 and breakpoints[2] = 1 (duplicate)")));
+  EXPECT_THAT(
+      [] {
+        splinekit::ppoly<double>({0, 2, 1}, {0, 0}, 1, 1);
+      },
+      ThrowsMessage<std::exception>(
+          HasSubstr("breakpoints[1] = 2 and breakpoints[2] = 1 (unsorted)")));
+  EXPECT_THAT(
+      [] {
+        splinekit::ppoly<double>({0, std::numeric_limits<double>::quiet_NaN()}, {0}, 1, 1);
+      },
+      ThrowsMessage<std::exception>(HasSubstr("breakpoints[1] = nan is not finite")));
+  EXPECT_THAT(
+      [] {
+        splinekit::ppoly<double>({0, 1}, {0, 0, 0}, 2, 1);
+      },
+      ThrowsMessage<std::exception>(
+          HasSubstr("coefficients has 3 values; 1 segments of order 2 in 1 dimensions need 2")));
+  EXPECT_THAT(
+      [] {
         splinekit::ppoly<double>({0, 1}, {0, std::numeric_limits<double>::infinity()}, 2, 1);
-      }),
-      HasSubstr("coefficients[1] = inf is not finite"));
-  EXPECT_THAT(message_of([] { splinekit::ppoly<double>({0}, {}, 1, 1); }),
-              HasSubstr("at least 2 breakpoints, got 1"));
-  EXPECT_THAT(message_of([] {
-                splinekit::ppoly<double>({0, 1}, {0}, 0, 1);
-              }),
-              HasSubstr("order = 0"));
-  EXPECT_THAT(message_of([] {
-                splinekit::ppoly<double>({0, 1}, {0}, 1, 0);
-              }),
-              HasSubstr("dim = 0"));
+      },
+      ThrowsMessage<std::exception>(HasSubstr("coefficients[1] = inf is not finite")));
+  EXPECT_THAT([] { splinekit::ppoly<double>({0}, {}, 1, 1); },
+              ThrowsMessage<std::exception>(HasSubstr("at least 2 breakpoints, got 1")));
+  EXPECT_THAT(
+      [] {
+        splinekit::ppoly<double>({0, 1}, {0}, 0, 1);
+      },
+      ThrowsMessage<std::exception>(HasSubstr("order = 0")));
+  EXPECT_THAT(
+      [] {
+        splinekit::ppoly<double>({0, 1}, {0}, 1, 0);
+      },
+      ThrowsMessage<std::exception>(HasSubstr("dim = 0")));
   const splinekit::ppoly<double> q({0, 1}, {0, 1}, 2, 1);
-  EXPECT_THAT(message_of([&] { (void)q.derivative(0.5, -1); }), HasSubstr("derivative order = -1"));
+  EXPECT_THAT([&] { (void)q.derivative(0.5, -1); },
+              ThrowsMessage<std::exception>(HasSubstr("derivative order = -1")));
 }
 
 }  // namespace

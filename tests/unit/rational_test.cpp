@@ -27,21 +27,9 @@ namespace {
 using splinekit::rational;
 using splinekit::detail::bigint;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 constexpr std::uint64_t test_seed = 0x5eed2024;  // printed by SCOPED_TRACE on failure
-
-// The message of the exception of type E that f throws, or a text that fails every check.
-template <class E, class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("wrong exception type: ") + e.what();
-  }
-  return "no exception";
-}
 
 // Random values with the limb patterns that exercise carries, borrows and the rare add-back
 // step of Knuth's division: limbs of 0, 1, 0x7fffffff, 0x80000000, 0xfffffffe, 0xffffffff.
@@ -224,22 +212,23 @@ TEST(bigint, decimal_text_round_trips) {
 
 TEST(bigint, parse_rejects_non_integers_with_the_text) {
   using E = splinekit::invalid_input;
-  EXPECT_THAT(error_of<E>([] { (void)bigint::parse(""); }),
-              HasSubstr("not an integer: \"\" (empty string)"));
-  EXPECT_THAT(error_of<E>([] { (void)bigint::parse("-"); }), HasSubstr("(no digits)"));
-  EXPECT_THAT(error_of<E>([] { (void)bigint::parse("12a"); }),
-              HasSubstr("not an integer: \"12a\" (unexpected 'a' at index 2)"));
-  EXPECT_THAT(error_of<E>([] { (void)bigint::parse("+-1"); }), HasSubstr("'-' at index 1"));
-  EXPECT_THAT(error_of<E>([] { (void)bigint::parse("1.0"); }), HasSubstr("'.' at index 1"));
+  EXPECT_THAT([] { (void)bigint::parse(""); },
+              ThrowsMessage<E>(HasSubstr("not an integer: \"\" (empty string)")));
+  EXPECT_THAT([] { (void)bigint::parse("-"); }, ThrowsMessage<E>(HasSubstr("(no digits)")));
+  EXPECT_THAT([] { (void)bigint::parse("12a"); },
+              ThrowsMessage<E>(HasSubstr("not an integer: \"12a\" (unexpected 'a' at index 2)")));
+  EXPECT_THAT([] { (void)bigint::parse("+-1"); }, ThrowsMessage<E>(HasSubstr("'-' at index 1")));
+  EXPECT_THAT([] { (void)bigint::parse("1.0"); }, ThrowsMessage<E>(HasSubstr("'.' at index 1")));
 }
 
 TEST(bigint, division_by_zero_throws_numerical_error) {
   using E = splinekit::numerical_error;
-  EXPECT_THAT(error_of<E>([] { (void)(bigint(7) / bigint(0)); }),
-              HasSubstr("division by zero in exact arithmetic: 7 / 0"));
-  EXPECT_THAT(error_of<E>([] { (void)(bigint(7) % bigint(0)); }), HasSubstr("division by zero"));
-  EXPECT_THAT(error_of<E>([] { (void)divmod(bigint(1) << 300, bigint(0)); }),
-              HasSubstr("division by zero"));
+  EXPECT_THAT([] { (void)(bigint(7) / bigint(0)); },
+              ThrowsMessage<E>(HasSubstr("division by zero in exact arithmetic: 7 / 0")));
+  EXPECT_THAT([] { (void)(bigint(7) % bigint(0)); },
+              ThrowsMessage<E>(HasSubstr("division by zero")));
+  EXPECT_THAT([] { (void)divmod(bigint(1) << 300, bigint(0)); },
+              ThrowsMessage<E>(HasSubstr("division by zero")));
 }
 
 TEST(bigint, converts_to_double_correctly_rounded) {
@@ -302,10 +291,11 @@ TEST(rational, constructs_reduced_with_positive_denominator) {
 }
 
 TEST(rational, zero_denominator_is_invalid_input) {
-  EXPECT_THAT(error_of<splinekit::invalid_input>([] { (void)rational(1, 0); }),
-              HasSubstr("rational(1, 0): the denominator must be nonzero"));
-  EXPECT_THAT(error_of<splinekit::invalid_input>([] { (void)rational(0, 0); }),
-              HasSubstr("denominator must be nonzero"));
+  EXPECT_THAT([] { (void)rational(1, 0); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("rational(1, 0): the denominator must be nonzero")));
+  EXPECT_THAT([] { (void)rational(0, 0); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("denominator must be nonzero")));
 }
 
 TEST(rational, parse_accepts_integers_fractions_and_decimals) {
@@ -403,8 +393,8 @@ TEST(rational, parse_rejects_other_text_and_says_why) {
       {R"x("1")x", R"x(not an exact number: "\"1\"" (unexpected '"' at index 0))x"},
   };
   for (const auto& c : cases) {
-    EXPECT_THAT(error_of<splinekit::invalid_input>([&] { (void)rational::parse(c.first); }),
-                HasSubstr(c.second))
+    EXPECT_THAT([&] { (void)rational::parse(c.first); },
+                ThrowsMessage<splinekit::invalid_input>(HasSubstr(c.second)))
         << c.first;
   }
 }
@@ -426,15 +416,16 @@ TEST(rational, parse_bounds_the_work_it_accepts) {
   const std::string longest = std::string(rational::max_parse_length - 1, '0') + "1";
   EXPECT_EQ(rational::parse(longest), 1);
   const std::string too_long = longest + "0";
-  const std::string message =
-      error_of<splinekit::invalid_input>([&] { (void)rational::parse(too_long); });
-  EXPECT_THAT(message, HasSubstr("(longer than 100000 characters)"));
-  EXPECT_THAT(message, HasSubstr("..." + std::string(38, '0') + "10\" (100001 characters)"));
-  EXPECT_LT(message.size(), 200U);
+  EXPECT_THAT([&] { (void)rational::parse(too_long); },
+              ThrowsMessage<splinekit::invalid_input>(::testing::AllOf(
+                  HasSubstr("(longer than 100000 characters)"),
+                  HasSubstr("..." + std::string(38, '0') + "10\" (100001 characters)"),
+                  ::testing::ResultOf([](const std::string& m) { return m.size(); },
+                                      ::testing::Lt(200U)))));
   // Long garbage is quoted in abbreviated form, too.
-  EXPECT_THAT(
-      error_of<splinekit::invalid_input>([] { (void)rational::parse(std::string(500, 'z')); }),
-      HasSubstr("\" (500 characters) (unexpected 'z' at index 0)"));
+  EXPECT_THAT([] { (void)rational::parse(std::string(500, 'z')); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("\" (500 characters) (unexpected 'z' at index 0)")));
 }
 
 TEST(rational, parse_cancels_only_the_common_factors_of_ten) {
@@ -625,20 +616,20 @@ TEST(rational, inverts_the_hilbert_matrix_digit_for_digit) {
 
 TEST(rational, division_by_zero_is_numerical_error) {
   using E = splinekit::numerical_error;
-  EXPECT_THAT(error_of<E>([] { (void)(rational(1, 3) / 0); }),
-              HasSubstr("division by zero in exact arithmetic: 1/3 / 0"));
-  EXPECT_THAT(error_of<E>([] { (void)(rational(0) / rational(0)); }),
-              HasSubstr("division by zero in exact arithmetic"));
-  EXPECT_THAT(error_of<E>([] {
-                rational x(5);
-                x /= 0;
-              }),
-              HasSubstr("division by zero in exact arithmetic"));
-  // A huge dividend is shortened in the message.
-  const std::string message = error_of<E>([] { (void)(rational(bigint(1) << 1000) / 0); });
+  EXPECT_THAT([] { (void)(rational(1, 3) / 0); },
+              ThrowsMessage<E>(HasSubstr("division by zero in exact arithmetic: 1/3 / 0")));
+  EXPECT_THAT([] { (void)(rational(0) / rational(0)); },
+              ThrowsMessage<E>(HasSubstr("division by zero in exact arithmetic")));
   EXPECT_THAT(
-      message,
-      HasSubstr("division by zero in exact arithmetic: 10715086071862673209...(302 chars) / 0"));
+      [] {
+        rational x(5);
+        x /= 0;
+      },
+      ThrowsMessage<E>(HasSubstr("division by zero in exact arithmetic")));
+  // A huge dividend is shortened in the message.
+  EXPECT_THAT([] { (void)(rational(bigint(1) << 1000) / 0); },
+              ThrowsMessage<E>(HasSubstr(
+                  "division by zero in exact arithmetic: 10715086071862673209...(302 chars) / 0")));
 }
 
 TEST(rational, orders_values_totally) {
@@ -693,14 +684,14 @@ TEST(rational, from_double_is_the_exact_binary_value) {
 TEST(rational, from_double_rejects_non_finite_values) {
   using E = splinekit::invalid_input;
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_THAT(error_of<E>([&] { (void)rational::from_double(inf); }),
-              HasSubstr("not an exact number: inf (infinite or NaN)"));
-  EXPECT_THAT(error_of<E>([&] { (void)rational::from_double(-inf); }),
-              HasSubstr("not an exact number: -inf"));
-  EXPECT_THAT(error_of<E>([] { (void)rational::from_double(std::nan("")); }),
-              HasSubstr("(infinite or NaN)"));
-  EXPECT_THAT(error_of<E>([] { (void)rational::from_floating(HUGE_VALL); }),
-              HasSubstr("(infinite or NaN)"));
+  EXPECT_THAT([&] { (void)rational::from_double(inf); },
+              ThrowsMessage<E>(HasSubstr("not an exact number: inf (infinite or NaN)")));
+  EXPECT_THAT([&] { (void)rational::from_double(-inf); },
+              ThrowsMessage<E>(HasSubstr("not an exact number: -inf")));
+  EXPECT_THAT([] { (void)rational::from_double(std::nan("")); },
+              ThrowsMessage<E>(HasSubstr("(infinite or NaN)")));
+  EXPECT_THAT([] { (void)rational::from_floating(HUGE_VALL); },
+              ThrowsMessage<E>(HasSubstr("(infinite or NaN)")));
 }
 
 template <class T>

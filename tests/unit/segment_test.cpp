@@ -13,12 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "message_of.hpp"
-
 namespace {
 
 using splinekit::rational;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 using cond = splinekit::segment_condition<rational>;
 
 std::vector<rational> q(std::initializer_list<long long> v) {
@@ -148,44 +147,46 @@ TEST(segment, polya_condition_matches_the_exact_determinant_for_every_set_up_to_
   EXPECT_GT(singular, 20);
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  return splinekit_test::message_of<splinekit::invalid_input>(std::forward<F>(f));
-}
-
 TEST(segment, errors_name_the_condition) {
   using c = splinekit::segment_condition<double>;
   const auto solve = [](std::vector<c> v) {
     return [v] { (void)splinekit::segment_from_conditions<double>(v); };
   };
-  EXPECT_THAT(message_of(solve({})), HasSubstr("no conditions"));
-  EXPECT_THAT(message_of(solve({{0, 0, {}}})), HasSubstr("empty"));
-  EXPECT_THAT(message_of(solve({{0, 0, {1}}, {2, 0, {1}}})),
-              HasSubstr("conditions[1].at = 2 must be 0 or 1"));
-  EXPECT_THAT(message_of(solve({{0, 0, {1}}, {1, -1, {1}}})),
-              HasSubstr("conditions[1].derivative = -1 must be >= 0"));
-  EXPECT_THAT(message_of(solve({{0, 0, {1, 2}}, {1, 0, {1}}})),
-              HasSubstr("conditions[1].value has 1 values but conditions[0].value has 2"));
+  EXPECT_THAT(solve({}), ThrowsMessage<splinekit::invalid_input>(HasSubstr("no conditions")));
+  EXPECT_THAT(solve({{0, 0, {}}}), ThrowsMessage<splinekit::invalid_input>(HasSubstr("empty")));
+  EXPECT_THAT(
+      solve({{0, 0, {1}}, {2, 0, {1}}}),
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("conditions[1].at = 2 must be 0 or 1")));
+  EXPECT_THAT(solve({{0, 0, {1}}, {1, -1, {1}}}),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("conditions[1].derivative = -1 must be >= 0")));
+  EXPECT_THAT(solve({{0, 0, {1, 2}}, {1, 0, {1}}}),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("conditions[1].value has 1 values but conditions[0].value has 2")));
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THAT(message_of(solve({{0, 0, {1}}, {1, 0, {nan}}})),
-              HasSubstr("conditions[1].value[0] = nan is not finite"));
-  EXPECT_THAT(message_of(solve({{1, 1, {1}}, {1, 1, {2}}})),
-              HasSubstr("conditions[0] and conditions[1] both fix derivative 1 at u = 1"));
+  EXPECT_THAT(solve({{0, 0, {1}}, {1, 0, {nan}}}),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("conditions[1].value[0] = nan is not finite")));
+  EXPECT_THAT(solve({{1, 1, {1}}, {1, 1, {2}}}),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("conditions[0] and conditions[1] both fix derivative 1 at u = 1")));
   // Q'(0) = 1, Q'(1) = 2 for a line: no condition on the value
-  EXPECT_THAT(message_of(solve({{0, 1, {1}}, {1, 1, {2}}})),
-              HasSubstr("only 0 conditions fix derivatives of order < 1"));
+  EXPECT_THAT(solve({{0, 1, {1}}, {1, 1, {2}}}),
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("only 0 conditions fix derivatives of order < 1")));
   // Q(0), Q''(0), Q''(1) for a parabola: order 2 twice, order 1 never
-  EXPECT_THAT(message_of(solve({{0, 0, {1}}, {0, 2, {1}}, {1, 2, {1}}})), HasSubstr("Pólya"));
+  EXPECT_THAT(solve({{0, 0, {1}}, {0, 2, {1}}, {1, 2, {1}}}),
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("Pólya")));
 }
 
 TEST(segment, hermite_errors) {
   const std::vector<double> two{0, 1}, one{0}, none{}, bad{0, std::nan("")};
-  EXPECT_THAT(message_of([&] { (void)splinekit::hermite_segment<double>(none, none, none, none); }),
-              HasSubstr("p0 is empty"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::hermite_segment<double>(two, two, one, two); }),
-              HasSubstr("t0 has 1"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::hermite_segment<double>(two, two, two, bad); }),
-              HasSubstr("t1[1] = nan is not finite"));
+  EXPECT_THAT([&] { (void)splinekit::hermite_segment<double>(none, none, none, none); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("p0 is empty")));
+  EXPECT_THAT([&] { (void)splinekit::hermite_segment<double>(two, two, one, two); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("t0 has 1")));
+  EXPECT_THAT([&] { (void)splinekit::hermite_segment<double>(two, two, two, bad); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("t1[1] = nan is not finite")));
 }
 
 }  // namespace

@@ -15,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "message_of.hpp"
 #include "random_values.hpp"
 
 namespace {
@@ -25,8 +24,7 @@ using splinekit::cubic_end;
 using splinekit::uniform_cubic_spline;
 using splinekit_test::random_values;
 using ::testing::HasSubstr;
-
-using splinekit_test::message_of;
+using ::testing::ThrowsMessage;
 
 std::vector<double> grid(double x0, double h, std::size_t n) {
   std::vector<double> x(n);
@@ -225,8 +223,8 @@ TEST(uniform_cubic_spline, equally_spaced_abscissas_and_the_tolerance) {
   EXPECT_NEAR(s.value(50.0005), std::sin(50.0005), 1e-12);
   // one abscissa 1e-9 off: rejected by default (naming it), accepted with a tolerance
   x[777] += 1e-9;
-  EXPECT_THAT(message_of([&] { (void)uniform_cubic_spline<double>(x, y); }),
-              HasSubstr("x[777] = 0.777000001"));
+  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(x, y); },
+              ThrowsMessage<std::exception>(HasSubstr("x[777] = 0.777000001")));
   EXPECT_NO_THROW((void)uniform_cubic_spline<double>(x, y, 1, cubic_end<double>::natural(),
                                                      cubic_end<double>::natural(), 1e-8));
 }
@@ -236,72 +234,82 @@ TEST(uniform_cubic_spline, bad_input_is_named) {
   using E = cubic_end<double>;
   using splinekit::invalid_input;
   using splinekit::out_of_domain;
-  auto msg = [](auto f) { return message_of(f); };
   EXPECT_THROW((void)uniform_cubic_spline<double>(0.0, 0.0, y), invalid_input);
-  EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, -1.0, y); }), HasSubstr("h = -1"));
-  EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, std::nan(""), y); }),
-              HasSubstr("h = nan"));
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(std::numeric_limits<double>::infinity(), 1.0, y);
-              }),
-              HasSubstr("x0 = inf"));
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(0.0, 1.0, {0, 1, std::nan(""), 2});
-              }),
-              HasSubstr("y[2]"));
-  EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, {5.0}); }),
-              HasSubstr("uniform_cubic_spline: 1 sample given; these end conditions need at "
-                        "least 2"));
-  // A duplicate abscissa is named as a duplicate, not as a grid that is "not equally spaced".
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(std::vector<double>{0, 1, 1, 3}, {0, 1, 2, 3});
-              }),
-              HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)"));
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(std::vector<double>{0, 2, 1, 3}, {0, 1, 2, 3});
-              }),
-              HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)"));
-  EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 3); }),
-              HasSubstr("not a multiple of columns = 3"));
-  EXPECT_THAT(msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 0); }),
-              HasSubstr("columns = 0"));
+  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, -1.0, y); },
+              ThrowsMessage<std::exception>(HasSubstr("h = -1")));
+  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, std::nan(""), y); },
+              ThrowsMessage<std::exception>(HasSubstr("h = nan")));
   EXPECT_THAT(
-      msg([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 1, E::periodic(), E::natural()); }),
-      HasSubstr("one end only"));
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(0.0, 1.0, y, 1, E::periodic(), E::periodic());
-              }),
-              HasSubstr("y[0] = 0 but y[3] = 2"));
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(0.0, 1.0, y, 1, E::first_derivative({1.0, 2.0}),
-                                                   E::natural());
-              }),
-              HasSubstr("2 values"));
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(std::vector<double>{0, 1, 3}, {1, 2, 3});
-              }),
-              HasSubstr("x[1] = 1"));
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(std::vector<double>{0, 1}, {1, 2, 3});
-              }),
-              HasSubstr("y has 3 values, but x has 2"));
-  EXPECT_THAT(msg([&] {
-                (void)uniform_cubic_spline<double>(std::vector<double>{1, 0}, {1, 2});
-              }),
-              HasSubstr("x[0] = 1 and x[1] = 0 (unsorted)"));
+      [&] { (void)uniform_cubic_spline<double>(std::numeric_limits<double>::infinity(), 1.0, y); },
+      ThrowsMessage<std::exception>(HasSubstr("x0 = inf")));
+  EXPECT_THAT(
+      [&] {
+        (void)uniform_cubic_spline<double>(0.0, 1.0, {0, 1, std::nan(""), 2});
+      },
+      ThrowsMessage<std::exception>(HasSubstr("y[2]")));
+  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, {5.0}); },
+              ThrowsMessage<std::exception>(
+                  HasSubstr("uniform_cubic_spline: 1 sample given; these end conditions need at "
+                            "least 2")));
+  // A duplicate abscissa is named as a duplicate, not as a grid that is "not equally spaced".
+  EXPECT_THAT(
+      [&] {
+        (void)uniform_cubic_spline<double>(std::vector<double>{0, 1, 1, 3}, {0, 1, 2, 3});
+      },
+      ThrowsMessage<std::exception>(HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)")));
+  EXPECT_THAT(
+      [&] {
+        (void)uniform_cubic_spline<double>(std::vector<double>{0, 2, 1, 3}, {0, 1, 2, 3});
+      },
+      ThrowsMessage<std::exception>(HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)")));
+  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 3); },
+              ThrowsMessage<std::exception>(HasSubstr("not a multiple of columns = 3")));
+  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 0); },
+              ThrowsMessage<std::exception>(HasSubstr("columns = 0")));
+  EXPECT_THAT(
+      [&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 1, E::periodic(), E::natural()); },
+      ThrowsMessage<std::exception>(HasSubstr("one end only")));
+  EXPECT_THAT(
+      [&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 1, E::periodic(), E::periodic()); },
+      ThrowsMessage<std::exception>(HasSubstr("y[0] = 0 but y[3] = 2")));
+  EXPECT_THAT(
+      [&] {
+        (void)uniform_cubic_spline<double>(0.0, 1.0, y, 1, E::first_derivative({1.0, 2.0}),
+                                           E::natural());
+      },
+      ThrowsMessage<std::exception>(HasSubstr("2 values")));
+  EXPECT_THAT(
+      [&] {
+        (void)uniform_cubic_spline<double>(std::vector<double>{0, 1, 3}, {1, 2, 3});
+      },
+      ThrowsMessage<std::exception>(HasSubstr("x[1] = 1")));
+  EXPECT_THAT(
+      [&] {
+        (void)uniform_cubic_spline<double>(std::vector<double>{0, 1}, {1, 2, 3});
+      },
+      ThrowsMessage<std::exception>(HasSubstr("y has 3 values, but x has 2")));
+  EXPECT_THAT(
+      [&] {
+        (void)uniform_cubic_spline<double>(std::vector<double>{1, 0}, {1, 2});
+      },
+      ThrowsMessage<std::exception>(HasSubstr("x[0] = 1 and x[1] = 0 (unsorted)")));
   const uniform_cubic_spline<double> s(0.0, 1.0, y);
-  EXPECT_THAT(msg([&] { (void)s.value(3.5); }), HasSubstr("u = 3.5 is outside the domain [0, 3]"));
+  EXPECT_THAT([&] { (void)s.value(3.5); },
+              ThrowsMessage<std::exception>(HasSubstr("u = 3.5 is outside the domain [0, 3]")));
   EXPECT_THROW((void)s.value(std::nan("")), out_of_domain);
   EXPECT_THROW((void)s.value(std::nan(""), 0, boundary::clamp), out_of_domain);
-  EXPECT_THAT(msg([&] { (void)s.value(1.0, -1); }), HasSubstr("derivative order = -1"));
+  EXPECT_THAT([&] { (void)s.value(1.0, -1); },
+              ThrowsMessage<std::exception>(HasSubstr("derivative order = -1")));
   std::vector<double> u{0.5, 1.0, std::nan(""), 2.0}, out(4);
-  EXPECT_THAT(msg([&] { s.eval(u, out); }), HasSubstr("u[2] = nan"));
+  EXPECT_THAT([&] { s.eval(u, out); }, ThrowsMessage<std::exception>(HasSubstr("u[2] = nan")));
   u[2] = 7.0;
-  EXPECT_THAT(msg([&] { s.eval(u, out); }), HasSubstr("u[2] = 7 is outside"));
+  EXPECT_THAT([&] { s.eval(u, out); },
+              ThrowsMessage<std::exception>(HasSubstr("u[2] = 7 is outside")));
   out.resize(3);
-  EXPECT_THAT(msg([&] { s.eval(u, out); }), HasSubstr("out has 3 values"));
+  EXPECT_THAT([&] { s.eval(u, out); },
+              ThrowsMessage<std::exception>(HasSubstr("out has 3 values")));
   const uniform_cubic_spline<double> two(0.0, 1.0, y, 2);
-  EXPECT_THAT(msg([&] { (void)two.value(0.5); }), HasSubstr("dim = 2"));
+  EXPECT_THAT([&] { (void)two.value(0.5); }, ThrowsMessage<std::exception>(HasSubstr("dim = 2")));
   EXPECT_EQ(two(0.5).size(), 2u);
 }
 
