@@ -117,7 +117,8 @@ std::string mismatch(const S& s, const std::vector<double>& keys, const std::vec
     std::vector<double> all(dense.size() * dim);
     ev(std::span<const double>(dense), std::span<double>(all));
     for (std::size_t i = 0; i < u.size(); ++i) {
-      const auto at = std::lower_bound(dense.begin(), dense.end(), u[i]) - dense.begin();
+      const auto at = static_cast<std::size_t>(std::lower_bound(dense.begin(), dense.end(), u[i]) -
+                                               dense.begin());
       for (std::size_t c = 0; c < dim; ++c) got[i * dim + c] = all[at * dim + c];
     }
     if (auto m = compare("batch_evaluator (sorted walk)"); !m.empty()) return m;
