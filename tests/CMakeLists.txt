@@ -18,6 +18,8 @@ set(unit_interp cardinal catmull_rom cubic_lanes cubic_spline cubic_stream fit h
 set(unit_geometry arc_length bounds flatten frames geometry_forms intersect project reparam
                   self_intersect_cusp zero_speed_geometry)
 set(unit_batch batch batch_stores)
+# issues 12 and 19's last edges: interpolants' keys through every evaluation path, elevation
+set(unit_keys interpolant_keys elevation)
 # compile_archetype explicitly instantiates every form for four scalar types (it checks that
 # each member compiles); explicit instantiations may not sit in a wrapping namespace.
 set(unit_archetype compile_archetype)
@@ -29,7 +31,8 @@ set(property_analysis periodic_eval smoothing)
 set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
-                         unit_analysis property_analysis reference_analysis property_threads)
+                         unit_analysis property_analysis reference_analysis property_threads
+                         unit_keys)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)
@@ -81,7 +84,8 @@ if(splinekit_has_march_native)
   splinekit_test_executable(unit_native OWN_PCH GROUP_SIZE ${SPLINEKIT_TEST_GROUP_SIZE}
                             TEST_PREFIX native. LABELS unit unit_native
                             SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/unit/batch_stores_test.cpp
-                                    ${CMAKE_CURRENT_SOURCE_DIR}/unit/uniform_cubic_spline_test.cpp)
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/unit/uniform_cubic_spline_test.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/unit/interpolant_keys_test.cpp)
   target_compile_options(unit_native PRIVATE -march=native)
 endif()
 

@@ -21,16 +21,15 @@
 #include <splinekit/uniform_cubic_spline.hpp>
 #include <vector>
 
-#include "message_of.hpp"
 #include "random_values.hpp"
 
 namespace {
 
 using splinekit::boundary;
 using splinekit::rational;
-using splinekit_test::message_of;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
@@ -112,17 +111,16 @@ TEST(calculus, beyond_the_domain_follows_the_boundary_policy) {
             rational(3));  // (8 + 1) / 3
   EXPECT_EQ(splinekit::integral(q, rational(-1), rational(2), boundary::clamp)[0],
             rational(1, 3) + rational(1));  // 0 on [-1, 0], 1 on [1, 2]
-  EXPECT_THAT(message_of<splinekit::out_of_domain>(
-                  [&] { (void)splinekit::integral(q, rational(0), rational(2)); }),
-              HasSubstr("b = 2 is outside the domain [0, 1]"));
+  EXPECT_THAT(
+      [&] { (void)splinekit::integral(q, rational(0), rational(2)); },
+      ThrowsMessage<splinekit::out_of_domain>(HasSubstr("b = 2 is outside the domain [0, 1]")));
   const splinekit::bspline<double> b(2, {0, 0, 0, 1, 1, 1}, {1, 0, 1}, 1);
   // extrapolated like s(u, extrapolate): compare with the ppoly form's extrapolation
   EXPECT_NEAR(splinekit::integral(b, -0.5, 1.5, boundary::extrapolate)[0],
               splinekit::integral(to_ppoly(b), -0.5, 1.5, boundary::extrapolate)[0], 1e-14);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THAT(message_of<splinekit::out_of_domain>(
-                  [&] { (void)splinekit::integral(b, nan, 1.0, boundary::clamp); }),
-              HasSubstr("a = nan is not finite"));
+  EXPECT_THAT([&] { (void)splinekit::integral(b, nan, 1.0, boundary::clamp); },
+              ThrowsMessage<splinekit::out_of_domain>(HasSubstr("a = nan is not finite")));
 }
 
 // Composite Simpson on n intervals: an independent reference for the NURBS quadrature.
@@ -159,8 +157,9 @@ TEST(calculus, nurbs_integral_by_gauss_kronrod_with_its_error_estimate) {
   const splinekit::bspline<double> eb(2, {0, 0, 0, 0.5, 1, 1, 1}, {1, 4, -2, 3}, 1);
   EXPECT_NEAR(splinekit::integral(e)[0], splinekit::integral(eb)[0], 1e-14);
   // No antiderivative form: a clear error.
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { splinekit::antiderivative(e); }),
-              HasSubstr("a NURBS curve has no antiderivative form"));
+  EXPECT_THAT([&] { splinekit::antiderivative(e); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("a NURBS curve has no antiderivative form")));
 }
 
 TEST(calculus, antiderivatives_of_every_form) {
@@ -198,8 +197,8 @@ TEST(calculus, antiderivatives_of_every_form) {
     EXPECT_NEAR(fh.derivative(x)[0], h(x)[0], 1e-15);
     EXPECT_NEAR(fu.derivative(x)[0], u(x)[0], 1e-14);
   }
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)splinekit::antiderivative(q, -1); }),
-              HasSubstr("derivative order = -1"));
+  EXPECT_THAT([&] { (void)splinekit::antiderivative(q, -1); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("derivative order = -1")));
 }
 
 TEST(calculus, solve_reports_flat_pieces_as_intervals) {
@@ -256,11 +255,12 @@ TEST(calculus, curves_solve_for_one_coordinate) {
   const auto r = splinekit::solve(circle, 1.0, {.component = 0});  // x = 1: two parameters
   ASSERT_EQ(r.roots.size(), 2U);
   for (double u : r.roots) EXPECT_NEAR(circle(u)[0], 1.0, 1e-14);
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] { (void)splinekit::solve(circle, 1.0); }),
-              HasSubstr("the curve has dim = 2; say which coordinate"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>(
-                  [&] { (void)splinekit::solve(circle, 1.0, {.component = 2}); }),
-              HasSubstr("component = 2 is not a coordinate"));
+  EXPECT_THAT([&] { (void)splinekit::solve(circle, 1.0); },
+              ThrowsMessage<splinekit::invalid_input>(
+                  HasSubstr("the curve has dim = 2; say which coordinate")));
+  EXPECT_THAT(
+      [&] { (void)splinekit::solve(circle, 1.0, {.component = 2}); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("component = 2 is not a coordinate")));
   const auto e = splinekit::extrema(circle, {.component = 1});
   ASSERT_EQ(e.maxima.size(), 1U);
   ASSERT_EQ(e.minima.size(), 1U);
@@ -301,8 +301,8 @@ TEST(calculus, solve_beyond_the_domain) {
   ASSERT_EQ(c.intervals.size(), 1U);  // clamped at u^2 - 4 = -4 on [-3, 0]
   EXPECT_EQ(c.intervals[0], (splinekit::interval<double>{-3, 0}));
   EXPECT_THAT(
-      message_of<splinekit::out_of_domain>([&] { (void)splinekit::solve(q, 0.0, -3.0, 1.0); }),
-      HasSubstr("a = -3 is outside the domain [0, 1]"));
+      [&] { (void)splinekit::solve(q, 0.0, -3.0, 1.0); },
+      ThrowsMessage<splinekit::out_of_domain>(HasSubstr("a = -3 is outside the domain [0, 1]")));
 }
 
 TEST(calculus, coordinates_near_the_largest_double_do_not_overflow) {

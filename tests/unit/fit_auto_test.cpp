@@ -16,16 +16,7 @@ namespace {
 
 using splinekit::invalid_input;
 using ::testing::HasSubstr;
-
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using ::testing::ThrowsMessage;
 
 struct data {
   std::vector<double> x, y;
@@ -61,45 +52,50 @@ double max_error_at(const splinekit::bspline<double>& s, const std::vector<doubl
 
 TEST(fit_auto, names_bad_smoothing_input) {
   const std::vector<double> x{0, 1, 2, 3, 4, 5}, y{0, 1, 0, 1, 0, 1};
-  EXPECT_THAT(message_of([&] { (void)splinekit::smoothing_fit(x, y, 1, -1.0); }),
-              HasSubstr("s = -1 must be finite and >= 0"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::smoothing_fit(x, y, 1, 1.0, 6); }),
-              HasSubstr("degree = 6 must be in 1..5"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::smoothing_fit(x, y, 1, 1.0, 0); }),
-              HasSubstr("degree = 0 must be in 1..5"));
+  EXPECT_THAT([&] { (void)splinekit::smoothing_fit(x, y, 1, -1.0); },
+              ThrowsMessage<std::exception>(HasSubstr("s = -1 must be finite and >= 0")));
+  EXPECT_THAT([&] { (void)splinekit::smoothing_fit(x, y, 1, 1.0, 6); },
+              ThrowsMessage<std::exception>(HasSubstr("degree = 6 must be in 1..5")));
+  EXPECT_THAT([&] { (void)splinekit::smoothing_fit(x, y, 1, 1.0, 0); },
+              ThrowsMessage<std::exception>(HasSubstr("degree = 0 must be in 1..5")));
   const std::vector<double> x3{0, 1, 2}, y3{0, 1, 0};
-  EXPECT_THAT(message_of([&] { (void)splinekit::smoothing_fit(x3, y3, 1, 1.0, 3); }),
-              HasSubstr("degree 3 needs at least 4 data points, got 3"));
+  EXPECT_THAT(
+      [&] { (void)splinekit::smoothing_fit(x3, y3, 1, 1.0, 3); },
+      ThrowsMessage<std::exception>(HasSubstr("degree 3 needs at least 4 data points, got 3")));
   const std::vector<double> xd{0, 1, 1, 3, 4, 5};
-  EXPECT_THAT(message_of([&] { (void)splinekit::smoothing_fit(xd, y, 1, 1.0); }),
-              HasSubstr("x[2] = 1"));
+  EXPECT_THAT([&] { (void)splinekit::smoothing_fit(xd, y, 1, 1.0); },
+              ThrowsMessage<std::exception>(HasSubstr("x[2] = 1")));
   const std::vector<double> wn{1, 1, -1, 1, 1, 1}, wz(6, 0.0);
-  EXPECT_THAT(message_of([&] { (void)splinekit::smoothing_fit(x, y, 1, 1.0, 3, wn); }),
-              HasSubstr("weights[2] = -1 must be positive"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::smoothing_fit(x, y, 1, 1.0, 3, wz); }),
-              HasSubstr("weights[0] = 0 must be positive"));
+  EXPECT_THAT([&] { (void)splinekit::smoothing_fit(x, y, 1, 1.0, 3, wn); },
+              ThrowsMessage<std::exception>(HasSubstr("weights[2] = -1 must be positive")));
+  EXPECT_THAT([&] { (void)splinekit::smoothing_fit(x, y, 1, 1.0, 3, wz); },
+              ThrowsMessage<std::exception>(HasSubstr("weights[0] = 0 must be positive")));
   EXPECT_THROW((void)splinekit::smoothing_fit(x, y, 1, std::nan("")), invalid_input);
 }
 
 TEST(fit_auto, names_bad_tolerances) {
   const std::vector<double> x{0, 1, 2, 3, 4, 5}, y{0, 1, 0, 1, 0, 1e6};
-  EXPECT_THAT(message_of([&] { (void)splinekit::tolerance_fit(x, y, 1, 0.0); }),
-              HasSubstr("tolerance = 0 must be positive and finite"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::tolerance_fit(x, y, 1, -2.0); }),
-              HasSubstr("tolerance = -2 must be positive and finite"));
+  EXPECT_THAT(
+      [&] { (void)splinekit::tolerance_fit(x, y, 1, 0.0); },
+      ThrowsMessage<std::exception>(HasSubstr("tolerance = 0 must be positive and finite")));
+  EXPECT_THAT(
+      [&] { (void)splinekit::tolerance_fit(x, y, 1, -2.0); },
+      ThrowsMessage<std::exception>(HasSubstr("tolerance = -2 must be positive and finite")));
   // 1e-12 at magnitude 1e6: 64 eps 1e6 = 1.4e-8 is the floor.
-  EXPECT_THAT(message_of([&] { (void)splinekit::tolerance_fit(x, y, 1, 1e-12); }),
-              HasSubstr("tolerance = 1e-12 is below what double precision can reach for data "
-                        "of magnitude 1e+06"));
+  EXPECT_THAT([&] { (void)splinekit::tolerance_fit(x, y, 1, 1e-12); },
+              ThrowsMessage<std::exception>(
+                  HasSubstr("tolerance = 1e-12 is below what double precision can reach for data "
+                            "of magnitude 1e+06")));
   const auto c = splinekit::bspline<double>(splinekit::knot_vector<double>::clamped(5, 3),
                                             std::vector<double>{0, 1, 2, 1, 0}, 1);
-  EXPECT_THAT(message_of([&] { (void)splinekit::reduce_knots(c, 0.0); }),
-              HasSubstr("tolerance = 0 must be positive"));
-  EXPECT_THAT(message_of([&] { (void)splinekit::reduce_knots(c, 1e-20); }),
-              HasSubstr("is below what double precision can reach"));
+  EXPECT_THAT([&] { (void)splinekit::reduce_knots(c, 0.0); },
+              ThrowsMessage<std::exception>(HasSubstr("tolerance = 0 must be positive")));
+  EXPECT_THAT([&] { (void)splinekit::reduce_knots(c, 1e-20); },
+              ThrowsMessage<std::exception>(HasSubstr("is below what double precision can reach")));
   const std::vector<double> x2{0, 1}, y2{0, 1};
-  EXPECT_THAT(message_of([&] { (void)splinekit::tolerance_fit(x2, y2, 1, 0.1, 3); }),
-              HasSubstr("degree 3 needs at least 4 data points, got 2"));
+  EXPECT_THAT(
+      [&] { (void)splinekit::tolerance_fit(x2, y2, 1, 0.1, 3); },
+      ThrowsMessage<std::exception>(HasSubstr("degree 3 needs at least 4 data points, got 2")));
 }
 
 // --- the smoothing fit -------------------------------------------------------------------------
@@ -247,11 +243,13 @@ TEST(fit_auto, tolerance_fit_of_a_curve_and_its_budget) {
   EXPECT_TRUE(r.reached);
   splinekit::tolerance_fit_options o;
   o.max_control_points = 8;
-  EXPECT_THAT(message_of([&] {
-                (void)splinekit::tolerance_fit_curve(pts, 2, 1e-4, 3,
-                                                     splinekit::parameterization::chord_length, o);
-              }),
-              HasSubstr("above tolerance = 1e-04 (budget 8 control points)"));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::tolerance_fit_curve(pts, 2, 1e-4, 3,
+                                             splinekit::parameterization::chord_length, o);
+      },
+      ThrowsMessage<std::exception>(
+          HasSubstr("above tolerance = 1e-04 (budget 8 control points)")));
   o.throw_on_miss = false;
   const auto miss =
       splinekit::tolerance_fit_curve(pts, 2, 1e-4, 3, splinekit::parameterization::chord_length, o);
@@ -352,11 +350,12 @@ TEST(fit_auto, pinned_ends_hold_to_rounding) {
   const auto knots = splinekit::fitting_knots(std::span<const double>(d.x), 6, 3);
   splinekit::end_constraints<double> bad;
   bad.start = {{0}, {0}, {0}, {0}, {0}};
-  EXPECT_THAT(message_of([&] { (void)splinekit::fit_pinned<double>(d.x, d.y, 1, knots, bad); }),
-              HasSubstr("start has 5 constraints; degree 3 allows at most 4"));
+  EXPECT_THAT([&] { (void)splinekit::fit_pinned<double>(d.x, d.y, 1, knots, bad); },
+              ThrowsMessage<std::exception>(
+                  HasSubstr("start has 5 constraints; degree 3 allows at most 4")));
   bad.start = {{0, 1}};
-  EXPECT_THAT(message_of([&] { (void)splinekit::fit_pinned<double>(d.x, d.y, 1, knots, bad); }),
-              HasSubstr("start[0] has 2 values; expected 1"));
+  EXPECT_THAT([&] { (void)splinekit::fit_pinned<double>(d.x, d.y, 1, knots, bad); },
+              ThrowsMessage<std::exception>(HasSubstr("start[0] has 2 values; expected 1")));
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 
 namespace sk = splinekit;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -193,52 +194,41 @@ TEST(periodic, cyclic_band_solve_matches_the_dense_solve) {
       }
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no exception";
-}
-
 TEST(periodic, bad_input_is_named) {
   const std::vector<double> x{0, 1, 2, 3}, y{1, 2, 0, 1.5};
   EXPECT_THROW((void)sk::interpolate_periodic<double>(x, y, 1, 3), sk::invalid_input);
-  EXPECT_THAT(message_of([&] { (void)sk::interpolate_periodic<double>(x, y, 1, 3); }),
-              HasSubstr("y[0][0] = 1 and y[3][0] = 1.5"));
+  EXPECT_THAT([&] { (void)sk::interpolate_periodic<double>(x, y, 1, 3); },
+              ThrowsMessage<std::exception>(HasSubstr("y[0][0] = 1 and y[3][0] = 1.5")));
   const std::vector<double> y4{1, 2, 0, 1};
-  EXPECT_THAT(message_of([&] { (void)sk::interpolate_periodic<double>(x, y4, 1, 5); }),
-              HasSubstr("degree 5 needs at least 6 points"));
-  EXPECT_THAT(message_of([&] { (void)sk::interpolate_periodic<double>(x, y4, 1, 0); }),
-              HasSubstr("degree = 0 must be >= 1"));
+  EXPECT_THAT([&] { (void)sk::interpolate_periodic<double>(x, y4, 1, 5); },
+              ThrowsMessage<std::exception>(HasSubstr("degree 5 needs at least 6 points")));
+  EXPECT_THAT([&] { (void)sk::interpolate_periodic<double>(x, y4, 1, 0); },
+              ThrowsMessage<std::exception>(HasSubstr("degree = 0 must be >= 1")));
   const std::vector<double> xd{0, 1, 1, 3};
-  EXPECT_THAT(message_of([&] { (void)sk::interpolate_periodic<double>(xd, y4, 1, 2); }),
-              HasSubstr("(duplicate)"));
+  EXPECT_THAT([&] { (void)sk::interpolate_periodic<double>(xd, y4, 1, 2); },
+              ThrowsMessage<std::exception>(HasSubstr("(duplicate)")));
   // SciPy's np.allclose tolerance: 1e-15 absolute plus 1e-5 relative is accepted
   const std::vector<double> yc{1, 2, 0, 1 + 1e-7};
   EXPECT_NO_THROW((void)sk::interpolate_periodic<double>(x, yc, 1, 3));
   const std::vector<double> loop{0, 0, 1, 0, 1, 1, 0, 0};
-  EXPECT_THAT(message_of([&] { (void)sk::interpolate_closed_curve<double>(loop, 2); }),
-              HasSubstr("points[0] and points[3] are equal"));
+  EXPECT_THAT([&] { (void)sk::interpolate_closed_curve<double>(loop, 2); },
+              ThrowsMessage<std::exception>(HasSubstr("points[0] and points[3] are equal")));
   const std::vector<double> two{0, 0, 1, 0};
-  EXPECT_THAT(message_of([&] {
-                (void)sk::interpolate_closed_curve<double>(two, 2, sk::parameterization::uniform,
-                                                           3);
-              }),
-              HasSubstr("at least 3 are needed"));
+  EXPECT_THAT(
+      [&] { (void)sk::interpolate_closed_curve<double>(two, 2, sk::parameterization::uniform, 3); },
+      ThrowsMessage<std::exception>(HasSubstr("at least 3 are needed")));
   const std::vector<double> fx{0, 0.5, 1, 1.5}, fy{0, 1, 0, 1}, w{1, -1, 1, 1};
-  EXPECT_THAT(message_of([&] { (void)sk::fit_periodic<double>(fx, fy, 1, 2, 3, w); }),
-              HasSubstr("weights[1] = -1 must be >= 0"));
+  EXPECT_THAT([&] { (void)sk::fit_periodic<double>(fx, fy, 1, 2, 3, w); },
+              ThrowsMessage<std::exception>(HasSubstr("weights[1] = -1 must be >= 0")));
   // 8 spans but data only in the first half: a basis function sees no datum
   const std::vector<double> hx{0, 0.1, 0.2, 0.3, 4}, hy{0, 1, 0, 1, 0};
-  EXPECT_THAT(message_of([&] { (void)sk::fit_periodic<double>(hx, hy, 1, 8, 1); }),
-              HasSubstr("has no datum of positive weight"));
-  EXPECT_THAT(message_of([&] {
-                (void)sk::periodic_knots<double>(std::vector<double>{0, 2, 1}, 3);
-              }),
-              HasSubstr("breakpoints must be strictly increasing"));
+  EXPECT_THAT([&] { (void)sk::fit_periodic<double>(hx, hy, 1, 8, 1); },
+              ThrowsMessage<std::exception>(HasSubstr("has no datum of positive weight")));
+  EXPECT_THAT(
+      [&] {
+        (void)sk::periodic_knots<double>(std::vector<double>{0, 2, 1}, 3);
+      },
+      ThrowsMessage<std::exception>(HasSubstr("breakpoints must be strictly increasing")));
 }
 
 }  // namespace

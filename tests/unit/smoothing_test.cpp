@@ -9,10 +9,8 @@
 #include <splinekit/smoothing.hpp>
 #include <vector>
 
-#include "message_of.hpp"
-
-using splinekit_test::message_of;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -61,62 +59,72 @@ TEST(smoothing, returns_scipys_bspline_layout) {
 
 TEST(smoothing, names_bad_weights) {
   const vec x{0, 1, 2, 3}, y{0, 1, 0, 1};
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                (void)splinekit::smoothing_spline(x, y, 1, 1.0, vec{1, 2, -1, 1});
-              }),
-              HasSubstr("weights[2] = -1 must be positive"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                (void)splinekit::smoothing_spline_gcv(x, y, 1, vec{0, 0, 0, 0});
-              }),
-              HasSubstr("weights[0] = 0 must be positive"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                (void)splinekit::smoothing_spline(x, y, 1, 1.0, vec{1, 1});
-              }),
-              HasSubstr("weights has 2 values; expected 4"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                (void)splinekit::smoothing_spline(x, y, 1, 1.0, vec{1, std::nan(""), 1, 1});
-              }),
-              HasSubstr("weights[1] = nan is not finite"));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::smoothing_spline(x, y, 1, 1.0, vec{1, 2, -1, 1});
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("weights[2] = -1 must be positive")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::smoothing_spline_gcv(x, y, 1, vec{0, 0, 0, 0});
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("weights[0] = 0 must be positive")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::smoothing_spline(x, y, 1, 1.0, vec{1, 1});
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("weights has 2 values; expected 4")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::smoothing_spline(x, y, 1, 1.0, vec{1, std::nan(""), 1, 1});
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("weights[1] = nan is not finite")));
 }
 
 TEST(smoothing, names_a_bad_lambda) {
   const vec x{0, 1, 2, 3}, y{0, 1, 0, 1};
-  EXPECT_THAT(message_of<splinekit::invalid_input>(
-                  [&] { (void)splinekit::smoothing_spline(x, y, 1, -0.5); }),
-              HasSubstr("lambda = -0.5 must be finite and >= 0"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([&] {
-                (void)splinekit::smoothing_spline(x, y, 1, std::numeric_limits<double>::infinity());
-              }),
-              HasSubstr("lambda = inf"));
+  EXPECT_THAT(
+      [&] { (void)splinekit::smoothing_spline(x, y, 1, -0.5); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("lambda = -0.5 must be finite and >= 0")));
+  EXPECT_THAT(
+      [&] { (void)splinekit::smoothing_spline(x, y, 1, std::numeric_limits<double>::infinity()); },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("lambda = inf")));
 }
 
 TEST(smoothing, names_bad_abscissas_and_sizes) {
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                (void)splinekit::smoothing_spline(vec{0, 1}, vec{0, 1}, 1, 1.0);
-              }),
-              HasSubstr("smoothing spline needs at least 3 points, got 2"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                (void)splinekit::smoothing_spline(vec{0, 1, 1, 2}, vec{0, 1, 2, 3}, 1, 1.0);
-              }),
-              HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                (void)splinekit::smoothing_spline_gcv(vec{0, 2, 1, 3}, vec{0, 1, 2, 3}, 1);
-              }),
-              HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                (void)splinekit::smoothing_spline(vec{0, 1, 2}, vec{0, 1}, 1, 1.0);
-              }),
-              HasSubstr("y has 2 values"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                (void)splinekit::smoothing_spline(vec{0, 1, 2}, vec{0, INFINITY, 1}, 1, 1.0);
-              }),
-              HasSubstr("y[1][0] = inf is not finite"));
-  EXPECT_THAT(message_of<splinekit::invalid_input>([] {
-                splinekit::smoothing_options o;
-                o.xatol = 0;
-                (void)splinekit::smoothing_spline_gcv(vec{0, 1, 2}, vec{0, 1, 1}, 1, {}, o);
-              }),
-              HasSubstr("xatol = 0"));
+  EXPECT_THAT(
+      [] {
+        (void)splinekit::smoothing_spline(vec{0, 1}, vec{0, 1}, 1, 1.0);
+      },
+      ThrowsMessage<splinekit::invalid_input>(
+          HasSubstr("smoothing spline needs at least 3 points, got 2")));
+  EXPECT_THAT(
+      [] {
+        (void)splinekit::smoothing_spline(vec{0, 1, 1, 2}, vec{0, 1, 2, 3}, 1, 1.0);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)")));
+  EXPECT_THAT(
+      [] {
+        (void)splinekit::smoothing_spline_gcv(vec{0, 2, 1, 3}, vec{0, 1, 2, 3}, 1);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)")));
+  EXPECT_THAT(
+      [] {
+        (void)splinekit::smoothing_spline(vec{0, 1, 2}, vec{0, 1}, 1, 1.0);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("y has 2 values")));
+  EXPECT_THAT(
+      [] {
+        (void)splinekit::smoothing_spline(vec{0, 1, 2}, vec{0, INFINITY, 1}, 1, 1.0);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("y[1][0] = inf is not finite")));
+  EXPECT_THAT(
+      [] {
+        splinekit::smoothing_options o;
+        o.xatol = 0;
+        (void)splinekit::smoothing_spline_gcv(vec{0, 1, 2}, vec{0, 1, 1}, 1, {}, o);
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("xatol = 0")));
 }
 
 TEST(smoothing, gcv_search_skips_lambdas_too_ill_conditioned_for_double) {
