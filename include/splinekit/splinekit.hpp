@@ -5,6 +5,7 @@
 // basics
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/knots.hpp>
 #include <splinekit/point.hpp>
 #include <splinekit/rational.hpp>

@@ -1,18 +1,21 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The AVX-512 kernels (x86-64 builds with AVX-512F, GCC and Clang): the one file of the batch
-// engine and of uniform_cubic_spline with instruction-set intrinsics. Where it is not compiled
-// (SPLINEKIT_AVX512_KERNELS undefined: other targets, other compilers) the portable kernels of
-// batch_kernels.hpp and uniform_cubic_spline's scalar loop compute the same values. The
-// arithmetic is written with the vector types' operators, so that the build contracts
-// multiply-adds there exactly as in the scalar code. Not API.
+// The AVX-512 kernels (x86-64-v4) of the batch engine and of uniform_cubic_spline, with
+// instruction-set intrinsics: compiled in every x86-64 GCC/Clang build (target attributes,
+// detail/dispatch.hpp) and run where the dispatcher chose v4 (or the flags give AVX-512).
+// Elsewhere (SPLINEKIT_AVX512_KERNELS undefined: other targets, other compilers) the portable
+// kernels of batch_kernels.hpp and uniform_cubic_spline's scalar loop compute the same values.
+// The arithmetic is written with the vector types' operators, so that the build contracts
+// multiply-adds there exactly as in the scalar code (the dispatched wrappers: not at all).
+// Not API.
 
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <splinekit/detail/batch_table.hpp>
 #include <splinekit/detail/platform.hpp>
-#if defined(__AVX512F__) && (defined(__GNUC__) || defined(__clang__))
+#include <splinekit/isa.hpp>
+#if defined(SPLINEKIT_HAVE_V4)
 #define SPLINEKIT_AVX512_KERNELS 1
 #include <immintrin.h>
 #endif
@@ -36,8 +39,8 @@ inline void prefetch_next_block(const double* p) noexcept {
 /// non-temporal stores and the caller fences (stream_fence); otherwise plain stores. Points
 /// before the first aligned line and after the last one use plain stores.
 template <std::size_t O, bool NT>
-inline void eval_run_vec3(const segment_table<double>& t, std::size_t k, const double* u,
-                          std::size_t n, double* out) {
+SPLINEKIT_TARGET_V4 inline void eval_run_vec3(const segment_table<double>& t, std::size_t k,
+                                              const double* u, std::size_t n, double* out) {
   static_assert(O == 3 || O == 4);
   const double* a = t.a + k * O * 3;
   const double xk = t.x[k];
@@ -98,8 +101,9 @@ inline void eval_run_vec3(const segment_table<double>& t, std::size_t k, const d
 /// NT: whole aligned lines are written with non-temporal stores (the points before the first
 /// aligned line walk one by one); the caller fences.
 template <bool NT>
-inline std::size_t eval_walk8_cubic1(const segment_table<double>& t, const double* u, std::size_t m,
-                                     double* out, std::size_t k) {
+SPLINEKIT_TARGET_V4 inline std::size_t eval_walk8_cubic1(const segment_table<double>& t,
+                                                         const double* u, std::size_t m,
+                                                         double* out, std::size_t k) {
   const std::size_t last = t.segments - 1;
   constexpr double inf = std::numeric_limits<double>::infinity();
   const double* x = t.x;
@@ -166,8 +170,9 @@ inline std::size_t eval_walk8_cubic1(const segment_table<double>& t, const doubl
 /// operators: the build contracts them alike). Random: the coefficients 64 points on are
 /// prefetched. g: the grid (x0_, inv_h_, n_, local()), c: the coefficients.
 template <bool Random, class Grid>
-inline std::size_t uniform_cubic_values8(const Grid& g, const double* c, const double* u,
-                                         std::size_t cnt, double* out) noexcept {
+SPLINEKIT_TARGET_V4 inline std::size_t uniform_cubic_values8(const Grid& g, const double* c,
+                                                             const double* u, std::size_t cnt,
+                                                             double* out) noexcept {
   constexpr std::size_t ahead = 64;
   std::size_t i = 0;
   {

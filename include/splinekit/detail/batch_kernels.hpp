@@ -7,7 +7,9 @@
 // the kernel walks the segments, finds where each run of parameters in one segment ends
 // (exponential search) and evaluates the run with the segment's coefficients held in
 // registers, a loop the compiler vectorizes across points.
-// Where the build has AVX-512, batch_avx512.hpp's kernels take some shapes (the same values).
+// At the levels v3 and v4 (detail/dispatch.hpp: chosen at run time, or by the build's flags)
+// batch_avx2.hpp's and batch_avx512.hpp's kernels take some shapes (the same values); every
+// kernel template below takes the level L, and eval_table calls the level's wrapper.
 
 #include <algorithm>
 #include <array>
@@ -17,6 +19,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <splinekit/detail/batch_avx2.hpp>
 #include <splinekit/detail/batch_avx512.hpp>
 #include <splinekit/detail/batch_check.hpp>
 #include <splinekit/detail/batch_table.hpp>
@@ -26,6 +29,7 @@
 #include <splinekit/detail/stream_store.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/scalar.hpp>
 #include <type_traits>
 #include <utility>
@@ -117,15 +121,21 @@ inline void eval_run(const segment_table<Real>& t, std::size_t k, const Real* u,
 /// Sorted parameters that cross a segment every few points: walk the segments point by
 /// point (the walk's branch is taken once per segment; memory is read in order), the same
 /// segment as locate and the same Horner sequence.
-template <std::size_t O, std::size_t D, bool NT = false, std::floating_point Real>
+template <std::size_t O, std::size_t D, bool NT, isa L, std::floating_point Real>
 inline void eval_sorted_walk(const segment_table<Real>& t, const Real* u, std::size_t m, Real* out,
                              std::size_t k) {
   const std::size_t o = O ? O : t.order;
   const std::size_t d = D ? D : t.dim;
   const std::size_t last = t.segments - 1;
 #if defined(SPLINEKIT_AVX512_KERNELS)
-  if constexpr (O == 4 && D == 1 && std::is_same_v<Real, double>) {
+  if constexpr (L == isa::v4 && O == 4 && D == 1 && std::is_same_v<Real, double>) {
     eval_walk8_cubic1<NT>(t, u, m, out, k);
+    return;
+  }
+#endif
+#if defined(SPLINEKIT_AVX2_KERNELS)
+  if constexpr (L == isa::v3 && O == 4 && D == 1 && std::is_same_v<Real, double>) {
+    eval_walk4_cubic1<NT>(t, u, m, out, k);
     return;
   }
 #endif
@@ -142,12 +152,12 @@ inline void eval_sorted_walk(const segment_table<Real>& t, const Real* u, std::s
 
 /// Runs of quadratic and cubic 3-D pieces go through eval_run_vec3, with non-temporal stores
 /// when NT.
-template <std::size_t O, std::size_t D, bool NT = false, std::floating_point Real>
+template <std::size_t O, std::size_t D, bool NT, isa L, std::floating_point Real>
 inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t m, Real* out) {
   const std::size_t d = D ? D : t.dim;
   std::size_t k = t.locate(u[0]);
   // Fewer than ~16 points per segment: runs are too short to pay for their search.
-  if (m < 16 * (t.locate(u[m - 1]) - k + 1)) return eval_sorted_walk<O, D, NT>(t, u, m, out, k);
+  if (m < 16 * (t.locate(u[m - 1]) - k + 1)) return eval_sorted_walk<O, D, NT, L>(t, u, m, out, k);
   std::size_t j = 0;
   for (;;) {
     const Real end =
@@ -164,7 +174,7 @@ inline void eval_sorted(const segment_table<Real>& t, const Real* u, std::size_t
       e = static_cast<std::size_t>(std::lower_bound(u + lo + 1, u + hi, end) - u);
     }
 #if defined(SPLINEKIT_AVX512_KERNELS)
-    if constexpr ((O == 3 || O == 4) && D == 3 && std::is_same_v<Real, double>)
+    if constexpr (L == isa::v4 && (O == 3 || O == 4) && D == 3 && std::is_same_v<Real, double>)
       eval_run_vec3<O, NT>(t, k, u + j, e - j, out + j * d);
     else
 #endif
@@ -307,11 +317,11 @@ inline void eval_random_records(const segment_table<Real>& t, const Real* u, std
 // ---------------------------------------------------------------- blocks
 
 /// One checked block's kernels: sorted walk, record-based random access, or plain random.
-template <std::size_t O, std::size_t D, std::floating_point Real>
+template <std::size_t O, std::size_t D, isa L, std::floating_point Real>
 inline void eval_block(const segment_table<Real>& t, const Real* ub, std::size_t m, bool sorted,
                        Real* out) {
   if (sorted)
-    eval_sorted<O, D>(t, ub, m, out);
+    eval_sorted<O, D, false, L>(t, ub, m, out);
   else if constexpr (O == 4 && D != 0)
     t.rec ? eval_random_records<D>(t, ub, m, out) : eval_random<O, D>(t, ub, m, out);
   else
@@ -323,10 +333,10 @@ inline void eval_block(const segment_table<Real>& t, const Real* ub, std::size_t
 /// can_stream<Real>(); otherwise ignored): sorted runs of cubic 3-D pieces directly from the
 /// registers (AVX-512 builds), random blocks through a staging buffer. The values are the
 /// same either way; only how they reach memory differs.
-template <std::size_t O, std::size_t D, std::floating_point Real>
-void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t begin,
-                      std::size_t end, Real* out, interval<Real> dom, boundary policy,
-                      bool stream = false) {
+template <std::size_t O, std::size_t D, isa L, std::floating_point Real>
+inline void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t begin,
+                             std::size_t end, Real* out, interval<Real> dom, boundary policy,
+                             bool stream) {
   const std::size_t d = D ? D : t.dim;
   std::array<Real, batch_block> tmp;
   constexpr bool streamable = D != 0 && D <= 4 && can_stream<Real>();
@@ -338,29 +348,67 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
     bool sorted = false;
     const Real* ub = check_block(u + i, m, dom, policy, tmp.data(), i, sorted);
     if constexpr (streamable) {
-#if defined(SPLINEKIT_AVX512_KERNELS)
-      if constexpr (((O == 4 && (D == 1 || D == 3)) || (O == 3 && D == 3)) &&
-                    std::is_same_v<Real, double>) {
-        // sorted blocks write their lines directly: long 3-D runs (eval_run_vec3) and
-        // 1-D walks (eval_walk8_cubic1); other run shapes keep plain stores
-        if (stream && sorted) {
-          eval_sorted<O, D, true>(t, ub, m, out + i * d);
-          continue;
+      if constexpr ((L == isa::v4 && ((O == 4 && (D == 1 || D == 3)) || (O == 3 && D == 3))) ||
+                    (L == isa::v3 && O == 4 && D == 1)) {
+        if constexpr (std::is_same_v<Real, double>) {
+          // sorted blocks write their lines directly: long 3-D runs (eval_run_vec3) and
+          // 1-D walks (eval_walk8_cubic1, eval_walk4_cubic1); other run shapes keep plain
+          // stores
+          if (stream && sorted) {
+            eval_sorted<O, D, true, L>(t, ub, m, out + i * d);
+            continue;
+          }
         }
       }
-#endif
       // Sorted blocks otherwise keep plain stores: staging them measured slower (short runs:
       // the copy costs more than the saved reads); random blocks gain (docs/benchmarks.md).
       if (stream && !sorted) {
-        eval_block<O, D>(t, ub, m, sorted, stage.data());
+        eval_block<O, D, L>(t, ub, m, sorted, stage.data());
         stream_copy(out + i * D, stage.data(), m * D);
         continue;
       }
     }
-    eval_block<O, D>(t, ub, m, sorted, out + i * d);
+    eval_block<O, D, L>(t, ub, m, sorted, out + i * d);
   }
   if constexpr (streamable)
     if (stream) stream_fence();
+}
+
+/// eval_table_range at level L, one wrapper per level (detail/dispatch.hpp): compiled for
+/// it, everything inlined.
+#if defined(SPLINEKIT_DISPATCH)
+template <std::size_t O, std::size_t D, std::floating_point Real>
+SPLINEKIT_KERNEL_V3 void eval_table_v3(const segment_table<Real>& t, const Real* u,
+                                       std::size_t begin, std::size_t end, Real* out,
+                                       interval<Real> dom, boundary policy, bool stream) {
+  eval_table_range<O, D, isa::v3>(t, u, begin, end, out, dom, policy, stream);
+}
+template <std::size_t O, std::size_t D, std::floating_point Real>
+SPLINEKIT_KERNEL_V4 void eval_table_v4(const segment_table<Real>& t, const Real* u,
+                                       std::size_t begin, std::size_t end, Real* out,
+                                       interval<Real> dom, boundary policy, bool stream) {
+  eval_table_range<O, D, isa::v4>(t, u, begin, end, out, dom, policy, stream);
+}
+#endif
+
+/// eval_table_range at the active level.
+template <std::size_t O, std::size_t D, std::floating_point Real>
+void eval_table_at(const segment_table<Real>& t, const Real* u, std::size_t begin, std::size_t end,
+                   Real* out, interval<Real> dom, boundary policy, bool stream) {
+#if defined(SPLINEKIT_DISPATCH)
+  if constexpr (std::is_same_v<Real, double> || std::is_same_v<Real, float>) {
+    switch (active_isa()) {
+      case isa::v4:
+        return eval_table_v4<O, D>(t, u, begin, end, out, dom, policy, stream);
+      case isa::v3:
+        return eval_table_v3<O, D>(t, u, begin, end, out, dom, policy, stream);
+      default:
+        break;
+    }
+  }
+#endif
+  eval_table_range<O, D, static_cast<isa>(SPLINEKIT_NATIVE_ISA)>(t, u, begin, end, out, dom, policy,
+                                                                 stream);
 }
 
 /// Dispatch to the kernels specialised for order 4 (cubic) and dim 1..4, and for order 3 in
@@ -368,34 +416,35 @@ void eval_table_range(const segment_table<Real>& t, const Real* u, std::size_t b
 template <std::floating_point Real>
 void eval_table(const segment_table<Real>& t, const Real* u, std::size_t begin, std::size_t end,
                 Real* out, interval<Real> dom, boundary policy, bool stream = false) {
+  using R = Real;
   // quadratic 3-D pieces: the first derivative of a cubic curve (W2)
   if (t.order == 3 && t.dim == 3)
-    return eval_table_range<3, 3>(t, u, begin, end, out, dom, policy, stream);
+    return eval_table_at<3, 3, R>(t, u, begin, end, out, dom, policy, stream);
   if (t.order == 4) {
     switch (t.dim) {
       case 1:
-        return eval_table_range<4, 1>(t, u, begin, end, out, dom, policy, stream);
+        return eval_table_at<4, 1, R>(t, u, begin, end, out, dom, policy, stream);
       case 2:
-        return eval_table_range<4, 2>(t, u, begin, end, out, dom, policy, stream);
+        return eval_table_at<4, 2, R>(t, u, begin, end, out, dom, policy, stream);
       case 3:
-        return eval_table_range<4, 3>(t, u, begin, end, out, dom, policy, stream);
+        return eval_table_at<4, 3, R>(t, u, begin, end, out, dom, policy, stream);
       case 4:
-        return eval_table_range<4, 4>(t, u, begin, end, out, dom, policy, stream);
+        return eval_table_at<4, 4, R>(t, u, begin, end, out, dom, policy, stream);
       default:
         break;
     }
   }
   switch (t.dim) {
     case 1:
-      return eval_table_range<0, 1>(t, u, begin, end, out, dom, policy, stream);
+      return eval_table_at<0, 1, R>(t, u, begin, end, out, dom, policy, stream);
     case 2:
-      return eval_table_range<0, 2>(t, u, begin, end, out, dom, policy, stream);
+      return eval_table_at<0, 2, R>(t, u, begin, end, out, dom, policy, stream);
     case 3:
-      return eval_table_range<0, 3>(t, u, begin, end, out, dom, policy, stream);
+      return eval_table_at<0, 3, R>(t, u, begin, end, out, dom, policy, stream);
     case 4:
-      return eval_table_range<0, 4>(t, u, begin, end, out, dom, policy, stream);
+      return eval_table_at<0, 4, R>(t, u, begin, end, out, dom, policy, stream);
     default:
-      return eval_table_range<0, 0>(t, u, begin, end, out, dom, policy, stream);
+      return eval_table_at<0, 0, R>(t, u, begin, end, out, dom, policy, stream);
   }
 }
 

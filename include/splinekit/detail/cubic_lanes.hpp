@@ -4,7 +4,9 @@
 // serial chains split across the 8 lanes of a vector, each lane started early from a guessed
 // state and verified bit for bit. The one file of the cubic spline that uses the GCC/Clang
 // vector extensions; other compilers build without it (SPLINEKIT_CUBIC_LANES undefined) and
-// run the serial sweep, with the same results. Not API.
+// run the serial sweep, with the same results. The construction runs at the dispatcher's
+// level (detail/dispatch.hpp): an 8-lane vector is one AVX-512 register at v4, two AVX2
+// registers at v3, four SSE2 registers at the baseline. Not API.
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +20,7 @@
 #include <splinekit/detail/platform.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/stream_store.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/scalar.hpp>
 #include <type_traits>
 #include <vector>
@@ -132,6 +135,33 @@ class cubic_lanes {
   /// serial sweep, which reports it.
   template <class LastRow>
   [[nodiscard]] bool run(const Real& ratio0, const Real* rn0, LastRow&& last_row) {
+#if defined(SPLINEKIT_DISPATCH)
+    switch (active_isa()) {
+      case isa::v4:
+        return run_v4(ratio0, rn0, last_row);
+      case isa::v3:
+        return run_v3(ratio0, rn0, last_row);
+      default:
+        break;
+    }
+#endif
+    return run_at(ratio0, rn0, last_row);
+  }
+
+ private:
+#if defined(SPLINEKIT_DISPATCH)
+  template <class LastRow>
+  SPLINEKIT_KERNEL_V3 bool run_v3(const Real& ratio0, const Real* rn0, LastRow& last_row) {
+    return run_at(ratio0, rn0, last_row);
+  }
+  template <class LastRow>
+  SPLINEKIT_KERNEL_V4 bool run_v4(const Real& ratio0, const Real* rn0, LastRow& last_row) {
+    return run_at(ratio0, rn0, last_row);
+  }
+#endif
+  /// run, compiled for the caller's level.
+  template <class LastRow>
+  bool run_at(const Real& ratio0, const Real* rn0, LastRow& last_row) {
     if (xcopy_) xcopy_->push_back(x_[0]);
     coef_.resize(n_ * seg);  // no fill (uninit_vector): every value is written below
     tr_ = ratio0;
@@ -155,7 +185,6 @@ class cubic_lanes {
     return true;
   }
 
- private:
   static constexpr std::size_t P = 8, seg = 4 * C;
   using V = cubic_lanes_vec<Real>;
   using M = decltype(V{} > V{});

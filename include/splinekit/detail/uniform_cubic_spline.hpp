@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The algorithms of uniform_cubic_spline.hpp: evaluation on the grid (span, local variable,
-// the four B-spline weights, the block loops; AVX-512 groups in batch_avx512.hpp) and the
-// solvers for the coefficients (Thomas' algorithm on the rows 1 4 1 with settled pivots,
-// periodic, and the short not-a-knot cases through cubic_spline). Not API.
+// the four B-spline weights, the block loops; AVX2 and AVX-512 groups in batch_avx2.hpp and
+// batch_avx512.hpp) and the solvers for the coefficients (Thomas' algorithm on the rows 1 4 1
+// with settled pivots, periodic, and the short not-a-knot cases through cubic_spline). The
+// block loop and the column solver run at the dispatcher's level (detail/dispatch.hpp).
+// Not API.
 
 #include <algorithm>
 #include <array>
@@ -11,10 +13,12 @@
 #include <cstddef>
 #include <span>
 #include <splinekit/cubic_spline.hpp>
+#include <splinekit/detail/batch_avx2.hpp>
 #include <splinekit/detail/batch_avx512.hpp>
 #include <splinekit/detail/platform.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/tridiagonal.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/ppoly.hpp>
 #include <type_traits>
 #include <utility>
@@ -74,19 +78,52 @@ struct uniform_cubic_eval {
     }
   }
 
-  /// One block of one-column points. Random: prefetch the coefficients `ahead` points on.
-  /// Values of doubles in AVX-512 builds go 8 at a time first (permutes for sorted groups,
-  /// gathers otherwise); the scalar loop takes the rest.
+  /// One block of one-column points at the active level. Random: prefetch the coefficients
+  /// `ahead` points on.
   template <bool Random>
   void block(const Real* u, std::size_t cnt, Real* out, unsigned m) const noexcept {
+#if defined(SPLINEKIT_DISPATCH)
+    switch (active_isa()) {
+      case isa::v4:
+        return block_v4<Random>(u, cnt, out, m);
+      case isa::v3:
+        return block_v3<Random>(u, cnt, out, m);
+      default:
+        break;
+    }
+#endif
+    block_at<Random, static_cast<isa>(SPLINEKIT_NATIVE_ISA)>(u, cnt, out, m);
+  }
+#if defined(SPLINEKIT_DISPATCH)
+  template <bool Random>
+  SPLINEKIT_KERNEL_V3 void block_v3(const Real* u, std::size_t cnt, Real* out,
+                                    unsigned m) const noexcept {
+    block_at<Random, isa::v3>(u, cnt, out, m);
+  }
+  template <bool Random>
+  SPLINEKIT_KERNEL_V4 void block_v4(const Real* u, std::size_t cnt, Real* out,
+                                    unsigned m) const noexcept {
+    block_at<Random, isa::v4>(u, cnt, out, m);
+  }
+#endif
+
+  /// block at level L: values of doubles go 8 (v4: permutes for sorted groups, gathers
+  /// otherwise) or 4 (v3: broadcasts for sorted groups in one span, gathers otherwise) at a
+  /// time first; the scalar loop takes the rest.
+  template <bool Random, isa L>
+  void block_at(const Real* u, std::size_t cnt, Real* out, unsigned m) const noexcept {
     constexpr std::size_t ahead = 64;
     const Real* c = c_;
     std::size_t i = 0;
 #if defined(SPLINEKIT_AVX512_KERNELS)
-    if constexpr (std::is_same_v<Real, double>)
+    if constexpr (L == isa::v4 && std::is_same_v<Real, double>)
       if (m == 0) i = uniform_cubic_values8<Random>(*this, c, u, cnt, out);
 #endif
-    // the rest (and every point of derivatives, of other types, of builds without AVX-512)
+#if defined(SPLINEKIT_AVX2_KERNELS)
+    if constexpr (L == isa::v3 && std::is_same_v<Real, double>)
+      if (m == 0) i = uniform_cubic_values4<Random>(*this, c, u, cnt, out);
+#endif
+    // the rest (and every point of derivatives, of other types, of the baseline)
     for (; i < cnt; ++i) {
       if constexpr (Random) {
         if (i + ahead < cnt) {
@@ -148,6 +185,34 @@ struct uniform_cubic_solver {
   // unknowns; its pivots tend to 2 + sqrt(3), so they stop being recomputed once they repeat.
   void build_column(std::span<const Real> y, std::size_t c, const cubic_end<Real>& left,
                     const cubic_end<Real>& right) {
+#if defined(SPLINEKIT_DISPATCH)
+    switch (active_isa()) {
+      case isa::v4:
+        return build_column_v4(y, c, left, right);
+      case isa::v3:
+        return build_column_v3(y, c, left, right);
+      default:
+        break;
+    }
+#endif
+    build_column_at(y, c, left, right);
+  }
+#if defined(SPLINEKIT_DISPATCH)
+  SPLINEKIT_KERNEL_V3 void build_column_v3(std::span<const Real> y, std::size_t c,
+                                           const cubic_end<Real>& left,
+                                           const cubic_end<Real>& right) {
+    build_column_at(y, c, left, right);
+  }
+  SPLINEKIT_KERNEL_V4 void build_column_v4(std::span<const Real> y, std::size_t c,
+                                           const cubic_end<Real>& left,
+                                           const cubic_end<Real>& right) {
+    build_column_at(y, c, left, right);
+  }
+#endif
+  /// build_column compiled for the caller's level (no intrinsics: the settled sweeps'
+  /// interleaved chains vectorize).
+  void build_column_at(std::span<const Real> y, std::size_t c, const cubic_end<Real>& left,
+                       const cubic_end<Real>& right) {
     using K = cubic_end_kind;
     const std::size_t n = n_, C = cols_;
     auto Y = [&](std::size_t k) { return y[k * C + c]; };
