@@ -22,6 +22,7 @@
 #include <span>
 #include <splinekit/batch.hpp>
 #include <splinekit/bspline.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/knots.hpp>
 #include <string>
 #include <vector>
@@ -227,6 +228,45 @@ inline void use_steady_heap() {
 #endif
 }
 
+/// The machine in every JSON line: the CPU's model name, family and model (/proc/cpuinfo;
+/// "unknown" and -1 elsewhere) and the level the kernels ran at (isa.hpp: the dispatcher's
+/// choice, SPLINEKIT_ISA, or the build's flags), as
+/// ,"cpu_name":"...","cpu_family":N,"cpu_model":N,"isa":"v4".
+[[nodiscard]] inline std::string machine_fields() {
+  static const std::string cpu = [] {
+    std::string name = "unknown";
+    long family = -1, model = -1;
+    if (std::FILE* f = std::fopen("/proc/cpuinfo", "r")) {
+      char line[512];
+      bool have_name = false, have_family = false, have_model = false;
+      while (std::fgets(line, sizeof line, f) && !(have_name && have_family && have_model)) {
+        const char* colon = std::strchr(line, ':');
+        if (!colon) continue;
+        std::string key(line, colon), val(colon + 1);
+        while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.pop_back();
+        while (!val.empty() && (val.front() == ' ')) val.erase(val.begin());
+        while (!val.empty() && (val.back() == '\n' || val.back() == ' ')) val.pop_back();
+        if (key == "model name" && !have_name) {
+          name.clear();
+          for (const char ch : val)
+            if (ch != '"' && ch != '\\') name += ch;
+          have_name = true;
+        } else if (key == "cpu family" && !have_family) {
+          family = std::strtol(val.c_str(), nullptr, 10);
+          have_family = true;
+        } else if (key == "model" && !have_model) {
+          model = std::strtol(val.c_str(), nullptr, 10);
+          have_model = true;
+        }
+      }
+      std::fclose(f);
+    }
+    return ",\"cpu_name\":\"" + name + "\",\"cpu_family\":" + std::to_string(family) +
+           ",\"cpu_model\":" + std::to_string(model);
+  }();
+  return cpu + ",\"isa\":\"" + std::string(splinekit::isa_name(splinekit::active_isa())) + "\"";
+}
+
 inline void emit(const bench_case& c, std::vector<double> secs, const checksum& cs, std::FILE* f,
                  const std::vector<double>& cpu = {}) {
   const double scale = c.build ? 1e3 : 1e9 / static_cast<double>(c.m);
@@ -241,12 +281,12 @@ inline void emit(const bench_case& c, std::vector<double> secs, const checksum& 
   std::fprintf(f,
                "{\"workload\":\"%s\",\"system\":\"%s\",\"variant\":\"%s\",\"n\":%zu,\"m\":%zu,"
                "\"%s\":%.6g,\"min\":%.6g,\"max\":%.6g%s,\"reps\":%zu,\"checksum\":%s,"
-               "\"checksum_abs\":%s%s%s%s}\n",
+               "\"checksum_abs\":%s%s%s%s%s}\n",
                c.workload.c_str(), c.system.c_str(), c.variant.c_str(), c.n, c.m,
                c.build ? "build_ms" : "ns_per_point", med, secs.front() * scale,
                secs.back() * scale, cpu_field, k, json_number(cs.sum).c_str(),
                json_number(cs.sum_abs).c_str(), c.note.empty() ? "" : ",\"note\":\"",
-               c.note.c_str(), c.note.empty() ? "" : "\"");
+               c.note.c_str(), c.note.empty() ? "" : "\"", machine_fields().c_str());
   std::fflush(f);
 }
 

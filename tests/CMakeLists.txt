@@ -18,12 +18,13 @@ set(unit_interp cardinal catmull_rom cubic_lanes cubic_spline cubic_stream fit h
 set(unit_geometry arc_length bounds flatten frames geometry_forms intersect project reparam
                   self_intersect_cusp zero_speed_geometry)
 set(unit_batch batch batch_stores)
+set(unit_isa isa_dispatch)  # every ISA level against the baseline (isa.hpp)
 # compile_archetype explicitly instantiates every form for four scalar types (it checks that
 # each member compiles); explicit instantiations may not sit in a wrapping namespace.
 set(unit_archetype compile_archetype)
 set(property_threads robust_threads)  # alone, so that the TSan build compiles only this
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
-                         property_threads)
+                         property_threads unit_isa)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)

@@ -135,11 +135,14 @@ SPLINEKIT_TARGET_V3 inline std::size_t uniform_cubic_values4(const Grid& g, cons
       p2 = _mm256_set1_pd(c[k0 + 2]);
       p3 = _mm256_set1_pd(c[k0 + 3]);
     } else {
+      // the masked forms with explicit sources: GCC 12 warns about the unmasked ones'
+      // undefined source operands (-Wmaybe-uninitialized)
       const __m128i k = _mm256_cvttpd_epi32(kf);
-      p0 = _mm256_i32gather_pd(c, k, 8);
-      p1 = _mm256_i32gather_pd(c + 1, k, 8);
-      p2 = _mm256_i32gather_pd(c + 2, k, 8);
-      p3 = _mm256_i32gather_pd(c + 3, k, 8);
+      const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+      p0 = _mm256_mask_i32gather_pd(zero, c, k, all, 8);
+      p1 = _mm256_mask_i32gather_pd(zero, c + 1, k, all, 8);
+      p2 = _mm256_mask_i32gather_pd(zero, c + 2, k, all, 8);
+      p3 = _mm256_mask_i32gather_pd(zero, c + 3, k, all, 8);
     }
     const __m256d f = t - kf, gf = one - f;
     const __m256d f2 = f * f, g2 = gf * gf;

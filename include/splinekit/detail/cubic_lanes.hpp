@@ -60,7 +60,15 @@ struct cubic_lane_tuning {
 
 #if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12)
 #define SPLINEKIT_CUBIC_LANES 1
-/// The lanes' vector types: 8 values (GCC and Clang vector extensions).
+#if !defined(__clang__)
+// GCC 12 reports the lanes' vectors as maybe uninitialized where splat() writes them (even
+// value-initialized ones), in the dispatched wrappers (flatten + optimize): a false positive.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+/// The lanes' vector types: 8 values (GCC and Clang vector extensions). Their alignment
+/// follows the translation unit's flags (16 bytes at the baseline), while the dispatched
+/// wrappers' code assumes their registers' (64 at v4): the lane buffer is aligned by hand.
 typedef double cubic_lanes_d __attribute__((vector_size(8 * sizeof(double))));
 typedef float cubic_lanes_f __attribute__((vector_size(8 * sizeof(float))));
 template <class Real>
@@ -121,7 +129,7 @@ class cubic_lanes {
         Jp_(up8(J_ + 1)),
         tc_(PK_ + WB_ + 2),
         nat_(Lp_ * (1 + 2 * C) + (PK_ + 1) * C + (1 + C) * WB_),
-        lane_(Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C),
+        lane_(Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C + 1),  // + 1: room to align
         tail_(tc_ * (2 + 3 * C)),
         blocks_(Q_ * (1 + 3 * C)),
         stream_(can_stream<Real>() && n_ * seg * sizeof(Real) >= kn.stream_bytes),
@@ -190,6 +198,12 @@ class cubic_lanes {
   using M = decltype(V{} > V{});
   static constexpr std::size_t per_line = 64 / sizeof(Real);
   [[nodiscard]] static constexpr std::size_t up8(std::size_t v) { return (v + 7) / 8 * 8; }
+  /// The first address in p[0, 2) aligned to sizeof(V) (p is aligned to alignof(V), which
+  /// divides sizeof(V)).
+  [[nodiscard]] static V* aligned_lanes(V* p) noexcept {
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p), s = sizeof(V);
+    return a % s == 0 ? p : reinterpret_cast<V*>(reinterpret_cast<char*>(p) + (s - a % s));
+  }
 
   static void splat(const Real& s, V& v) { v = V{s, s, s, s, s, s, s, s}; }
   /// One forward row in every lane (the serial sweep's thomas_row and right-hand sides):
@@ -339,7 +353,7 @@ class cubic_lanes {
   static void serial_fwd(V& r, V* rp, std::size_t cnt, const Real* h, const Real* rh,
                          std::size_t ls, Real* R, Real* N, M& bm) {
     for (std::size_t u = 0; u < cnt; ++u) {
-      V lo, up, rv[C];
+      V lo{}, up{}, rv[C]{};
       splat(h[u], lo);
       splat(h[static_cast<std::ptrdiff_t>(u) - 1], up);
       for (std::size_t c = 0; c < C; ++c) splat(rh[c * ls + u], rv[c]);
@@ -352,10 +366,10 @@ class cubic_lanes {
   static void serial_back(V* s, std::size_t cnt, const Real* R, const Real* N, Real* S,
                           std::size_t ss) {
     for (std::size_t u = cnt; u-- > 0;) {
-      V rr;
+      V rr{};
       splat(R[u], rr);
       for (std::size_t c = 0; c < C; ++c) {
-        V nn;
+        V nn{};
         splat(N[u * C + c], nn);
         back(rr, nn, s[c]);
         S[c * ss + u] = s[c][0];
@@ -436,12 +450,12 @@ class cubic_lanes {
         match = same_bits(Real(LN_[c * (J_ + 1) + W_][p]), tn_[c]);
       bool pivot_bad = bm[p] != 0;
       if (!match) {
-        V r1, rp1[C];
+        V r1{}, rp1[C]{};
         M bm1{};
         splat(tr_, r1);
         for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp1[c]);
         for (std::size_t j = W_; j < J_; ++j) {
-          V lo, up, rh[C];
+          V lo{}, up{}, rh[C]{};
           splat(LH_[j + 1][p], lo);
           splat(LH_[j][p], up);
           for (std::size_t c = 0; c < C; ++c) splat(LB_[c * Jp_ + j][p], rh[c]);
@@ -460,7 +474,7 @@ class cubic_lanes {
 
   /// The forward rows past the block, for the last lane's back warmup.
   void rows_past_block() {
-    V r, rp[C];
+    V r{}, rp[C]{};
     M bm{};
     splat(tr_, r);
     for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp[c]);
@@ -472,13 +486,13 @@ class cubic_lanes {
   /// differs); the block's slopes into sN (natural order), its guess at its end into gq, its
   /// first slope into vq.
   void back_block(std::size_t q) {
-    V s[C]{}, g[C];
+    V s[C]{}, g[C]{};
     for (std::size_t t = WB_; t-- > 0;) {
-      V lr, rr;
+      V lr{}, rr{};
       splat(lookR_[t], lr);
       rr = __builtin_shufflevector(LR_[W_ + t + 1], lr, 1, 2, 3, 4, 5, 6, 7, 8);
       for (std::size_t c = 0; c < C; ++c) {
-        V ln, nn;
+        V ln{}, nn{};
         splat(lookN_[t * C + c], ln);
         nn = __builtin_shufflevector(LN_[c * (J_ + 1) + W_ + t + 1], ln, 1, 2, 3, 4, 5, 6, 7, 8);
         back(rr, nn, s[c]);
@@ -495,16 +509,16 @@ class cubic_lanes {
       for (std::size_t c = 0; c < C && match; ++c)
         match = same_bits(Real(g[c][p]), Real(LS_[c * K_][p + 1]));
       if (match) continue;
-      V s1[C];
+      V s1[C]{};
       for (std::size_t c = 0; c < C; ++c) {
         splat(LS_[c * K_][p + 1], s1[c]);
         g[c][p] = LS_[c * K_][p + 1];
       }
       for (std::size_t j = J_; j-- > W_;) {
-        V rr;
+        V rr{};
         splat(LR_[j + 1][p], rr);
         for (std::size_t c = 0; c < C; ++c) {
-          V nn;
+          V nn{};
           splat(LN_[c * (J_ + 1) + j + 1][p], nn);
           back(rr, nn, s1[c]);
           LS_[c * K_ + (j - W_)][p] = s1[c][0];
@@ -535,7 +549,7 @@ class cubic_lanes {
     Real hp = x_[BT] - x_[BT - 1];
     Real slp[C];
     for (std::size_t c = 0; c < C; ++c) slp[c] = (y_[BT * C + c] - y_[(BT - 1) * C + c]) / hp;
-    V r, rp[C];
+    V r{}, rp[C]{};
     M bm{};
     splat(tr_, r);
     for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp[c]);
@@ -544,7 +558,7 @@ class cubic_lanes {
       const Real hi = x_[i + 1] - x_[i];
       good &= static_cast<unsigned>(hi > Real(0));
       tH_[u] = hi;
-      V lo, up, rh[C];
+      V lo{}, up{}, rh[C]{};
       for (std::size_t c = 0; c < C; ++c) {
         const Real y1 = y_[(i + 1) * C + c];
         good &= static_cast<unsigned>(finite_value(y1));
@@ -565,7 +579,7 @@ class cubic_lanes {
     Real rl[C], rn[C];
     for (std::size_t c = 0; c < C; ++c) rl[c] = rp[c][0];
     last_row(Real(r[0]), rl, slp, hp, rn);
-    V s[C];
+    V s[C]{};
     for (std::size_t c = 0; c < C; ++c) {
       splat(rn[c], s[c]);
       tS_[c * tc_ + tl] = rn[c];
@@ -586,7 +600,7 @@ class cubic_lanes {
       if (!match) {
         const std::size_t B0 = 1 + q * PK_;
         natural(B0);
-        V r, rp[C], s[C];
+        V r{}, rp[C]{}, s[C]{};
         M bm{};
         splat(fsR_[q], r);
         for (std::size_t c = 0; c < C; ++c) splat(fsN_[q * C + c], rp[c]);
@@ -607,11 +621,11 @@ class cubic_lanes {
   void first_segment(const Real& ratio0, const Real* rn0) {
     const Real h0 = x_[1] - x_[0];
     Real sl0[C], s01[2 * C];
-    V rr;
+    V rr{};
     splat(ratio0, rr);
     for (std::size_t c = 0; c < C; ++c) {
       sl0[c] = (y_[C + c] - y_[c]) / h0;
-      V nn, s;
+      V nn{}, s{};
       splat(rn0[c], nn);
       splat(next_[c], s);
       back(rr, nn, s);
@@ -642,13 +656,13 @@ class cubic_lanes {
   Real* const slN_ = hN_ + Lp_;       // [C][Lp]: chord slopes
   Real* const rhN_ = slN_ + Lp_ * C;  // [C][Lp]: right-hand sides
   Real* const sN_ = rhN_ + Lp_ * C;   // [C][PK + 1]: the block's slopes s, and the next's first
-  Real* const lookR_ = sN_ + (PK_ + 1) * C;  // forward rows past the block (lane 7's back warmup)
-  Real* const lookN_ = lookR_ + WB_;         // [t * C + c]
-  V* const LH_ = lane_.data();               // [Jp]: h of the row before step j, then step j's
-  V* const LB_ = LH_ + Jp_;                  // [C][Jp]: step j's right-hand side inputs
-  V* const LR_ = LB_ + Jp_ * C;              // [J + 1]: ratio after step j - 1 (LR[0]: the guess)
-  V* const LN_ = LR_ + (J_ + 1);             // [C][J + 1]: right-hand sides after step j - 1
-  V* const LS_ = LN_ + (J_ + 1) * C;         // [C][K]: slopes of the lanes' rows
+  Real* const lookR_ = sN_ + (PK_ + 1) * C;    // forward rows past the block (lane 7's back warmup)
+  Real* const lookN_ = lookR_ + WB_;           // [t * C + c]
+  V* const LH_ = aligned_lanes(lane_.data());  // [Jp]: h of the row before step j, then step j's
+  V* const LB_ = LH_ + Jp_;                    // [C][Jp]: step j's right-hand side inputs
+  V* const LR_ = LB_ + Jp_ * C;                // [J + 1]: ratio after step j - 1 (LR[0]: the guess)
+  V* const LN_ = LR_ + (J_ + 1);               // [C][J + 1]: right-hand sides after step j - 1
+  V* const LS_ = LN_ + (J_ + 1) * C;           // [C][K]: slopes of the lanes' rows
   Real* const tR_ = tail_.data();
   Real* const tH_ = tR_ + tc_;
   Real* const tN_ = tH_ + tc_;       // [u * C + c]
@@ -668,6 +682,9 @@ class cubic_lanes {
   Real tr_{}, tn_[C]{};
   Real next_[C]{};
 };
+#if !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 
 }  // namespace splinekit::detail

@@ -1,0 +1,296 @@
+// SPDX-License-Identifier: MIT
+// Every instruction-set level the build and the CPU have (isa.hpp: baseline, v3 = AVX2 + FMA,
+// v4 = AVX-512) gives the baseline's bits: batch evaluation of every form that goes through
+// the dispatched kernels (ppoly of orders 2-6 in 1-5 dimensions, which Hermite, Catmull-Rom
+// and the cubic splines evaluate through; B-splines, NURBS; uniform cubic values and
+// derivatives), sorted and random parameters, far from the origin
+// and badly scaled; the lane construction of long cubic splines (every end condition, 1 and
+// 3 columns, float and double) and the uniform cubic solver. Tolerance: none, the dispatched
+// kernels do not contract multiply-adds, so each level must round as the baseline does. A
+// level the CPU lacks is skipped (GTEST_SKIP), as is everything in a build whose flags fix
+// the level (-march=native: no dispatch, isa_supported(baseline) is false).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <span>
+#include <splinekit/batch.hpp>
+#include <splinekit/bspline.hpp>
+#include <splinekit/cubic_spline.hpp>
+#include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
+#include <splinekit/nurbs.hpp>
+#include <splinekit/ppoly.hpp>
+#include <splinekit/uniform_cubic_spline.hpp>
+#include <string>
+#include <vector>
+
+#include "random_values.hpp"
+
+namespace {
+
+using splinekit::isa;
+using splinekit_test::random_values;
+
+// Restores the level active before the test.
+struct level_guard {
+  isa saved = splinekit::active_isa();
+  level_guard() = default;
+  level_guard(const level_guard&) = delete;
+  level_guard& operator=(const level_guard&) = delete;
+  ~level_guard() { (void)splinekit::set_isa(saved); }
+};
+
+template <class Real>
+bool same_bits(const std::vector<Real>& a, const std::vector<Real>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0;
+}
+template <class Real>
+std::size_t first_difference(const std::vector<Real>& a, const std::vector<Real>& b) {
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && std::memcmp(&a[i], &b[i], sizeof(Real)) == 0) ++i;
+  return i;
+}
+
+// f() at `level` must give f() at the baseline, bit for bit.
+template <class F>
+void expect_level_matches_baseline(isa level, F&& f, const std::string& what) {
+  if (!splinekit::isa_supported(isa::baseline) || !splinekit::isa_supported(level))
+    GTEST_SKIP() << "level " << splinekit::isa_name(level) << " not available here";
+  level_guard g;
+  (void)splinekit::set_isa(isa::baseline);
+  const auto want = f();
+  (void)splinekit::set_isa(level);
+  ASSERT_EQ(splinekit::active_isa(), level);
+  const auto got = f();
+  ASSERT_EQ(got.size(), want.size()) << what;
+  const std::size_t i = first_difference(got, want);
+  EXPECT_TRUE(same_bits(got, want))
+      << what << ": level " << splinekit::isa_name(level) << " differs first at value " << i << ": "
+      << got[i] << " vs baseline " << want[i];
+}
+
+// Parameters in [lo, hi]: both ends, sorted or shuffled.
+template <class Real>
+std::vector<Real> params(std::size_t m, Real lo, Real hi, bool sorted, unsigned seed) {
+  auto u = random_values<Real>(m, seed, lo, hi);
+  u[0] = lo;
+  u[m - 1] = hi;
+  if (sorted)
+    std::sort(u.begin(), u.end());
+  else
+    std::shuffle(u.begin(), u.end(), std::mt19937(seed));
+  return u;
+}
+
+// Breakpoints from `offset`, spans scale * [0.5, 1.5): uniform when `uniform`.
+template <class Real>
+std::vector<Real> breakpoints(std::size_t n, Real offset, Real scale, bool uniform, unsigned seed) {
+  const auto w = random_values<Real>(n, seed, Real(0.5), Real(1.5));
+  std::vector<Real> x(n + 1);
+  x[0] = offset;
+  for (std::size_t i = 0; i < n; ++i) x[i + 1] = x[i] + scale * (uniform ? Real(1) : w[i]);
+  return x;
+}
+
+class isa_levels : public ::testing::TestWithParam<isa> {};
+INSTANTIATE_TEST_SUITE_P(dispatch, isa_levels, ::testing::Values(isa::v3, isa::v4),
+                         [](const auto& p) { return std::string(isa_name(p.param)); });
+
+template <class Real>
+void check_ppoly_batches(isa level) {
+  // offsets 0 and 1e6, spans 1e-8 .. 1e8 (the last: far from the origin in absolute terms)
+  const Real offsets[] = {Real(0), Real(1e6)};
+  const Real scales[] = {Real(1), std::is_same_v<Real, double> ? Real(1e-8) : Real(1e-3),
+                         Real(1e8)};
+  unsigned seed = 1;
+  for (const std::size_t order : {2, 3, 4, 6})
+    for (const std::size_t dim : {1, 2, 3, 4, 5})
+      for (const std::size_t segments : {7, 600, 9000})
+        for (const Real off : offsets)
+          for (const Real sc : scales) {
+            // spans of at least 100 ulps of the offset (float: no 1e-3 spans at 1e6)
+            if (sc < off * Real(100) * std::numeric_limits<Real>::epsilon()) continue;
+            ++seed;
+            const bool uniform = seed % 2 == 0;
+            auto x = breakpoints<Real>(segments, off, sc, uniform, seed);
+            auto c = random_values<Real>(segments * order * dim, seed + 1, Real(-1), Real(1));
+            const splinekit::ppoly<Real> p(std::move(x), std::move(c), order, dim);
+            const auto dom = p.domain();
+            for (const bool sorted : {true, false})
+              for (const int deriv : {0, 1}) {
+                const auto u = params<Real>(2048 * 2 + 37, dom.lo, dom.hi, sorted, seed + 2);
+                for (const auto st :
+                     {splinekit::batch_stores::cached, splinekit::batch_stores::streaming}) {
+                  auto run = [&] {
+                    std::vector<Real> out(u.size() * dim);
+                    splinekit::eval_batch(p, std::span<const Real>(u), std::span<Real>(out), deriv,
+                                          {.stores = st});
+                    return out;
+                  };
+                  expect_level_matches_baseline(
+                      level, run,
+                      "ppoly order " + std::to_string(order) + " dim " + std::to_string(dim) +
+                          " segments " + std::to_string(segments) + " offset " +
+                          std::to_string(off) + " scale " + std::to_string(sc) +
+                          (sorted ? " sorted" : " random") + " derivative " +
+                          std::to_string(deriv));
+                  if (::testing::Test::HasFailure() || ::testing::Test::IsSkipped()) return;
+                }
+              }
+          }
+}
+
+TEST_P(isa_levels, PpolyBatchesGiveTheBaselineBits) {
+  check_ppoly_batches<double>(GetParam());
+  if (!HasFailure() && !IsSkipped()) check_ppoly_batches<float>(GetParam());
+}
+
+TEST_P(isa_levels, BsplineAndNurbsBatchesGiveTheBaselineBits) {
+  unsigned seed = 100;
+  for (const int degree : {1, 2, 3, 5})
+    for (const std::size_t dim : {1, 2, 3}) {
+      ++seed;
+      const std::size_t n = 400;
+      auto knots = breakpoints<double>(n - static_cast<std::size_t>(degree), 1e6, 0.25, false,
+                                       seed);  // n + degree + 1 knots with the repeated ends
+      knots.insert(knots.begin(), static_cast<std::size_t>(degree), knots.front());
+      knots.insert(knots.end(), static_cast<std::size_t>(degree), knots.back());
+      auto cp = random_values<double>(n * dim, seed + 1, -1.0, 1.0);
+      auto w = random_values<double>(n, seed + 2, 0.5, 2.0);
+      const splinekit::bspline<double> b(degree, knots, cp, dim);
+      const splinekit::nurbs<double> r(degree, knots, cp, w, dim);
+      const auto dom = b.domain();
+      for (const bool sorted : {true, false}) {
+        const auto u = params<double>(5000, dom.lo, dom.hi, sorted, seed + 3);
+        for (const int deriv : {0, 1}) {
+          expect_level_matches_baseline(
+              GetParam(),
+              [&] {
+                std::vector<double> out(u.size() * dim);
+                splinekit::eval_batch(b, std::span<const double>(u), std::span<double>(out), deriv);
+                return out;
+              },
+              "bspline degree " + std::to_string(degree) + " dim " + std::to_string(dim));
+          if (HasFailure() || IsSkipped()) return;
+          expect_level_matches_baseline(
+              GetParam(),
+              [&] {
+                std::vector<double> out(u.size() * dim);
+                splinekit::eval_batch(r, std::span<const double>(u), std::span<double>(out), deriv);
+                return out;
+              },
+              "nurbs degree " + std::to_string(degree) + " dim " + std::to_string(dim));
+          if (HasFailure()) return;
+        }
+      }
+    }
+}
+
+TEST_P(isa_levels, UniformCubicGivesTheBaselineBits) {
+  for (const std::size_t cols : {1, 2})
+    for (const double x0 : {0.0, 1e6})
+      for (const double h : {1e-8, 1.0, 1e8})
+        for (const std::size_t n : {5, 100, 30000}) {  // 30000: the settled sweeps' lanes
+          const auto y =
+              random_values<double>(n * cols, static_cast<unsigned>(n + cols), -1.0, 1.0);
+          for (const auto& end :
+               {splinekit::cubic_end<double>::natural(), splinekit::cubic_end<double>::not_a_knot(),
+                splinekit::cubic_end<double>::first_derivative(std::vector<double>(cols, 0.5))}) {
+            const std::string what = "uniform cubic cols " + std::to_string(cols) + " x0 " +
+                                     std::to_string(x0) + " h " + std::to_string(h) + " n " +
+                                     std::to_string(n);
+            expect_level_matches_baseline(
+                GetParam(),
+                [&] {
+                  const splinekit::uniform_cubic_spline<double> s(x0, h, y, cols, end, end);
+                  const auto cp = s.control_points();
+                  return std::vector<double>(cp.begin(), cp.end());
+                },
+                what + " coefficients");
+            if (HasFailure() || IsSkipped()) return;
+            const splinekit::uniform_cubic_spline<double> s(x0, h, y, cols, end, end);
+            const auto dom = s.domain();
+            for (const bool sorted : {true, false})
+              for (const int deriv : {0, 1, 2, 3}) {
+                const auto u = params<double>(2048 + 2048 / 2 + 3, dom.lo, dom.hi, sorted,
+                                              static_cast<unsigned>(n));
+                expect_level_matches_baseline(
+                    GetParam(),
+                    [&] {
+                      std::vector<double> out(u.size() * cols);
+                      splinekit::eval_batch(s, std::span<const double>(u), std::span<double>(out),
+                                            deriv);
+                      return out;
+                    },
+                    what + (sorted ? " sorted" : " random") + " derivative " +
+                        std::to_string(deriv));
+                if (HasFailure()) return;
+              }
+          }
+        }
+}
+
+template <class Real>
+void check_cubic_construction(isa level) {
+  using end = splinekit::cubic_end<Real>;
+  unsigned seed = 300;
+  // 20000 points: the lanes (cubic_lanes_apply: >= 4096 points and more than a block)
+  for (const std::size_t cols : {1, 3})
+    for (const Real off : {Real(0), Real(1e6)})
+      for (const auto& e : {end::natural(), end::not_a_knot(),
+                            end::first_derivative(std::vector<Real>(cols, Real(0.25))),
+                            end::second_derivative(std::vector<Real>(cols, Real(-1)))}) {
+        ++seed;
+        // spans of 0.01, or 1000 ulps of the offset where that is more (float at 1e6)
+        const Real sc =
+            std::max(Real(0.01), off * Real(1000) * std::numeric_limits<Real>::epsilon());
+        const auto x = breakpoints<Real>(19999, off, sc, false, seed);
+        const auto y = random_values<Real>(x.size() * cols, seed + 1, Real(-1), Real(1));
+        expect_level_matches_baseline(
+            level,
+            [&] {
+              const auto p = splinekit::cubic_spline(std::span<const Real>(x),
+                                                     std::span<const Real>(y), cols, e, e);
+              const auto c = p.coefficients();
+              return std::vector<Real>(c.begin(), c.end());
+            },
+            "cubic_spline cols " + std::to_string(cols) + " offset " + std::to_string(off) +
+                " end kind " + std::to_string(static_cast<int>(e.kind)));
+        if (::testing::Test::HasFailure() || ::testing::Test::IsSkipped()) return;
+      }
+}
+
+TEST_P(isa_levels, CubicConstructionGivesTheBaselineBits) {
+  check_cubic_construction<double>(GetParam());
+  if (!HasFailure() && !IsSkipped()) check_cubic_construction<float>(GetParam());
+}
+
+TEST(isa, NamesLevelsAndRefusesWhatIsMissing) {
+  EXPECT_EQ(splinekit::isa_name(isa::baseline), "baseline");
+  EXPECT_EQ(splinekit::isa_name(isa::v3), "v3");
+  EXPECT_EQ(splinekit::isa_name(isa::v4), "v4");
+  EXPECT_TRUE(splinekit::isa_supported(splinekit::active_isa()));
+  level_guard g;
+  for (const isa l : {isa::baseline, isa::v3, isa::v4}) {
+    if (splinekit::isa_supported(l)) {
+      (void)splinekit::set_isa(l);
+      EXPECT_EQ(splinekit::active_isa(), l);
+    } else {
+      const isa before = splinekit::active_isa();
+      try {
+        (void)splinekit::set_isa(l);
+        ADD_FAILURE() << "set_isa(" << splinekit::isa_name(l) << ") did not throw";
+      } catch (const splinekit::invalid_input& e) {
+        EXPECT_NE(std::string(e.what()).find(std::string(splinekit::isa_name(l))),
+                  std::string::npos)
+            << e.what();
+      }
+      EXPECT_EQ(splinekit::active_isa(), before);  // unchanged
+    }
+  }
+}
+
+}  // namespace
