@@ -2,7 +2,8 @@
 // splinekit_bench_check REFERENCE OUTPUT: every line of OUTPUT must be a flat JSON object
 // with the fields of WORKLOADS.md §3 and "system":"splinekit"; every (workload, variant) of
 // REFERENCE must appear, its checksum within 1e-12 * checksum_abs of the reference
-// (WORKLOADS: agreement to 1e-12 relative). Exit status 0 on success.
+// (WORKLOADS: agreement to 1e-12 relative), and every line must name the machine (cpu_name,
+// cpu_family, cpu_model, and isa: the level the kernels ran at). Exit status 0 on success.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -105,7 +106,9 @@ int main(int argc, char** argv) {
   const auto got = read_lines(argv[2], ok);
   for (const auto& r : got)
     for (const char* k : {"workload", "system", "variant", "n", "m", "min", "max", "reps",
-                          "checksum", "checksum_abs"})
+                          "checksum", "checksum_abs",
+                          // the machine (workloads.hpp, machine_fields)
+                          "cpu_name", "cpu_family", "cpu_model", "isa"})
       if (!r.count(k)) {
         std::fprintf(stderr, "a line lacks \"%s\"\n", k);
         ok = false;

@@ -36,8 +36,8 @@ void line(const char* what, const char* variant, std::size_t n, std::size_t m, c
           double v, unsigned threads = 1) {
   std::printf(
       "{\"workload\":\"scaling\",\"system\":\"splinekit\",\"what\":\"%s\",\"variant\":\"%s\","
-      "\"n\":%zu,\"m\":%zu,\"threads\":%u,\"%s\":%.6g}\n",
-      what, variant, n, m, threads, unit, v);
+      "\"n\":%zu,\"m\":%zu,\"threads\":%u,\"%s\":%.6g%s}\n",
+      what, variant, n, m, threads, unit, v, machine_fields().c_str());
   std::fflush(stdout);
 }
 splinekit::bspline<double> curve(std::size_t n) {

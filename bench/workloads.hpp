@@ -242,7 +242,7 @@ inline void use_steady_heap() {
       while (std::fgets(line, sizeof line, f) && !(have_name && have_family && have_model)) {
         const char* colon = std::strchr(line, ':');
         if (!colon) continue;
-        std::string key(line, colon), val(colon + 1);
+        std::string key(line, static_cast<std::size_t>(colon - line)), val(colon + 1);
         while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.pop_back();
         while (!val.empty() && (val.front() == ' ')) val.erase(val.begin());
         while (!val.empty() && (val.back() == '\n' || val.back() == ' ')) val.pop_back();

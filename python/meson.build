@@ -22,7 +22,9 @@ if not import('fs').exists(inc_dir / 'splinekit' / 'splinekit.hpp')
 endif
 splinekit_inc = declare_dependency(compile_args : ['-I' + inc_dir])
 
-# A portable x86-64 target, as a wheel must be: the compiler's default (SSE2). Pass
+# A portable x86-64 target, as a wheel must be: the compiler's default (SSE2); the kernels
+# dispatch to AVX2 or AVX-512 at run time (docs/dispatch.md). A -march with AVX2 + FMA here
+# would fix the level at build time instead (no dispatch). Pass
 # -Dnative=true for a -march=native build of this machine only (docs/python.md gives the gap).
 cpp_args = []
 if get_option('native')

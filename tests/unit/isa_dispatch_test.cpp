@@ -106,9 +106,10 @@ void check_ppoly_batches(isa level) {
   const Real scales[] = {Real(1), std::is_same_v<Real, double> ? Real(1e-8) : Real(1e-3),
                          Real(1e8)};
   unsigned seed = 1;
-  for (const std::size_t order : {2, 3, 4, 6})
-    for (const std::size_t dim : {1, 2, 3, 4, 5})
-      for (const std::size_t segments : {7, 600, 9000})
+  for (const std::size_t order : {std::size_t{2}, std::size_t{3}, std::size_t{4}, std::size_t{6}})
+    for (const std::size_t dim :
+         {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}, std::size_t{5}})
+      for (const std::size_t segments : {std::size_t{7}, std::size_t{600}, std::size_t{9000}})
         for (const Real off : offsets)
           for (const Real sc : scales) {
             // spans of at least 100 ulps of the offset (float: no 1e-3 spans at 1e6)
@@ -151,7 +152,7 @@ TEST_P(isa_levels, PpolyBatchesGiveTheBaselineBits) {
 TEST_P(isa_levels, BsplineAndNurbsBatchesGiveTheBaselineBits) {
   unsigned seed = 100;
   for (const int degree : {1, 2, 3, 5})
-    for (const std::size_t dim : {1, 2, 3}) {
+    for (const std::size_t dim : {std::size_t{1}, std::size_t{2}, std::size_t{3}}) {
       ++seed;
       const std::size_t n = 400;
       auto knots = breakpoints<double>(n - static_cast<std::size_t>(degree), 1e6, 0.25, false,
@@ -190,10 +191,11 @@ TEST_P(isa_levels, BsplineAndNurbsBatchesGiveTheBaselineBits) {
 }
 
 TEST_P(isa_levels, UniformCubicGivesTheBaselineBits) {
-  for (const std::size_t cols : {1, 2})
+  for (const std::size_t cols : {std::size_t{1}, std::size_t{2}})
     for (const double x0 : {0.0, 1e6})
       for (const double h : {1e-8, 1.0, 1e8})
-        for (const std::size_t n : {5, 100, 30000}) {  // 30000: the settled sweeps' lanes
+        for (const std::size_t n : {std::size_t{5}, std::size_t{100},
+                                    std::size_t{30000}}) {  // 30000: the settled sweeps' lanes
           const auto y =
               random_values<double>(n * cols, static_cast<unsigned>(n + cols), -1.0, 1.0);
           for (const auto& end :
@@ -238,7 +240,7 @@ void check_cubic_construction(isa level) {
   using end = splinekit::cubic_end<Real>;
   unsigned seed = 300;
   // 20000 points: the lanes (cubic_lanes_apply: >= 4096 points and more than a block)
-  for (const std::size_t cols : {1, 3})
+  for (const std::size_t cols : {std::size_t{1}, std::size_t{3}})
     for (const Real off : {Real(0), Real(1e6)})
       for (const auto& e : {end::natural(), end::not_a_knot(),
                             end::first_derivative(std::vector<Real>(cols, Real(0.25))),

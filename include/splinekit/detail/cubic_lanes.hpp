@@ -26,11 +26,12 @@
 #include <vector>
 
 namespace splinekit::detail {
+SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
 
-/// True when v is finite, in a form that vectorizes (no classification call); exact types
-/// are always finite.
-template <scalar Real>
-[[nodiscard]] inline bool finite_value(const Real& v) {
+    /// True when v is finite, in a form that vectorizes (no classification call); exact types
+    /// are always finite.
+    template <scalar Real>
+    [[nodiscard]] inline bool finite_value(const Real& v) {
   if constexpr (std::floating_point<Real>) {
     return std::fabs(v) <= std::numeric_limits<Real>::max();
   } else {
@@ -687,4 +688,5 @@ class cubic_lanes {
 #endif
 #endif
 
+SPLINEKIT_KERNEL_FP_END
 }  // namespace splinekit::detail

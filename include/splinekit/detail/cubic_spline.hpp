@@ -20,6 +20,7 @@
 #include <splinekit/detail/tridiagonal.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/parameterization.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
@@ -29,9 +30,10 @@
 #include <vector>
 
 namespace splinekit::detail {
+SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
 
-template <scalar Real>
-void require_end_value(const cubic_end<Real>& e, std::size_t cols, std::string_view which) {
+    template <scalar Real>
+    void require_end_value(const cubic_end<Real>& e, std::size_t cols, std::string_view which) {
   if (e.kind != cubic_end_kind::first_derivative && e.kind != cubic_end_kind::second_derivative) {
     if (!e.value.empty())
       throw invalid_input(cat(which,
@@ -428,4 +430,5 @@ template <scalar Real>
                            tuning);
 }
 
+SPLINEKIT_KERNEL_FP_END
 }  // namespace splinekit::detail

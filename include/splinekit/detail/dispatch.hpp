@@ -61,6 +61,19 @@
 #define SPLINEKIT_TARGET_V4
 #endif
 
+// Around the code the wrappers inline (the kernel files): Clang decides contraction when it
+// parses an expression (-ffp-contract=on by default: a * b + c in one expression fuses where
+// the function's target has FMA), so these files are parsed with it off where the dispatch
+// is on; the baseline has no FMA, so its results do not change. GCC decides per function
+// (the wrappers' optimize attribute).
+#if defined(SPLINEKIT_DISPATCH) && defined(__clang__)
+#define SPLINEKIT_KERNEL_FP_BEGIN _Pragma("float_control(push)") _Pragma("clang fp contract(off)")
+#define SPLINEKIT_KERNEL_FP_END _Pragma("float_control(pop)")
+#else
+#define SPLINEKIT_KERNEL_FP_BEGIN
+#define SPLINEKIT_KERNEL_FP_END
+#endif
+
 // The kernels of a level exist in this build: SPLINEKIT_HAVE_V3, SPLINEKIT_HAVE_V4.
 #if defined(SPLINEKIT_DISPATCH) || SPLINEKIT_NATIVE_ISA >= 1
 #define SPLINEKIT_HAVE_V3 1

@@ -25,11 +25,12 @@
 #include <vector>
 
 namespace splinekit::detail {
+SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
 
-/// Evaluation of a uniform cubic spline: grid start x0_, 1 / h inv_h_, n_ samples, the
-/// coefficients c_ (c_{-1} at c_[0]); a view, made on the fly by the spline's members.
-template <std::floating_point Real>
-struct uniform_cubic_eval {
+    /// Evaluation of a uniform cubic spline: grid start x0_, 1 / h inv_h_, n_ samples, the
+    /// coefficients c_ (c_{-1} at c_[0]); a view, made on the fly by the spline's members.
+    template <std::floating_point Real>
+    struct uniform_cubic_eval {
   Real x0_, inv_h_;
   std::size_t n_;
   const Real* c_;
@@ -389,4 +390,5 @@ struct uniform_cubic_solver {
   }
 };
 
+SPLINEKIT_KERNEL_FP_END
 }  // namespace splinekit::detail
