@@ -195,8 +195,8 @@ class batch_evaluator {
       std::array<Real, detail::batch_block> u;
       for (std::size_t i0 = b; i0 < e; i0 += detail::batch_block) {
         const std::size_t n = std::min(detail::batch_block, e - i0);
-        for (std::size_t j = 0; j < n; ++j) u[j] = lo + width * (static_cast<Real>(i0 + j) / last);
-        if (i0 + n == m) u[n - 1] = m == 1 ? lo : hi;  // m = 1: not 0 / 0
+        detail::fill_grid(u.data(), i0, n, lo, width, last);  // at the dispatcher's level
+        if (i0 + n == m) u[n - 1] = m == 1 ? lo : hi;         // m = 1: not 0 / 0
         eval_span(u.data(), 0, n, out.data() + i0 * dim_, o.policy, stream);
       }
     });

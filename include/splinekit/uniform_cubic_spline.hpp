@@ -208,23 +208,7 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
   // u[begin, end) into out (indices into both; errors name them), one thread.
   void eval_range(const Real* u, std::size_t begin, std::size_t end, Real* out, unsigned d,
                   boundary policy) const {
-    const auto g = grid();
-    std::array<Real, detail::batch_block> tmp;
-    for (std::size_t i = begin; i < end; i += detail::batch_block) {
-      const std::size_t cnt = std::min(detail::batch_block, end - i);
-      bool sorted = false;
-      const Real* ub = detail::check_block(u + i, cnt, domain(), policy, tmp.data(), i, sorted);
-      if (cols_ == 1)
-        sorted ? g.template block<false>(ub, cnt, out + i, d)
-               : g.template block<true>(ub, cnt, out + i, d);
-      else
-        for (std::size_t q = 0; q < cnt; ++q) {
-          std::size_t k;
-          const Real f = g.local(ub[q], k);
-          for (std::size_t c = 0; c < cols_; ++c)
-            out[(i + q) * cols_ + c] = g.point(coef_.data() + k * cols_ + c, cols_, f, d);
-        }
-    }
+    grid().range(u, begin, end, out, d, domain(), policy, cols_);  // at the dispatcher's level
   }
 
   /// Checks the inputs and solves for the coefficients (detail::uniform_cubic_solver).

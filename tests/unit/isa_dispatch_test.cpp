@@ -190,6 +190,25 @@ TEST_P(isa_levels, BsplineAndNurbsBatchesGiveTheBaselineBits) {
     }
 }
 
+TEST_P(isa_levels, EvalGridGivesTheBaselineBits) {
+  // the grid's parameters are computed at the level too (a division per point)
+  for (const std::size_t dim : {std::size_t{1}, std::size_t{3}}) {
+    auto x = breakpoints<double>(999, 1e6, 0.5, true, 11);
+    auto c = random_values<double>(999 * 4 * dim, 12, -1.0, 1.0);
+    const splinekit::ppoly<double> p(std::move(x), std::move(c), 4, dim);
+    const splinekit::batch_evaluator<double> ev(p);
+    expect_level_matches_baseline(
+        GetParam(),
+        [&] {
+          std::vector<double> out(100003 * dim);
+          ev.eval_grid(p.domain(), 100003, out);
+          return out;
+        },
+        "eval_grid dim " + std::to_string(dim));
+    if (HasFailure() || IsSkipped()) return;
+  }
+}
+
 TEST_P(isa_levels, UniformCubicGivesTheBaselineBits) {
   for (const std::size_t cols : {std::size_t{1}, std::size_t{2}})
     for (const double x0 : {0.0, 1e6})

@@ -412,6 +412,39 @@ void eval_table_at(const segment_table<Real>& t, const Real* u, std::size_t begi
                                                                  stream);
 }
 
+/// The parameters lo + width * ((i0 + j) / last) of batch_evaluator::eval_grid, j < n, into
+/// u (a division per point: at the baseline 2 lanes wide, at v4 8), at the active level.
+template <std::floating_point Real>
+inline void fill_grid_at(Real* u, std::size_t i0, std::size_t n, Real lo, Real width, Real last) {
+  for (std::size_t j = 0; j < n; ++j) u[j] = lo + width * (static_cast<Real>(i0 + j) / last);
+}
+#if defined(SPLINEKIT_DISPATCH)
+template <std::floating_point Real>
+SPLINEKIT_KERNEL_V3 void fill_grid_v3(Real* u, std::size_t i0, std::size_t n, Real lo, Real width,
+                                      Real last) {
+  fill_grid_at(u, i0, n, lo, width, last);
+}
+template <std::floating_point Real>
+SPLINEKIT_KERNEL_V4 void fill_grid_v4(Real* u, std::size_t i0, std::size_t n, Real lo, Real width,
+                                      Real last) {
+  fill_grid_at(u, i0, n, lo, width, last);
+}
+#endif
+template <std::floating_point Real>
+void fill_grid(Real* u, std::size_t i0, std::size_t n, Real lo, Real width, Real last) {
+#if defined(SPLINEKIT_DISPATCH)
+  switch (active_isa()) {
+    case isa::v4:
+      return fill_grid_v4(u, i0, n, lo, width, last);
+    case isa::v3:
+      return fill_grid_v3(u, i0, n, lo, width, last);
+    default:
+      break;
+  }
+#endif
+  fill_grid_at(u, i0, n, lo, width, last);
+}
+
 /// Dispatch to the kernels specialised for order 4 (cubic) and dim 1..4, and for order 3 in
 /// 3 dimensions (the derivative of a cubic curve), else generic.
 template <std::floating_point Real>

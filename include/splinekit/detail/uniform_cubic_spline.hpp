@@ -15,6 +15,7 @@
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/detail/batch_avx2.hpp>
 #include <splinekit/detail/batch_avx512.hpp>
+#include <splinekit/detail/batch_check.hpp>
 #include <splinekit/detail/platform.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/tridiagonal.hpp>
@@ -79,36 +80,59 @@ SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatc
     }
   }
 
-  /// One block of one-column points at the active level. Random: prefetch the coefficients
-  /// `ahead` points on.
-  template <bool Random>
-  void block(const Real* u, std::size_t cnt, Real* out, unsigned m) const noexcept {
+  /// The m-th derivative at u[begin, end) into out (`cols` values per point; indices into
+  /// both, errors name them), checked block by block against `dom` under `policy`, at the
+  /// active level (the checks and the block loops alike).
+  void range(const Real* u, std::size_t begin, std::size_t end, Real* out, unsigned m,
+             interval<Real> dom, boundary policy, std::size_t cols) const {
 #if defined(SPLINEKIT_DISPATCH)
-    switch (active_isa()) {
-      case isa::v4:
-        return block_v4<Random>(u, cnt, out, m);
-      case isa::v3:
-        return block_v3<Random>(u, cnt, out, m);
-      default:
-        break;
+    if constexpr (std::is_same_v<Real, double> || std::is_same_v<Real, float>) {
+      switch (active_isa()) {
+        case isa::v4:
+          return range_v4(u, begin, end, out, m, dom, policy, cols);
+        case isa::v3:
+          return range_v3(u, begin, end, out, m, dom, policy, cols);
+        default:
+          break;
+      }
     }
 #endif
-    block_at<Random, static_cast<isa>(SPLINEKIT_NATIVE_ISA)>(u, cnt, out, m);
+    range_at<static_cast<isa>(SPLINEKIT_NATIVE_ISA)>(u, begin, end, out, m, dom, policy, cols);
   }
 #if defined(SPLINEKIT_DISPATCH)
-  template <bool Random>
-  SPLINEKIT_KERNEL_V3 void block_v3(const Real* u, std::size_t cnt, Real* out,
-                                    unsigned m) const noexcept {
-    block_at<Random, isa::v3>(u, cnt, out, m);
+  SPLINEKIT_KERNEL_V3 void range_v3(const Real* u, std::size_t begin, std::size_t end, Real* out,
+                                    unsigned m, interval<Real> dom, boundary policy,
+                                    std::size_t cols) const {
+    range_at<isa::v3>(u, begin, end, out, m, dom, policy, cols);
   }
-  template <bool Random>
-  SPLINEKIT_KERNEL_V4 void block_v4(const Real* u, std::size_t cnt, Real* out,
-                                    unsigned m) const noexcept {
-    block_at<Random, isa::v4>(u, cnt, out, m);
+  SPLINEKIT_KERNEL_V4 void range_v4(const Real* u, std::size_t begin, std::size_t end, Real* out,
+                                    unsigned m, interval<Real> dom, boundary policy,
+                                    std::size_t cols) const {
+    range_at<isa::v4>(u, begin, end, out, m, dom, policy, cols);
   }
 #endif
+  template <isa L>
+  void range_at(const Real* u, std::size_t begin, std::size_t end, Real* out, unsigned m,
+                interval<Real> dom, boundary policy, std::size_t cols) const {
+    std::array<Real, batch_block> tmp;
+    for (std::size_t i = begin; i < end; i += batch_block) {
+      const std::size_t cnt = std::min(batch_block, end - i);
+      bool sorted = false;
+      const Real* ub = check_block(u + i, cnt, dom, policy, tmp.data(), i, sorted);
+      if (cols == 1)
+        sorted ? block_at<false, L>(ub, cnt, out + i, m) : block_at<true, L>(ub, cnt, out + i, m);
+      else
+        for (std::size_t q = 0; q < cnt; ++q) {
+          std::size_t k;
+          const Real f = local(ub[q], k);
+          for (std::size_t c = 0; c < cols; ++c)
+            out[(i + q) * cols + c] = point(c_ + k * cols + c, cols, f, m);
+        }
+    }
+  }
 
-  /// block at level L: values of doubles go 8 (v4: permutes for sorted groups, gathers
+  /// One block of one-column points at level L (Random: prefetch the coefficients `ahead`
+  /// points on): values of doubles go 8 (v4: permutes for sorted groups, gathers
   /// otherwise) or 4 (v3: broadcasts for sorted groups in one span, gathers otherwise) at a
   /// time first; the scalar loop takes the rest.
   template <bool Random, isa L>
