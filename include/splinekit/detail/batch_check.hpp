@@ -7,11 +7,22 @@
 #include <cstddef>
 #include <cstdint>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/platform.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interval.hpp>
 #include <splinekit/scalar.hpp>
 
 namespace splinekit::detail {
+
+/// The error of check_block: u[i] is not finite, or outside the domain (the message names
+/// both). Out of line and cold, so that the dispatched kernels (dispatch.hpp: `flatten`
+/// inlines everything else) do not carry a copy of the formatting code each.
+template <std::floating_point Real>
+[[noreturn]] SPLINEKIT_COLD void throw_bad_parameter(Real v, std::size_t i, interval<Real> dom) {
+  if (!detail::is_finite(v)) throw out_of_domain(detail::cat("u[", i, "] = ", v, " is not finite"));
+  throw out_of_domain(
+      detail::cat("u[", i, "] = ", v, " is outside the domain [", dom.lo, ", ", dom.hi, "]"));
+}
 
 /// Checks a block against the domain and the policy (NaN always throws). Returns the
 /// parameters to use: u itself, or a clamped copy in `tmp`. `sorted` says whether they are
@@ -39,11 +50,8 @@ const Real* check_block(const Real* u, std::size_t m, interval<Real> dom, bounda
   bool clamp = false;
   for (std::size_t i = 0; i < m; ++i) {
     if (dom.contains(u[i])) continue;
-    if (!detail::is_finite(u[i]))
-      throw out_of_domain(detail::cat("u[", offset + i, "] = ", u[i], " is not finite"));
-    if (policy == boundary::error)
-      throw out_of_domain(detail::cat("u[", offset + i, "] = ", u[i], " is outside the domain [",
-                                      dom.lo, ", ", dom.hi, "]"));
+    if (!detail::is_finite(u[i]) || policy == boundary::error)
+      throw_bad_parameter(u[i], offset + i, dom);
     clamp = clamp || policy == boundary::clamp;
   }
   if (!clamp) return u;

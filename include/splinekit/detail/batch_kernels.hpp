@@ -397,7 +397,9 @@ template <std::size_t O, std::size_t D, std::floating_point Real>
 void eval_table_at(const segment_table<Real>& t, const Real* u, std::size_t begin, std::size_t end,
                    Real* out, interval<Real> dom, boundary policy, bool stream) {
 #if defined(SPLINEKIT_DISPATCH)
-  if constexpr (std::is_same_v<Real, double> || std::is_same_v<Real, float>) {
+  // the shapes with kernels of their own (cubic in 1-4 dimensions, quadratic 3-D); the
+  // generic orders stay at the baseline (each dispatched shape is compiled three times)
+  if constexpr (O != 0 && (std::is_same_v<Real, double> || std::is_same_v<Real, float>)) {
     switch (active_isa()) {
       case isa::v4:
         return eval_table_v4<O, D>(t, u, begin, end, out, dom, policy, stream);

@@ -5,6 +5,14 @@
 // Every hint has a portable fallback that does nothing, so that the library builds with any
 // C++20 compiler (MSVC included) and only loses speed there. Not API.
 
+/// On a function that runs only on an error path: out of line, and laid out away from the
+/// hot code (GCC, Clang; nothing elsewhere).
+#if defined(__GNUC__) || defined(__clang__)
+#define SPLINEKIT_COLD __attribute__((noinline, cold))
+#else
+#define SPLINEKIT_COLD
+#endif
+
 namespace splinekit::detail {
 
 /// Locality of a prefetched line: how long it should stay in the caches (GCC's and Clang's
