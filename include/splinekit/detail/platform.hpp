@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The one home of compiler- and platform-specific hints that are not an instruction set's
-// (those live in the ISA files: batch_avx512.hpp, uniform_cubic_avx512.hpp, stream_store.hpp).
+// (those live in the ISA files: batch_avx2.hpp, batch_avx512.hpp, stream_store.hpp; the run-time
+// choice of the level in dispatch.hpp).
 // Every hint has a portable fallback that does nothing, so that the library builds with any
 // C++20 compiler (MSVC included) and only loses speed there. Not API.
 
