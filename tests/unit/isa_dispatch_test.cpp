@@ -105,43 +105,50 @@ void check_ppoly_batches(isa level) {
   const Real offsets[] = {Real(0), Real(1e6)};
   const Real scales[] = {Real(1), std::is_same_v<Real, double> ? Real(1e-8) : Real(1e-3),
                          Real(1e8)};
+  // the dispatched shapes (order 4 in 1-4 dimensions, order 3 in 3) and two that stay at
+  // the baseline (order 2 in 5, order 6 in 2); few segments (long sorted runs, the 3-D
+  // kernel), 500 (a few points per segment: the 1-D walks, their groups across more than 4
+  // segments), 9000 (short runs, record tables)
+  struct shape {
+    std::size_t order, dim;
+  };
+  const shape shapes[] = {{4, 1}, {4, 2}, {4, 3}, {4, 4}, {3, 3}, {2, 5}, {6, 2}};
   unsigned seed = 1;
-  for (const std::size_t order : {std::size_t{2}, std::size_t{3}, std::size_t{4}, std::size_t{6}})
-    for (const std::size_t dim :
-         {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}, std::size_t{5}})
-      for (const std::size_t segments : {std::size_t{7}, std::size_t{600}, std::size_t{9000}})
-        for (const Real off : offsets)
-          for (const Real sc : scales) {
-            // spans of at least 100 ulps of the offset (float: no 1e-3 spans at 1e6)
-            if (sc < off * Real(100) * std::numeric_limits<Real>::epsilon()) continue;
-            ++seed;
-            const bool uniform = seed % 2 == 0;
-            auto x = breakpoints<Real>(segments, off, sc, uniform, seed);
-            auto c = random_values<Real>(segments * order * dim, seed + 1, Real(-1), Real(1));
-            const splinekit::ppoly<Real> p(std::move(x), std::move(c), order, dim);
-            const auto dom = p.domain();
-            for (const bool sorted : {true, false})
-              for (const int deriv : {0, 1}) {
-                const auto u = params<Real>(2048 * 2 + 37, dom.lo, dom.hi, sorted, seed + 2);
-                for (const auto st :
-                     {splinekit::batch_stores::cached, splinekit::batch_stores::streaming}) {
-                  auto run = [&] {
-                    std::vector<Real> out(u.size() * dim);
-                    splinekit::eval_batch(p, std::span<const Real>(u), std::span<Real>(out), deriv,
-                                          {.stores = st});
-                    return out;
-                  };
-                  expect_level_matches_baseline(
-                      level, run,
-                      "ppoly order " + std::to_string(order) + " dim " + std::to_string(dim) +
-                          " segments " + std::to_string(segments) + " offset " +
-                          std::to_string(off) + " scale " + std::to_string(sc) +
-                          (sorted ? " sorted" : " random") + " derivative " +
-                          std::to_string(deriv));
-                  if (::testing::Test::HasFailure() || ::testing::Test::IsSkipped()) return;
-                }
+  for (const shape& sh : shapes)
+    for (const std::size_t segments : {std::size_t{7}, std::size_t{500}, std::size_t{9000}})
+      for (const Real off : offsets)
+        for (const Real sc : scales) {
+          // spans of at least 100 ulps of the offset (float: no 1e-3 spans at 1e6)
+          if (sc < off * Real(100) * std::numeric_limits<Real>::epsilon()) continue;
+          ++seed;
+          const bool uniform = seed % 2 == 0;
+          auto x = breakpoints<Real>(segments, off, sc, uniform, seed);
+          const std::size_t order = sh.order, dim = sh.dim;
+          auto c = random_values<Real>(segments * order * dim, seed + 1, Real(-1), Real(1));
+          const splinekit::ppoly<Real> p(std::move(x), std::move(c), order, dim);
+          const auto dom = p.domain();
+          for (const bool sorted : {true, false})
+            for (const int deriv : {0, 1}) {
+              // two blocks, the second partial
+              const auto u = params<Real>(2048 + 37, dom.lo, dom.hi, sorted, seed + 2);
+              for (const auto st :
+                   {splinekit::batch_stores::cached, splinekit::batch_stores::streaming}) {
+                auto run = [&] {
+                  std::vector<Real> out(u.size() * dim);
+                  splinekit::eval_batch(p, std::span<const Real>(u), std::span<Real>(out), deriv,
+                                        {.stores = st});
+                  return out;
+                };
+                expect_level_matches_baseline(
+                    level, run,
+                    "ppoly order " + std::to_string(order) + " dim " + std::to_string(dim) +
+                        " segments " + std::to_string(segments) + " offset " + std::to_string(off) +
+                        " scale " + std::to_string(sc) + (sorted ? " sorted" : " random") +
+                        " derivative " + std::to_string(deriv));
+                if (::testing::Test::HasFailure() || ::testing::Test::IsSkipped()) return;
               }
-          }
+            }
+        }
 }
 
 TEST_P(isa_levels, PpolyBatchesGiveTheBaselineBits) {

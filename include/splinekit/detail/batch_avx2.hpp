@@ -20,18 +20,21 @@
 
 #if defined(SPLINEKIT_AVX2_KERNELS)
 namespace splinekit::detail {
-SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
-    /// eval_walk8_cubic1 (batch_avx512.hpp) 4 points at a time: k is the segment of the previous
-    /// group's last point, and when the group's last point lies before x_{k+4} each lane's
-    /// segment is k + #{r in 1..3 : u >= x_{k+r}} (exactly locate's answer for sorted points);
-    /// the lanes take their segment's x_k and coefficients by blends of broadcasts, then
-    /// horner<4, 1>'s sequence. Groups that cross more segments, and the tail, walk point by
-    /// point. NT: whole aligned 32-byte stores are non-temporal; the caller fences.
-    template <bool NT>
-    SPLINEKIT_TARGET_V3 inline std::size_t eval_walk4_cubic1(const segment_table<double>& t,
-                                                             const double* u, std::size_t m,
-                                                             double* out, std::size_t k) {
+/// eval_walk8_cubic1 (batch_avx512.hpp) 4 points at a time: k is the segment of the previous
+/// group's last point, and when the group's last point lies before x_{k+4} each lane's
+/// segment is k + #{r in 1..3 : u >= x_{k+r}} (exactly locate's answer for sorted points);
+/// the lanes take their segment's x_k and coefficients by blends of broadcasts, then
+/// horner<4, 1>'s sequence. Groups that cross more segments, and the tail, walk point by
+/// point. NT: whole aligned 32-byte stores are non-temporal; the caller fences.
+template <bool NT>
+SPLINEKIT_TARGET_V3 inline std::size_t eval_walk4_cubic1(const segment_table<double>& t,
+                                                         const double* u, std::size_t m,
+                                                         double* out, std::size_t k) {
   const std::size_t last = t.segments - 1;
   constexpr double inf = std::numeric_limits<double>::infinity();
   const double* x = t.x;
@@ -154,6 +157,8 @@ SPLINEKIT_TARGET_V3 inline std::size_t uniform_cubic_values4(const Grid& g, cons
   return i;
 }
 
-SPLINEKIT_KERNEL_FP_END
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail
 #endif

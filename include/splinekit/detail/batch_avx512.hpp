@@ -22,14 +22,16 @@
 
 #if defined(SPLINEKIT_AVX512_KERNELS)
 namespace splinekit::detail {
-SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
-    /// Prefetches the parameter one block past p (an integer address: it may lie past the array,
-    /// where a prefetch is harmless), so that the next block's check finds it in the cache (the
-    /// check reads the whole block before the kernel does; W1 from a cold cache:
-    /// docs/benchmarks.md).
-    inline void
-    prefetch_next_block(const double* p) noexcept {
+/// Prefetches the parameter one block past p (an integer address: it may lie past the array,
+/// where a prefetch is harmless), so that the next block's check finds it in the cache (the
+/// check reads the whole block before the kernel does; W1 from a cold cache:
+/// docs/benchmarks.md).
+inline void prefetch_next_block(const double* p) noexcept {
   _mm_prefetch(reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(p) +
                                              batch_block * sizeof(double)),
                _MM_HINT_T0);
@@ -244,6 +246,8 @@ SPLINEKIT_TARGET_V4 inline std::size_t uniform_cubic_values8(const Grid& g, cons
   return i;
 }
 
-SPLINEKIT_KERNEL_FP_END
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail
 #endif

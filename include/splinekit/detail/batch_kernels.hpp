@@ -36,26 +36,29 @@
 #include <vector>
 
 namespace splinekit::detail {
-SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
-    /// The span widths h in [lo, hi) on which the Taylor expansion of a degree-p B-spline span,
-    /// powers n = m..p of 1/h (the m-th derivative's coefficients C^(n)(x_k) / (n - m)!), with
-    /// control points of magnitude <= pmax, is evaluated by Horner's rule to rounding: no
-    /// coefficient, and no basis derivative it is made of, overflows, and none loses digits to
-    /// underflow where it matters. On span k the basis derivatives obey
-    /// |B^(n)| <= p^n 2^n / h^n (each derivative divides by a knot difference that contains the
-    /// span), so with h in [2^e, 2^(e+1)) and pmax < 2^(l+1):
-    ///   overflow:  log2(p + 1) + n (1 + log2 p) - n e + max(l + 1, 0) < max_exponent;
-    ///   underflow: a value rounded to the subnormal grid errs by denorm_min, worth at most
-    ///              denorm_min (2h)^n max(pmax, 1) in the result, which must stay below
-    ///              eps pmax h^-m: n (e + 1) + log2(p + 1) + 2 <= -min_exponent + min(l, 0).
-    /// Both are linear in n, so n = m and n = p decide. Spans a few ulps wide (K10: h ~ 1e-81
-    /// at degree 8, |B^(8)| ~ 1e648) fall below lo, spans far wider than the data's scale above
-    /// hi; batch_evaluator evaluates both by de Boor's algorithm. Computed once per curve (pmax
-    /// over all control points: the documented bound is relative to max|P|), so each span
-    /// costs two compares.
-    template <std::floating_point Real>
-    struct taylor_widths {
+/// The span widths h in [lo, hi) on which the Taylor expansion of a degree-p B-spline span,
+/// powers n = m..p of 1/h (the m-th derivative's coefficients C^(n)(x_k) / (n - m)!), with
+/// control points of magnitude <= pmax, is evaluated by Horner's rule to rounding: no
+/// coefficient, and no basis derivative it is made of, overflows, and none loses digits to
+/// underflow where it matters. On span k the basis derivatives obey
+/// |B^(n)| <= p^n 2^n / h^n (each derivative divides by a knot difference that contains the
+/// span), so with h in [2^e, 2^(e+1)) and pmax < 2^(l+1):
+///   overflow:  log2(p + 1) + n (1 + log2 p) - n e + max(l + 1, 0) < max_exponent;
+///   underflow: a value rounded to the subnormal grid errs by denorm_min, worth at most
+///              denorm_min (2h)^n max(pmax, 1) in the result, which must stay below
+///              eps pmax h^-m: n (e + 1) + log2(p + 1) + 2 <= -min_exponent + min(l, 0).
+/// Both are linear in n, so n = m and n = p decide. Spans a few ulps wide (K10: h ~ 1e-81
+/// at degree 8, |B^(8)| ~ 1e648) fall below lo, spans far wider than the data's scale above
+/// hi; batch_evaluator evaluates both by de Boor's algorithm. Computed once per curve (pmax
+/// over all control points: the documented bound is relative to max|P|), so each span
+/// costs two compares.
+template <std::floating_point Real>
+struct taylor_widths {
   Real lo = Real(0);
   Real hi = std::numeric_limits<Real>::infinity();
   [[nodiscard]] bool contains(Real h) const noexcept { return h >= lo && h < hi; }
@@ -484,5 +487,7 @@ void eval_table(const segment_table<Real>& t, const Real* u, std::size_t begin, 
   }
 }
 
-SPLINEKIT_KERNEL_FP_END
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

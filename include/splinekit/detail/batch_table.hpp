@@ -22,12 +22,15 @@
 #include <vector>
 
 namespace splinekit::detail {
-SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
-    /// Breakpoints and coefficients in the ppoly layout: segment k, power j, coordinate c at
-    /// a[(k * order + j) * dim + c], in the local variable s = u - x[k].
-    template <std::floating_point Real>
-    struct segment_table {
+/// Breakpoints and coefficients in the ppoly layout: segment k, power j, coordinate c at
+/// a[(k * order + j) * dim + c], in the local variable s = u - x[k].
+template <std::floating_point Real>
+struct segment_table {
   const Real* x = nullptr;  // segments + 1 strictly increasing breakpoints
   const Real* a = nullptr;
   std::size_t segments = 0;
@@ -121,5 +124,7 @@ inline void horner(const Real* a, Real s, Real* out, std::size_t order, std::siz
   }
 }
 
-SPLINEKIT_KERNEL_FP_END
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

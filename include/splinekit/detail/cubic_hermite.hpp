@@ -21,21 +21,24 @@
 #include <vector>
 
 namespace splinekit::detail {
-SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
-    /// Appends the four Hermite coefficients a_0..a_3 of one column of one segment of width h
-    /// (values y0, y1, end slopes s0, s1) to a[0], a[stride], a[2 stride], a[3 stride]. The one
-    /// formula every Hermite constructor uses, so that all of them round identically.
-    /// `slope` must be the chord slope (y1 - y0) / h, computed exactly so. One division (1 / h)
-    /// and products instead of three divisions: a long spline's build is bound by its divisions
-    /// (docs/benchmarks.md); each product differs from the quotient by at most an ulp, and
-    /// exact Real gives the same exact values. Where rh = 1 / h is not a normal number (h below
-    /// 1 / max, a subnormal width, or above 1 / min) the three divisions are used instead (a
-    /// flat segment would give 0 * inf): hermite_segment_from_slope chooses. The cubic spline's
-    /// lanes call hermite_segment_by_products alone (a branch there costs 15-40 % of the W3
-    /// build) and hand any non-finite result to the serial sweep, which chooses.
-    template <scalar Real>
-    [[nodiscard]] inline bool hermite_reciprocal_usable(const Real& rh) {
+/// Appends the four Hermite coefficients a_0..a_3 of one column of one segment of width h
+/// (values y0, y1, end slopes s0, s1) to a[0], a[stride], a[2 stride], a[3 stride]. The one
+/// formula every Hermite constructor uses, so that all of them round identically.
+/// `slope` must be the chord slope (y1 - y0) / h, computed exactly so. One division (1 / h)
+/// and products instead of three divisions: a long spline's build is bound by its divisions
+/// (docs/benchmarks.md); each product differs from the quotient by at most an ulp, and
+/// exact Real gives the same exact values. Where rh = 1 / h is not a normal number (h below
+/// 1 / max, a subnormal width, or above 1 / min) the three divisions are used instead (a
+/// flat segment would give 0 * inf): hermite_segment_from_slope chooses. The cubic spline's
+/// lanes call hermite_segment_by_products alone (a branch there costs 15-40 % of the W3
+/// build) and hand any non-finite result to the serial sweep, which chooses.
+template <scalar Real>
+[[nodiscard]] inline bool hermite_reciprocal_usable(const Real& rh) {
   if constexpr (std::floating_point<Real>) {
     // two compares, no short circuit (a loop over this vectorizes)
     const Real m = rh < Real(0) ? -rh : rh;
@@ -199,5 +202,7 @@ template <scalar Real>
   return hermite_ppoly(uninit_vector<Real>(x.begin(), x.end()), y, s, cols, method);
 }
 
-SPLINEKIT_KERNEL_FP_END
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

@@ -26,12 +26,15 @@
 #include <vector>
 
 namespace splinekit::detail {
-SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
-    /// True when v is finite, in a form that vectorizes (no classification call); exact types
-    /// are always finite.
-    template <scalar Real>
-    [[nodiscard]] inline bool finite_value(const Real& v) {
+/// True when v is finite, in a form that vectorizes (no classification call); exact types
+/// are always finite.
+template <scalar Real>
+[[nodiscard]] inline bool finite_value(const Real& v) {
   if constexpr (std::floating_point<Real>) {
     return std::fabs(v) <= std::numeric_limits<Real>::max();
   } else {
@@ -688,5 +691,7 @@ class cubic_lanes {
 #endif
 #endif
 
-SPLINEKIT_KERNEL_FP_END
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

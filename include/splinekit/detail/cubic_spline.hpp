@@ -30,10 +30,13 @@
 #include <vector>
 
 namespace splinekit::detail {
-SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
-    template <scalar Real>
-    void require_end_value(const cubic_end<Real>& e, std::size_t cols, std::string_view which) {
+template <scalar Real>
+void require_end_value(const cubic_end<Real>& e, std::size_t cols, std::string_view which) {
   if (e.kind != cubic_end_kind::first_derivative && e.kind != cubic_end_kind::second_derivative) {
     if (!e.value.empty())
       throw invalid_input(cat(which,
@@ -430,5 +433,7 @@ template <scalar Real>
                            tuning);
 }
 
-SPLINEKIT_KERNEL_FP_END
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

@@ -67,11 +67,7 @@
 // is on; the baseline has no FMA, so its results do not change. GCC decides per function
 // (the wrappers' optimize attribute).
 #if defined(SPLINEKIT_DISPATCH) && defined(__clang__)
-#define SPLINEKIT_KERNEL_FP_BEGIN _Pragma("float_control(push)") _Pragma("clang fp contract(off)")
-#define SPLINEKIT_KERNEL_FP_END _Pragma("float_control(pop)")
-#else
-#define SPLINEKIT_KERNEL_FP_BEGIN
-#define SPLINEKIT_KERNEL_FP_END
+#define SPLINEKIT_CLANG_NO_CONTRACT 1  // the kernel files: #pragma clang fp contract(off)
 #endif
 
 // The kernels of a level exist in this build: SPLINEKIT_HAVE_V3, SPLINEKIT_HAVE_V4.

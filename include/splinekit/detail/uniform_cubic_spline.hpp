@@ -26,12 +26,15 @@
 #include <vector>
 
 namespace splinekit::detail {
-SPLINEKIT_KERNEL_FP_BEGIN  // no contraction where the kernels dispatch (dispatch.hpp)
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
-    /// Evaluation of a uniform cubic spline: grid start x0_, 1 / h inv_h_, n_ samples, the
-    /// coefficients c_ (c_{-1} at c_[0]); a view, made on the fly by the spline's members.
-    template <std::floating_point Real>
-    struct uniform_cubic_eval {
+/// Evaluation of a uniform cubic spline: grid start x0_, 1 / h inv_h_, n_ samples, the
+/// coefficients c_ (c_{-1} at c_[0]); a view, made on the fly by the spline's members.
+template <std::floating_point Real>
+struct uniform_cubic_eval {
   Real x0_, inv_h_;
   std::size_t n_;
   const Real* c_;
@@ -414,5 +417,7 @@ struct uniform_cubic_solver {
   }
 };
 
-SPLINEKIT_KERNEL_FP_END
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail
