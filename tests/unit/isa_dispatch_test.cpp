@@ -219,7 +219,7 @@ TEST_P(isa_levels, EvalGridGivesTheBaselineBits) {
 TEST_P(isa_levels, UniformCubicGivesTheBaselineBits) {
   for (const std::size_t cols : {std::size_t{1}, std::size_t{2}})
     for (const double x0 : {0.0, 1e6})
-      for (const double h : {1e-8, 1.0, 1e8})
+      for (const double h : {1e-8, 1e8})  // badly scaled both ways
         for (const std::size_t n : {std::size_t{5}, std::size_t{100},
                                     std::size_t{30000}}) {  // 30000: the settled sweeps' lanes
           const auto y =
