@@ -29,7 +29,8 @@
 #define SPLINEKIT_NATIVE_ISA 1
 #else
 #define SPLINEKIT_NATIVE_ISA 0
-#if !defined(SPLINEKIT_NO_DISPATCH) && (defined(__clang__) || __GNUC__ >= 11)
+#if !defined(SPLINEKIT_NO_DISPATCH) && \
+    ((defined(__clang__) && __clang_major__ >= 11) || (!defined(__clang__) && __GNUC__ >= 11))
 #define SPLINEKIT_DISPATCH 1
 #endif
 #endif
