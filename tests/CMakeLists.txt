@@ -18,8 +18,9 @@ set(unit_interp cardinal catmull_rom cubic_lanes cubic_spline cubic_stream fit h
 set(unit_geometry arc_length bounds flatten frames geometry_forms intersect project reparam
                   self_intersect_cusp zero_speed_geometry)
 set(unit_batch batch batch_stores)
-# issues 12 and 19's last edges: interpolants' keys through every evaluation path, elevation
-set(unit_keys interpolant_keys elevation)
+# issues 12 and 19's last edges (interpolants' keys through every evaluation path, elevation)
+# and every ISA level of the dispatched kernels against the baseline (isa.hpp)
+set(unit_keys interpolant_keys elevation isa_dispatch)
 # compile_archetype explicitly instantiates every form for four scalar types (it checks that
 # each member compiles); explicit instantiations may not sit in a wrapping namespace.
 set(unit_archetype compile_archetype)

@@ -18,9 +18,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <splinekit/isa.hpp>
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// Breakpoints and coefficients in the ppoly layout: segment k, power j, coordinate c at
 /// a[(k * order + j) * dim + c], in the local variable s = u - x[k].
@@ -119,4 +124,7 @@ inline void horner(const Real* a, Real s, Real* out, std::size_t order, std::siz
   }
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

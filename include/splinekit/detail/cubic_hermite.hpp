@@ -14,6 +14,7 @@
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
 #include <string_view>
@@ -21,6 +22,10 @@
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// Appends the four Hermite coefficients a_0..a_3 of one column of one segment of width h
 /// (values y0, y1, end slopes s0, s1) to a[0], a[stride], a[2 stride], a[3 stride]. The one
@@ -216,4 +221,7 @@ template <scalar Real>
   return hermite_ppoly(uninit_vector<Real>(x.begin(), x.end()), y, s, cols, method);
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

@@ -21,6 +21,7 @@
 #include <splinekit/detail/tridiagonal.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/parameterization.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
@@ -30,6 +31,10 @@
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 template <scalar Real>
 void require_end_value(const cubic_end<Real>& e, std::size_t cols, std::string_view which) {
@@ -433,4 +438,7 @@ template <scalar Real>
                            tuning);
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The algorithms of uniform_cubic_spline.hpp: evaluation on the grid (span, local variable,
-// the four B-spline weights, the block loops; AVX-512 groups in batch_avx512.hpp) and the
-// solvers for the coefficients (Thomas' algorithm on the rows 1 4 1 with settled pivots,
-// periodic, and the short not-a-knot cases through cubic_spline). Not API.
+// the four B-spline weights, the block loops; AVX2 and AVX-512 groups in batch_avx2.hpp and
+// batch_avx512.hpp) and the solvers for the coefficients (Thomas' algorithm on the rows 1 4 1
+// with settled pivots, periodic, and the short not-a-knot cases through cubic_spline). The
+// block loop and the column solver run at the dispatcher's level (detail/dispatch.hpp).
+// Not API.
 
 #include <algorithm>
 #include <array>
@@ -11,16 +13,23 @@
 #include <cstddef>
 #include <span>
 #include <splinekit/cubic_spline.hpp>
+#include <splinekit/detail/batch_avx2.hpp>
 #include <splinekit/detail/batch_avx512.hpp>
+#include <splinekit/detail/batch_check.hpp>
 #include <splinekit/detail/platform.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/tridiagonal.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/ppoly.hpp>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// Evaluation of a uniform cubic spline: grid start x0_, 1 / h inv_h_, n_ samples, the
 /// coefficients c_ (c_{-1} at c_[0]); a view, made on the fly by the spline's members.
@@ -74,19 +83,75 @@ struct uniform_cubic_eval {
     }
   }
 
-  /// One block of one-column points. Random: prefetch the coefficients `ahead` points on.
-  /// Values of doubles in AVX-512 builds go 8 at a time first (permutes for sorted groups,
-  /// gathers otherwise); the scalar loop takes the rest.
-  template <bool Random>
-  void block(const Real* u, std::size_t cnt, Real* out, unsigned m) const noexcept {
+  /// The m-th derivative at u[begin, end) into out (`cols` values per point; indices into
+  /// both, errors name them), checked block by block against `dom` under `policy`, at the
+  /// active level (the checks and the block loops alike).
+  void range(const Real* u, std::size_t begin, std::size_t end, Real* out, unsigned m,
+             interval<Real> dom, boundary policy, std::size_t cols) const {
+#if defined(SPLINEKIT_DISPATCH)
+    if constexpr (std::is_same_v<Real, double> || std::is_same_v<Real, float>) {
+      switch (active_isa()) {
+        case isa::v4:
+          return range_v4(u, begin, end, out, m, dom, policy, cols);
+        case isa::v3:
+          return range_v3(u, begin, end, out, m, dom, policy, cols);
+        default:
+          break;
+      }
+    }
+#endif
+    range_at<static_cast<isa>(SPLINEKIT_NATIVE_ISA)>(u, begin, end, out, m, dom, policy, cols);
+  }
+#if defined(SPLINEKIT_DISPATCH)
+  SPLINEKIT_KERNEL_V3 void range_v3(const Real* u, std::size_t begin, std::size_t end, Real* out,
+                                    unsigned m, interval<Real> dom, boundary policy,
+                                    std::size_t cols) const {
+    range_at<isa::v3>(u, begin, end, out, m, dom, policy, cols);
+  }
+  SPLINEKIT_KERNEL_V4 void range_v4(const Real* u, std::size_t begin, std::size_t end, Real* out,
+                                    unsigned m, interval<Real> dom, boundary policy,
+                                    std::size_t cols) const {
+    range_at<isa::v4>(u, begin, end, out, m, dom, policy, cols);
+  }
+#endif
+  template <isa L>
+  void range_at(const Real* u, std::size_t begin, std::size_t end, Real* out, unsigned m,
+                interval<Real> dom, boundary policy, std::size_t cols) const {
+    std::array<Real, batch_block> tmp;
+    for (std::size_t i = begin; i < end; i += batch_block) {
+      const std::size_t cnt = std::min(batch_block, end - i);
+      bool sorted = false;
+      const Real* ub = check_block(u + i, cnt, dom, policy, tmp.data(), i, sorted);
+      if (cols == 1)
+        sorted ? block_at<false, L>(ub, cnt, out + i, m) : block_at<true, L>(ub, cnt, out + i, m);
+      else
+        for (std::size_t q = 0; q < cnt; ++q) {
+          std::size_t k;
+          const Real f = local(ub[q], k);
+          for (std::size_t c = 0; c < cols; ++c)
+            out[(i + q) * cols + c] = point(c_ + k * cols + c, cols, f, m);
+        }
+    }
+  }
+
+  /// One block of one-column points at level L (Random: prefetch the coefficients `ahead`
+  /// points on): values of doubles go 8 (v4: permutes for sorted groups, gathers
+  /// otherwise) or 4 (v3: broadcasts for sorted groups in one span, gathers otherwise) at a
+  /// time first; the scalar loop takes the rest.
+  template <bool Random, isa L>
+  void block_at(const Real* u, std::size_t cnt, Real* out, unsigned m) const noexcept {
     constexpr std::size_t ahead = 64;
     const Real* c = c_;
     std::size_t i = 0;
 #if defined(SPLINEKIT_AVX512_KERNELS)
-    if constexpr (std::is_same_v<Real, double>)
+    if constexpr (L == isa::v4 && std::is_same_v<Real, double>)
       if (m == 0) i = uniform_cubic_values8<Random>(*this, c, u, cnt, out);
 #endif
-    // the rest (and every point of derivatives, of other types, of builds without AVX-512)
+#if defined(SPLINEKIT_AVX2_KERNELS)
+    if constexpr (L == isa::v3 && std::is_same_v<Real, double>)
+      if (m == 0) i = uniform_cubic_values4<Random>(*this, c, u, cnt, out);
+#endif
+    // the rest (and every point of derivatives, of other types, of the baseline)
     for (; i < cnt; ++i) {
       if constexpr (Random) {
         if (i + ahead < cnt) {
@@ -148,6 +213,34 @@ struct uniform_cubic_solver {
   // unknowns; its pivots tend to 2 + sqrt(3), so they stop being recomputed once they repeat.
   void build_column(std::span<const Real> y, std::size_t c, const cubic_end<Real>& left,
                     const cubic_end<Real>& right) {
+#if defined(SPLINEKIT_DISPATCH)
+    switch (active_isa()) {
+      case isa::v4:
+        return build_column_v4(y, c, left, right);
+      case isa::v3:
+        return build_column_v3(y, c, left, right);
+      default:
+        break;
+    }
+#endif
+    build_column_at(y, c, left, right);
+  }
+#if defined(SPLINEKIT_DISPATCH)
+  SPLINEKIT_KERNEL_V3 void build_column_v3(std::span<const Real> y, std::size_t c,
+                                           const cubic_end<Real>& left,
+                                           const cubic_end<Real>& right) {
+    build_column_at(y, c, left, right);
+  }
+  SPLINEKIT_KERNEL_V4 void build_column_v4(std::span<const Real> y, std::size_t c,
+                                           const cubic_end<Real>& left,
+                                           const cubic_end<Real>& right) {
+    build_column_at(y, c, left, right);
+  }
+#endif
+  /// build_column compiled for the caller's level (no intrinsics: the settled sweeps'
+  /// interleaved chains vectorize).
+  void build_column_at(std::span<const Real> y, std::size_t c, const cubic_end<Real>& left,
+                       const cubic_end<Real>& right) {
     using K = cubic_end_kind;
     const std::size_t n = n_, C = cols_;
     auto Y = [&](std::size_t k) { return y[k * C + c]; };
@@ -324,4 +417,7 @@ struct uniform_cubic_solver {
   }
 };
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail
