@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: MIT
 """Round trips: SciPy (exact: the same arrays), pickle and copy (exact), JSON (exact: every
-number is written with round-trip precision)."""
+number is written with round-trip precision). The values agree bit for bit everywhere but at
+an interpolant's last key, which the original returns exactly and a copy rebuilt from the
+coefficients to rounding (end_rounding)."""
 
 import copy
 import json
@@ -38,9 +40,29 @@ def curves(x, y):
     yield sk.make_interp_spline(x, np.c_[y, -y], k=1)
 
 
+def end_rounding(a):
+    """How far a curve rebuilt from its coefficients may be off at the last key: an
+    interpolant returns its last key exactly (its end expansion, docs/vocabulary.md), a
+    piecewise polynomial rebuilt from SciPy's arrays, a pickle or JSON evaluates the last piece
+    by Horner's rule there, as SciPy does: rounding of the sum of its terms |c_j| h^j."""
+    if not isinstance(a, sk.PPoly):
+        return 0.0  # B-splines: the clamped end control point is the key, in every copy
+    h = np.diff(a.x)[-1]
+    terms = (np.abs(a.c[:, -1]) * h ** np.arange(a.c.shape[0])[::-1].reshape(
+        (-1,) + (1,) * (a.c.ndim - 2))).sum(axis=0).max()
+    return 8 * np.finfo(float).eps * terms
+
+
+def same_values(a, b, xs):
+    """Bit for bit at every parameter but the last key, within end_rounding there."""
+    va, vb = a(xs), b(xs)
+    np.testing.assert_array_equal(va[:-1], vb[:-1])
+    np.testing.assert_allclose(vb[-1], va[-1], rtol=0, atol=end_rounding(a))
+
+
 def same(a, b, xs):
     assert type(a) is type(b)
-    np.testing.assert_array_equal(a(xs), b(xs))
+    same_values(a, b, xs)
     assert a.extrapolate == b.extrapolate and a.axis == b.axis
 
 
@@ -100,7 +122,7 @@ def test_json_round_trip(d):
     xs = np.linspace(x[0], x[-1], 50)
     for c in curves(x, y):
         back = sk.from_json(c.to_json())
-        np.testing.assert_array_equal(back(xs), c(xs))
+        same_values(c, back, xs)
         doc = json.loads(c.to_json())
         assert doc["version"] == 1
 
