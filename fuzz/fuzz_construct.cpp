@@ -8,6 +8,8 @@
 //   everywhere in the domain and under boundary::clamp;
 // - outside the domain boundary::error throws out_of_domain, and NaN always throws.
 
+#include <cmath>
+#include <limits>
 #include <splinekit/batch.hpp>
 #include <splinekit/bezier.hpp>
 #include <splinekit/bspline.hpp>
@@ -31,10 +33,36 @@ using vec = std::vector<double>;
 
 namespace {
 
+/// Whether a curve's values may exceed the double range inside its domain although its
+/// numbers are finite: a piecewise polynomial whose bound sum_j |a_kj| w_k^j on some segment
+/// (w_k its width) is not finite, e.g. a coefficient of 1e62 on a span of 1e62 at degree 5
+/// (found by fuzz_construct): no finite value is right there. The forms with control points
+/// stay in their convex hull and cannot.
+template <class Curve>
+bool values_may_overflow(const Curve&) {
+  return false;
+}
+bool values_may_overflow(const sk::ppoly<double>& p) {
+  const auto x = p.breakpoints();
+  const std::size_t o = p.order(), d = p.dim();
+  for (std::size_t k = 0; k + 1 < x.size(); ++k) {
+    const double w = x[k + 1] - x[k];
+    for (std::size_t c = 0; c < d; ++c) {
+      double bound = 0, power = 1;
+      for (std::size_t j = 0; j < o; ++j, power *= w)
+        bound += std::fabs(p.coefficient(k, j, c)) * power;
+      if (!(bound <= std::numeric_limits<double>::max())) return true;
+    }
+  }
+  return false;
+}
+
 /// Evaluates c at its ends, inside, one ulp around each end, outside, at NaN and at a fuzzed
 /// parameter, with every policy; checks the contract above.
 template <class Curve>
-void probe(const Curve& c, fuzz::bytes& in, bool moderate) {
+void probe(const Curve& c, fuzz::bytes& in, bool moderate_input) {
+  // values that overflow the double range are no contract violation (values_may_overflow)
+  const bool moderate = moderate_input && !values_may_overflow(c);
   const auto d = c.domain();
   if (!(d.lo < d.hi) && !(d.lo == d.hi)) fuzz::fail("domain is not an interval");
   const double inf = std::numeric_limits<double>::infinity();
@@ -128,10 +156,11 @@ void describe(const Curve& c) {
 
 /// Batch evaluation of a form agrees in finiteness with the plain one.
 template <class Curve>
-void probe_batch(const Curve& c, fuzz::bytes& in, bool moderate) {
+void probe_batch(const Curve& c, fuzz::bytes& in, bool moderate_input) {
   if constexpr (!requires { sk::batch_evaluator<double>(c, 0); })
     return;
   else {
+    const bool moderate = moderate_input && !values_may_overflow(c);
     const auto d = c.domain();
     vec u(8);
     for (auto& x : u) x = d.lo + (static_cast<double>(in.byte()) / 255.0) * (d.hi - d.lo);
