@@ -286,33 +286,6 @@ TEST(uniform_cubic_spline, bad_input_is_named) {
   EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 0); },
               ThrowsMessage<std::exception>(HasSubstr("columns = 0")));
   EXPECT_THAT(
-      [&] { (void)uniform_cubic_spline<double>(std::numeric_limits<double>::infinity(), 1.0, y); },
-      ThrowsMessage<std::exception>(HasSubstr("x0 = inf")));
-  EXPECT_THAT(
-      [&] {
-        (void)uniform_cubic_spline<double>(0.0, 1.0, {0, 1, std::nan(""), 2});
-      },
-      ThrowsMessage<std::exception>(HasSubstr("y[2]")));
-  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, {5.0}); },
-              ThrowsMessage<std::exception>(
-                  HasSubstr("uniform_cubic_spline: 1 sample given; these end conditions need at "
-                            "least 2")));
-  // A duplicate abscissa is named as a duplicate, not as a grid that is "not equally spaced".
-  EXPECT_THAT(
-      [&] {
-        (void)uniform_cubic_spline<double>(std::vector<double>{0, 1, 1, 3}, {0, 1, 2, 3});
-      },
-      ThrowsMessage<std::exception>(HasSubstr("x[1] = 1 and x[2] = 1 (duplicate)")));
-  EXPECT_THAT(
-      [&] {
-        (void)uniform_cubic_spline<double>(std::vector<double>{0, 2, 1, 3}, {0, 1, 2, 3});
-      },
-      ThrowsMessage<std::exception>(HasSubstr("x[1] = 2 and x[2] = 1 (unsorted)")));
-  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 3); },
-              ThrowsMessage<std::exception>(HasSubstr("not a multiple of columns = 3")));
-  EXPECT_THAT([&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 0); },
-              ThrowsMessage<std::exception>(HasSubstr("columns = 0")));
-  EXPECT_THAT(
       [&] { (void)uniform_cubic_spline<double>(0.0, 1.0, y, 1, E::periodic(), E::natural()); },
       ThrowsMessage<std::exception>(HasSubstr("one end only")));
   EXPECT_THAT(
