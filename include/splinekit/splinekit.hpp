@@ -19,6 +19,7 @@
 #include <splinekit/bspline.hpp>
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
+#include <splinekit/surface.hpp>
 #include <splinekit/uniform_cubic_spline.hpp>
 
 // constructors and conversions

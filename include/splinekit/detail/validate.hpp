@@ -151,14 +151,16 @@ template <scalar Real>
 /// it is returned as is (periodic: d.hi maps to d.lo); NaN and infinities throw; outside,
 /// clamp maps to the nearer end, extrapolate returns u, periodic wraps it (wrap_periodic),
 /// error throws out_of_domain naming u and the domain.
+/// `name` is the parameter's name in the message (a surface's "v").
 template <scalar Real>
-[[nodiscard]] Real resolve_parameter(const Real& u, const interval<Real>& d, boundary b) {
+[[nodiscard]] Real resolve_parameter(const Real& u, const interval<Real>& d, boundary b,
+                                     std::string_view name = "u") {
   if (d.lo <= u && u <= d.hi && (u < d.hi || b != boundary::periodic)) return u;
-  if (!is_finite(u)) throw out_of_domain(cat("u = ", u, " is not finite"));
+  if (!is_finite(u)) throw out_of_domain(cat(name, " = ", u, " is not finite"));
   if (b == boundary::periodic) return wrap_periodic(u, d);
   if (b == boundary::clamp) return u < d.lo ? d.lo : d.hi;
   if (b == boundary::extrapolate) return u;
-  throw out_of_domain(cat("u = ", u, " is outside the domain [", d.lo, ", ", d.hi, "]"));
+  throw out_of_domain(cat(name, " = ", u, " is outside the domain [", d.lo, ", ", d.hi, "]"));
 }
 
 /// An output buffer for `points` points of `dim` values: out.size() >= points * dim.
