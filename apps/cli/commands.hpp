@@ -29,6 +29,7 @@ void register_integrate_command(CLI::App& app);
 void register_antiderivative_command(CLI::App& app);
 void register_solve_command(CLI::App& app);
 void register_extrema_command(CLI::App& app);
+void register_surface_command(CLI::App& app);
 
 }  // namespace splinekit::cli
 

@@ -8,106 +8,11 @@
 #include <set>
 
 #include "errors.hpp"
+#include "json_reader.hpp"
 
 namespace splinekit::cli {
 
 namespace {
-
-class reader {
- public:
-  explicit reader(const input& in) : name_(in.name) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw data_error(fmt::format("{}: field '{}': {}", name_, field, what));
-  }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw data_error(fmt::format("{}: {}", name_, what));
-  }
-
-  [[nodiscard]] const json_t& field(const json_t& obj, const char* key) const {
-    if (!obj.contains(key)) fail(fmt::format("missing field '{}'", key));
-    return obj[key];
-  }
-
-  [[nodiscard]] double number(const json_t& v, const std::string& field) const {
-    if (v.is_number()) {
-      const double x = v.get<double>();
-      if (!std::isfinite(x)) fail(field, "the number is not finite");
-      return x;
-    }
-    if (v.is_string()) {  // an exact number written as text, e.g. "1/3"
-      double x = 0;
-      std::string why;
-      const auto s = v.get<std::string>();
-      if (!parse_number(s, x, why)) fail(field, fmt::format("'{}' {}", s, why));
-      return x;
-    }
-    fail(field, fmt::format("expected a number, got {}", v.type_name()));
-  }
-
-  [[nodiscard]] int integer(const json_t& v, const std::string& field) const {
-    if (!v.is_number_integer())
-      fail(field, fmt::format("expected an integer, got {}", describe(v)));
-    const auto x = v.get<long long>();
-    if (x < 0 || x > 1000) fail(field, fmt::format("{} is out of the range 0..1000", x));
-    return static_cast<int>(x);
-  }
-
-  [[nodiscard]] std::vector<double> numbers(const json_t& v, const std::string& field) const {
-    if (!v.is_array())
-      fail(field, fmt::format("expected an array of numbers, got {}", v.type_name()));
-    std::vector<double> out;
-    for (std::size_t i = 0; i < v.size(); ++i)
-      out.push_back(number(v[i], fmt::format("{}[{}]", field, i)));
-    return out;
-  }
-
-  /// Points: [[x, y], ...] or, for 1-D, [x, ...]. Sets dim (or checks it when non-zero).
-  [[nodiscard]] std::vector<double> points(const json_t& v, const std::string& field,
-                                           std::size_t& dim) const {
-    if (!v.is_array())
-      fail(field, fmt::format("expected an array of points, got {}", v.type_name()));
-    if (v.empty()) fail(field, "the list of points is empty");
-    std::vector<double> out;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const std::string item = fmt::format("{}[{}]", field, i);
-      std::size_t d = 1;
-      if (v[i].is_array()) {
-        d = v[i].size();
-        if (d == 0) fail(item, "a point needs at least one coordinate");
-        for (std::size_t c = 0; c < d; ++c)
-          out.push_back(number(v[i][c], fmt::format("{}[{}]", item, c)));
-      } else {
-        out.push_back(number(v[i], item));
-      }
-      if (dim == 0) dim = d;
-      if (d != dim)
-        fail(item, fmt::format("has {} coordinates, but the first point has {}", d, dim));
-    }
-    return out;
-  }
-
-  static std::string describe(const json_t& v) {
-    if (v.is_number()) return fmt::format("the number {}", v.dump());
-    return v.type_name();
-  }
-
-  void check_fields(const json_t& obj, std::initializer_list<const char*> allowed,
-                    const std::string& where) const {
-    const std::set<std::string> ok(allowed.begin(), allowed.end());
-    for (const auto& [key, value] : obj.items()) {
-      (void)value;
-      if (!ok.count(key)) {
-        std::string list;
-        for (const auto* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(fmt::format("unknown field '{}'{} (allowed: {})", key, where, list));
-      }
-    }
-  }
-
- private:
-  std::string name_;
-};
 
 curve read_bezier_segments(const reader& r, const json_t& segs, std::size_t& dim) {
   if (!segs.is_array() || segs.empty())
@@ -177,20 +82,6 @@ curve read_bezier_segments(const reader& r, const json_t& segs, std::size_t& dim
   return bspline<double>(degree, std::move(knots), std::move(cp), dim);
 }
 
-json_t points_json(std::span<const double> flat, std::size_t dim) {
-  json_t a = json_t::array();
-  for (std::size_t i = 0; i < flat.size() / dim; ++i) {
-    if (dim == 1) {
-      a.push_back(json_number(flat[i]));
-      continue;
-    }
-    json_t p = json_t::array();
-    for (std::size_t c = 0; c < dim; ++c) p.push_back(json_number(flat[i * dim + c]));
-    a.push_back(std::move(p));
-  }
-  return a;
-}
-
 void dump_value(std::string& out, const json_t& v, int indent) {
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   const std::string pad2(static_cast<std::size_t>(indent + 2), ' ');
@@ -226,27 +117,47 @@ void dump_value(std::string& out, const json_t& v, int indent) {
 
 }  // namespace
 
-document read_document(const input& in) {
-  const reader r(in);
-  json_t j;
+json_t points_json(std::span<const double> flat, std::size_t dim) {
+  json_t a = json_t::array();
+  for (std::size_t i = 0; i < flat.size() / dim; ++i) {
+    if (dim == 1) {
+      a.push_back(json_number(flat[i]));
+      continue;
+    }
+    json_t p = json_t::array();
+    for (std::size_t c = 0; c < dim; ++c) p.push_back(json_number(flat[i * dim + c]));
+    a.push_back(std::move(p));
+  }
+  return a;
+}
+
+std::string reader::document_type(const json_t& j, const char* what, int version) const {
+  if (!j.is_object()) fail(fmt::format("expected {} (a JSON object), got {}", what, j.type_name()));
+  if (j.contains("version")) {
+    const json_t& v = j["version"];
+    if (!v.is_number_integer() || v.get<long long>() != version)
+      fail("version",
+           fmt::format("unsupported version {} (this tool reads version {})", v.dump(), version));
+  }
+  const json_t& type = field(j, "type");
+  if (!type.is_string()) fail("type", fmt::format("expected a string, got {}", type.type_name()));
+  return type.get<std::string>();
+}
+
+json_t parse_json(const reader& r, const input& in) {
   try {
-    j = json_t::parse(in.text);
+    return json_t::parse(in.text);
   } catch (const json_t::exception& e) {
     const std::string what = e.what();
     const auto p = what.find("] ");
     r.fail("invalid JSON: " + (p == std::string::npos ? what : what.substr(p + 2)));
   }
-  if (!j.is_object())
-    r.fail(fmt::format("expected a spline document (a JSON object), got {}", j.type_name()));
-  if (j.contains("version")) {
-    const json_t& v = j["version"];
-    if (!v.is_number_integer() || v.get<long long>() != document_version)
-      r.fail("version", fmt::format("unsupported version {} (this tool reads version {})", v.dump(),
-                                    document_version));
-  }
-  const json_t& type = r.field(j, "type");
-  if (!type.is_string()) r.fail("type", fmt::format("expected a string, got {}", type.type_name()));
-  const auto t = type.get<std::string>();
+}
+
+document read_document(const input& in) {
+  const reader r(in);
+  const json_t j = parse_json(r, in);
+  const auto t = r.document_type(j, "a spline document", document_version);
   document doc{bezier<double>({0.0}, 1), nullptr};
   if (j.contains("meta")) {
     if (!j["meta"].is_object())

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// splinekit surface: the group of surface subcommands (surface_commands.hpp), and what they
+// share.
+
+#include <fmt/format.h>
+
+#include <string_view>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "surface_commands.hpp"
+
+namespace splinekit::cli {
+
+surface_document load_surface_document(const std::string& path) {
+  return read_surface_document(read_input(path));
+}
+
+std::vector<std::array<double, 2>> parse_parameter_pairs(const std::string& text,
+                                                         const std::string& option) {
+  std::vector<std::array<double, 2>> out;
+  if (!text.empty() && text.front() == '@') {
+    const input in = read_input(text.substr(1));
+    if (looks_like_json(in.text)) {
+      const json_t j = json_t::parse(in.text, nullptr, false);
+      if (j.is_discarded() || !j.is_array())
+        throw data_error(in.name + ": expected a JSON array of [u, v] pairs");
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        if (!j[i].is_array() || j[i].size() != 2 || !j[i][0].is_number() || !j[i][1].is_number())
+          throw data_error(
+              fmt::format("{}: item [{}] is not a pair [u, v] of numbers", in.name, i));
+        const std::array<double, 2> p{j[i][0].get<double>(), j[i][1].get<double>()};
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+          throw data_error(fmt::format("{}: item [{}] is not finite", in.name, i));
+        out.push_back(p);
+      }
+      return out;
+    }
+    std::string joined;  // CSV rows "u,v": the same syntax as the option, one pair per line
+    std::size_t line = 0;
+    for (const auto row : split(in.text, '\n')) {
+      ++line;
+      std::string_view r = row;
+      while (!r.empty() && (r.back() == '\r' || r.back() == ' ')) r.remove_suffix(1);
+      if (r.empty() || r.front() == '#') continue;
+      const auto v = parse_option_list<double>(r, fmt::format("{} line {}", in.name, line));
+      if (v.size() != 2)
+        throw data_error(
+            fmt::format("{} line {}: expected \"u,v\", got {} values", in.name, line, v.size()));
+      out.push_back({v[0], v[1]});
+    }
+    if (out.empty()) throw data_error(in.name + ": no parameter pairs");
+    return out;
+  }
+  std::size_t i = 0;
+  for (const auto item : split(text, ';')) {
+    const auto v = parse_option_list<double>(item, fmt::format("{} item {}", option, i));
+    if (v.size() != 2)
+      throw usage_error(fmt::format("{} item {} '{}': expected \"u,v\"", option, i, item));
+    out.push_back({v[0], v[1]});
+    ++i;
+  }
+  return out;
+}
+
+std::array<interval<double>, 2> surface_domain(const surface& s) {
+  return std::visit(
+      [](const auto& f) {
+        return std::array<interval<double>, 2>{f.domain_u(), f.domain_v()};
+      },
+      s);
+}
+
+void register_surface_command(CLI::App& app) {
+  auto* sub = app.add_subcommand("surface", "B-spline and NURBS surfaces (docs/surfaces.md)");
+  sub->require_subcommand(1);
+  register_surface_eval_command(*sub);
+}
+
+}  // namespace splinekit::cli
