@@ -19,6 +19,7 @@
 #include <splinekit/detail/interpolate_cubic.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/knots.hpp>
 #include <splinekit/parameterization.hpp>
 #include <splinekit/scalar.hpp>
@@ -190,26 +191,34 @@ template <scalar Real>
     throw invalid_input(detail::cat("x spans [", x.front(), ", ", x.back(),
                                     "], outside the knots' domain [", dom.lo, ", ", dom.hi, "]"));
 
+  // The cubic solvers below (W5) run compiled for the CPU's level (dispatch.hpp: isa_invoke;
+  // the same bits at every level).
   if constexpr (std::floating_point<Real>) {
     if (solver == interpolation_solver::any && degree == 3 && ns + ne == 0) {
       std::vector<Real> cp;
       if (is_not_a_knot_cubic(knots, x)) {
-        const bool done = dim == 3   ? interpolate_cubic_not_a_knot<Real, 3>(knots, x, y, dim, cp)
-                          : dim == 2 ? interpolate_cubic_not_a_knot<Real, 2>(knots, x, y, dim, cp)
-                          : dim == 1 ? interpolate_cubic_not_a_knot<Real, 1>(knots, x, y, dim, cp)
-                                     : interpolate_cubic_not_a_knot<Real>(knots, x, y, dim, cp);
+        const bool done = isa_invoke([&] {
+          return dim == 3   ? interpolate_cubic_not_a_knot<Real, 3>(knots, x, y, dim, cp)
+                 : dim == 2 ? interpolate_cubic_not_a_knot<Real, 2>(knots, x, y, dim, cp)
+                 : dim == 1 ? interpolate_cubic_not_a_knot<Real, 1>(knots, x, y, dim, cp)
+                            : interpolate_cubic_not_a_knot<Real>(knots, x, y, dim, cp);
+        });
         if (done) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
       }
       // Any other cubic knots: banded elimination without pivoting (totally positive).
-      const bool banded = dim == 3   ? interpolate_cubic_banded<Real, 3>(knots, x, y, cp)
-                          : dim == 2 ? interpolate_cubic_banded<Real, 2>(knots, x, y, cp)
-                          : dim == 1 ? interpolate_cubic_banded<Real, 1>(knots, x, y, cp)
-                                     : false;
+      const bool banded = isa_invoke([&] {
+        return dim == 3   ? interpolate_cubic_banded<Real, 3>(knots, x, y, cp)
+               : dim == 2 ? interpolate_cubic_banded<Real, 2>(knots, x, y, cp)
+               : dim == 1 ? interpolate_cubic_banded<Real, 1>(knots, x, y, cp)
+                          : false;
+      });
       if (banded) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
-      const bool done = dim == 3   ? interpolate_cubic_values<Real, 3>(knots, x, y, dim, cp)
-                        : dim == 2 ? interpolate_cubic_values<Real, 2>(knots, x, y, dim, cp)
-                        : dim == 1 ? interpolate_cubic_values<Real, 1>(knots, x, y, dim, cp)
-                                   : interpolate_cubic_values<Real>(knots, x, y, dim, cp);
+      const bool done = isa_invoke([&] {
+        return dim == 3   ? interpolate_cubic_values<Real, 3>(knots, x, y, dim, cp)
+               : dim == 2 ? interpolate_cubic_values<Real, 2>(knots, x, y, dim, cp)
+               : dim == 1 ? interpolate_cubic_values<Real, 1>(knots, x, y, dim, cp)
+                          : interpolate_cubic_values<Real>(knots, x, y, dim, cp);
+      });
       if (done) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
     }
     if (solver == interpolation_solver::any && degree == 3 && ns == 1 && ne == 1 &&
@@ -218,14 +227,16 @@ template <scalar Real>
       const auto& s0 = options.start[0];
       const auto& s1 = options.end[0];
       const std::span<const Real> v0(s0.value), v1(s1.value);
-      const bool done =
-          dim == 3
-              ? interpolate_cubic_ends<Real, 3>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp)
-          : dim == 2
-              ? interpolate_cubic_ends<Real, 2>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp)
-          : dim == 1
-              ? interpolate_cubic_ends<Real, 1>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp)
-              : interpolate_cubic_ends<Real>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp);
+      const bool done = isa_invoke([&] {
+        return dim == 3 ? interpolate_cubic_ends<Real, 3>(knots, x, y, dim, s0.order, v0, s1.order,
+                                                          v1, cp)
+               : dim == 2 ? interpolate_cubic_ends<Real, 2>(knots, x, y, dim, s0.order, v0,
+                                                            s1.order, v1, cp)
+               : dim == 1
+                   ? interpolate_cubic_ends<Real, 1>(knots, x, y, dim, s0.order, v0, s1.order, v1,
+                                                     cp)
+                   : interpolate_cubic_ends<Real>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp);
+      });
       if (done) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
     }
   } else {
@@ -248,8 +259,16 @@ template <scalar Real>
 
   std::vector<std::size_t> first(m);
   std::size_t kl = 0, ku = 0;
+  // The rows' abscissas never decrease: each span is found by walking on from the previous
+  // one, which gives find_span's span (the first knot above u, minus one; the last span at
+  // and beyond its end) without a binary search per row (a third of a k = 5 build).
+  const auto t = knots.values();
+  const std::size_t last_span = knots.find_span(t.back());
+  std::size_t span = knots.find_span(x[rows[0].point]);
   for (std::size_t i = 0; i < m; ++i) {
-    first[i] = knots.find_span(x[rows[i].point]) - p;
+    const Real& u = x[rows[i].point];
+    while (span < last_span && !(u < t[span + 1])) ++span;
+    first[i] = span - p;
     kl = std::max(kl, i > first[i] ? i - first[i] : 0);
     ku = std::max(ku, first[i] + p > i ? first[i] + p - i : 0);
   }

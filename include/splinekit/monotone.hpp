@@ -112,34 +112,50 @@ template <scalar Real>
   detail::uninit_vector<Real> d(np * cols);  // every slope is assigned below
   detail::uninit_vector<Real> m(n);          // one column's chord slopes
   const Real two(2);
-  for (std::size_t c = 0; c < cols; ++c) {
+  // The chord slopes and interior slopes of column c; floating point: compiled for the CPU's
+  // level (detail::isa_invoke, the same bits at every level).
+  const auto interior = [&, xs = x.data(), ys = y.data(), ms = m.data(),
+                         ds = d.data()](std::size_t c) {
     for (std::size_t k = 0; k < n; ++k)
-      m[k] = (y[(k + 1) * cols + c] - y[k * cols + c]) / (x[k + 1] - x[k]);
-    if (n == 1) {
-      d[c] = d[cols + c] = m[0];
-      continue;
-    }
+      ms[k] = (ys[(k + 1) * cols + c] - ys[k * cols + c]) / (xs[k + 1] - xs[k]);
     // The interior slope is the weighted harmonic mean of its chords' slopes when they have
     // one strict sign, else 0. In floating point both are computed and one selected, so the
     // loop has no branch and vectorizes (a division by a zero slope gives an unused inf); an
     // exact Real divides only when the mean is taken.
     for (std::size_t i = 1; i < n; ++i) {
-      const Real m0 = m[i - 1], m1 = m[i];
-      const Real h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
-      const bool same = (m0 > Real(0) && m1 > Real(0)) || (m0 < Real(0) && m1 < Real(0));
+      const Real m0 = ms[i - 1], m1 = ms[i];
+      const Real h0 = xs[i] - xs[i - 1], h1 = xs[i + 1] - xs[i];
       const Real w1 = two * h1 + h0, w2 = h1 + two * h0;
       if constexpr (std::floating_point<Real>) {
+        // flags as wide as Real, bitwise: the loop vectorizes (cubic_hermite.hpp)
+        using flag = detail::hermite_flag<Real>;
+        const flag same = (static_cast<flag>(m0 > Real(0)) & static_cast<flag>(m1 > Real(0))) |
+                          (static_cast<flag>(m0 < Real(0)) & static_cast<flag>(m1 < Real(0)));
         const Real mean = (w1 + w2) / (w1 / m0 + w2 / m1);
-        d[i * cols + c] = same ? mean : Real(0);
+        ds[i * cols + c] = same != 0 ? mean : Real(0);
       } else {
-        d[i * cols + c] = same ? Real((w1 + w2) / (w1 / m0 + w2 / m1)) : Real(0);
+        const bool same = (m0 > Real(0) && m1 > Real(0)) || (m0 < Real(0) && m1 < Real(0));
+        ds[i * cols + c] = same ? Real((w1 + w2) / (w1 / m0 + w2 / m1)) : Real(0);
       }
     }
+  };
+  for (std::size_t c = 0; c < cols; ++c) {
+    if (n == 1) {
+      d[c] = d[cols + c] = (y[cols + c] - y[c]) / (x[1] - x[0]);
+      m[0] = d[c];
+      continue;
+    }
+    if constexpr (std::floating_point<Real>)
+      detail::isa_invoke([&]() noexcept { interior(c); });
+    else
+      interior(c);
     const auto h = [&](std::size_t k) { return x[k + 1] - x[k]; };
     d[c] = detail::pchip_end_slope(h(0), h(1), m[0], m[1]);
     d[n * cols + c] = detail::pchip_end_slope(h(n - 1), h(n - 2), m[n - 1], m[n - 2]);
   }
-  return detail::hermite_ppoly(x, y, std::span<const Real>(d), cols, "pchip");
+  // one column: m holds every chord slope, which hermite_ppoly then need not divide again
+  return detail::hermite_ppoly(x, y, std::span<const Real>(d), cols, "pchip",
+                               cols == 1 ? std::span<const Real>(m) : std::span<const Real>());
 }
 template <scalar Real>
 [[nodiscard]] ppoly<Real> pchip(const std::vector<Real>& x, const std::vector<Real>& y,

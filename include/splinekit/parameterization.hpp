@@ -13,6 +13,7 @@
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/scalar.hpp>
 #include <vector>
 
@@ -94,10 +95,13 @@ template <scalar Real>
   if constexpr (std::floating_point<Real>) {
     if (kind != parameterization::uniform) {
       std::vector<Real> u;
-      const bool done = dim == 3   ? detail::chord_parameters<Real, 3>(points, dim, kind, u)
-                        : dim == 2 ? detail::chord_parameters<Real, 2>(points, dim, kind, u)
-                        : dim == 1 ? detail::chord_parameters<Real, 1>(points, dim, kind, u)
-                                   : detail::chord_parameters<Real>(points, dim, kind, u);
+      // compiled for the CPU's level (dispatch.hpp: isa_invoke; the same bits)
+      const bool done = detail::isa_invoke([&] {
+        return dim == 3   ? detail::chord_parameters<Real, 3>(points, dim, kind, u)
+               : dim == 2 ? detail::chord_parameters<Real, 2>(points, dim, kind, u)
+               : dim == 1 ? detail::chord_parameters<Real, 1>(points, dim, kind, u)
+                          : detail::chord_parameters<Real>(points, dim, kind, u);
+      });
       if (done) return u;
     }
   }

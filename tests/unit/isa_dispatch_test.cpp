@@ -5,7 +5,10 @@
 // and the cubic splines evaluate through; B-splines, NURBS; uniform cubic values and
 // derivatives), sorted and random parameters, far from the origin
 // and badly scaled; the lane construction of long cubic splines (every end condition, 1 and
-// 3 columns, float and double) and the uniform cubic solver. Tolerance: none, the dispatched
+// 3 columns, float and double) and the uniform cubic solver; PCHIP, Akima and makima (and
+// K8's underflow error: the same message); B-spline interpolation of degrees 1-7 (the banded
+// LU), W5's cubic solvers and parameters, periodic cubic splines (the cyclic tridiagonal
+// solve). Tolerance: none, the dispatched
 // kernels do not contract multiply-adds, so each level must round as the baseline does. A
 // level the CPU lacks is skipped (GTEST_SKIP), as is everything in a build whose flags fix
 // the level (-march=native: no dispatch, isa_supported(baseline) is false).
@@ -20,7 +23,9 @@
 #include <splinekit/bspline.hpp>
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/interpolate.hpp>
 #include <splinekit/isa.hpp>
+#include <splinekit/monotone.hpp>
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/uniform_cubic_spline.hpp>
@@ -294,6 +299,190 @@ void check_cubic_construction(isa level) {
 TEST_P(isa_levels, CubicConstructionGivesTheBaselineBits) {
   check_cubic_construction<double>(GetParam());
   if (!HasFailure() && !IsSkipped()) check_cubic_construction<float>(GetParam());
+}
+
+// A constructor's coefficients, or the bytes of its error's message (kind and text), so
+// that a level must also throw where the baseline throws, with the same words.
+template <class Real, class F>
+std::vector<Real> coefficients_or_message(F&& build) {
+  try {
+    return build();
+  } catch (const splinekit::numerical_error& e) {
+    const std::string m = std::string("numerical_error: ") + e.what();
+    return std::vector<Real>(m.begin(), m.end());
+  } catch (const splinekit::invalid_input& e) {
+    const std::string m = std::string("invalid_input: ") + e.what();
+    return std::vector<Real>(m.begin(), m.end());
+  }
+}
+
+// Monotone data with flat runs, sign changes and repeated values (PCHIP's zero slopes), or
+// plain random values: y scaled by `ys`.
+template <class Real>
+std::vector<Real> shaped_values(std::size_t n, unsigned seed, Real ys, bool flats) {
+  auto y = random_values<Real>(n, seed, Real(-1), Real(1));
+  if (flats)
+    for (std::size_t i = 0; i < n; ++i)
+      if (i % 7 < 3 && i > 0) y[i] = y[i - 1];
+  for (auto& v : y) v *= ys;
+  return y;
+}
+
+// PCHIP, Akima and makima: the slope and Hermite passes (monotone.hpp, cubic_hermite.hpp)
+// are dispatched; 2, 3 and 5001 points (the vector loops' remainders), 1 and 3 columns,
+// offsets 0 and 1e6, spans 1e-8 .. 1e8 and values 1e-8 .. 1e8, and spans so wide for their
+// values (1e200 wide, values 1e-300) that K8's underflow error is raised.
+template <class Real>
+void check_monotone_construction(isa level) {
+  const bool dbl = std::is_same_v<Real, double>;
+  unsigned seed = 700;
+  struct scale {
+    Real off, xs, ys;
+  };
+  std::vector<scale> scales = {{Real(0), Real(1), Real(1)},
+                               {Real(1e6), Real(1), Real(1e8)},
+                               {Real(0), dbl ? Real(1e-8) : Real(1e-3), Real(1e-8)},
+                               {Real(0), Real(1e8), Real(1)}};
+  if (dbl) scales.push_back({Real(0), Real(1e200), Real(1e-300)});  // K8: throws
+  for (const std::size_t n : {std::size_t{2}, std::size_t{3}, std::size_t{5001}})
+    for (const std::size_t cols : {std::size_t{1}, std::size_t{3}})
+      for (const auto& sc : scales)
+        for (const bool flats : {false, true})
+          for (int method = 0; method < 3; ++method) {
+            ++seed;
+            // spans of at least 1000 ulps of the offset (float at 1e6)
+            const Real w =
+                std::max(sc.xs, sc.off * Real(1000) * std::numeric_limits<Real>::epsilon());
+            const auto x = breakpoints<Real>(n - 1, sc.off, w, false, seed);
+            const auto y = shaped_values<Real>(n * cols, seed + 1, sc.ys, flats);
+            const std::span<const Real> xs(x), ys(y);
+            expect_level_matches_baseline(
+                level,
+                [&] {
+                  return coefficients_or_message<Real>([&] {
+                    const auto p = method == 0   ? splinekit::pchip(xs, ys, cols)
+                                   : method == 1 ? splinekit::akima(xs, ys, cols)
+                                                 : splinekit::makima(xs, ys, cols);
+                    const auto c = p.coefficients();
+                    std::vector<Real> r(c.begin(), c.end());
+                    const auto last = p(x.back());  // the pinned last key
+                    r.insert(r.end(), last.begin(), last.end());
+                    return r;
+                  });
+                },
+                std::string(method == 0   ? "pchip"
+                            : method == 1 ? "akima"
+                                          : "makima") +
+                    " n " + std::to_string(n) + " cols " + std::to_string(cols) + " x scale " +
+                    std::to_string(sc.xs) + (flats ? " flats" : ""));
+            if (::testing::Test::HasFailure() || ::testing::Test::IsSkipped()) return;
+          }
+}
+
+TEST_P(isa_levels, MonotoneConstructionGivesTheBaselineBits) {
+  check_monotone_construction<double>(GetParam());
+  if (!HasFailure() && !IsSkipped()) check_monotone_construction<float>(GetParam());
+}
+
+// B-spline interpolation: the banded LU (degrees 1-7, end derivatives), the cubic solvers of
+// W5 (not-a-knot, averaging knots, natural ends) and the chord and centripetal
+// parameters, the cyclic tridiagonal solve of periodic cubic splines; 1 and 3 dimensions,
+// offsets 0 and 1e6, spacing 1e-8 .. 1e8.
+template <class Real>
+void check_interpolation(isa level) {
+  using splinekit::knot_placement;
+  using splinekit::parameterization;
+  const bool dbl = std::is_same_v<Real, double>;
+  unsigned seed = 900;
+  for (const std::size_t dim : {std::size_t{1}, std::size_t{3}})
+    for (const Real off : {Real(0), Real(1e6)})
+      for (const Real xs : {Real(1), dbl ? Real(1e-8) : Real(1e-3), Real(1e8)})
+        for (int degree = 1; degree <= 7; ++degree)
+          for (int variant = 0; variant < 3; ++variant) {
+            ++seed;
+            const std::size_t n = 1500 + seed % 7;
+            const Real w = std::max(xs, off * Real(1000) * std::numeric_limits<Real>::epsilon());
+            const auto x = breakpoints<Real>(n - 1, off, w, false, seed);
+            const auto y = random_values<Real>(n * dim, seed + 1, Real(-1), Real(1));
+            splinekit::interpolation_options<Real> o;
+            o.degree = degree;
+            o.placement = variant == 1 ? knot_placement::averaging : knot_placement::scipy;
+            if (variant == 2 && degree >= 2) {  // derivatives at both ends
+              o.start = {{1, std::vector<Real>(dim, Real(0.5))}};
+              o.end = {{2, std::vector<Real>(dim, Real(-0.25))}};
+              if (degree >= 5) o.end.push_back({1, std::vector<Real>(dim, Real(0.125))});
+            }
+            expect_level_matches_baseline(
+                level,
+                [&] {
+                  return coefficients_or_message<Real>([&] {
+                    const auto b = splinekit::interpolate(std::span<const Real>(x),
+                                                          std::span<const Real>(y), dim, o);
+                    const auto c = b.control_points();
+                    return std::vector<Real>(c.begin(), c.end());
+                  });
+                },
+                "interpolate degree " + std::to_string(degree) + " dim " + std::to_string(dim) +
+                    " variant " + std::to_string(variant) + " x scale " + std::to_string(xs));
+            if (::testing::Test::HasFailure() || ::testing::Test::IsSkipped()) return;
+          }
+  // W5's three cases through interpolate_curve, points far from the origin and badly scaled
+  for (const Real off : {Real(0), Real(1e6)})
+    for (const Real ps : {Real(1), dbl ? Real(1e-6) : Real(1e-2), Real(1e8)})
+      for (int variant = 0; variant < 4; ++variant) {
+        ++seed;
+        auto p = random_values<Real>(3 * 2003, seed, Real(-1), Real(1));
+        for (auto& v : p) v = off + ps * v;
+        splinekit::interpolation_options<Real> o;
+        auto kind = parameterization::chord_length;
+        if (variant == 0) o.placement = knot_placement::scipy;
+        if (variant == 1) o.placement = knot_placement::averaging;
+        if (variant == 2) {
+          kind = parameterization::uniform;
+          o.placement = knot_placement::scipy;
+          o.start = {{2, std::vector<Real>(3, Real(0))}};
+          o.end = {{2, std::vector<Real>(3, Real(0))}};
+        }
+        if (variant == 3) kind = parameterization::centripetal;
+        expect_level_matches_baseline(
+            level,
+            [&] {
+              return coefficients_or_message<Real>([&] {
+                const auto b = splinekit::interpolate_curve(std::span<const Real>(p), 3, kind, o);
+                const auto c = b.control_points();
+                std::vector<Real> r(c.begin(), c.end());
+                const auto t = b.knots().values();
+                r.insert(r.end(), t.begin(), t.end());
+                return r;
+              });
+            },
+            "interpolate_curve variant " + std::to_string(variant) + " scale " +
+                std::to_string(ps));
+        if (::testing::Test::HasFailure() || ::testing::Test::IsSkipped()) return;
+      }
+  // periodic cubic splines: the cyclic tridiagonal solve
+  for (const std::size_t cols : {std::size_t{1}, std::size_t{3}}) {
+    ++seed;
+    const auto x = breakpoints<Real>(3000, Real(1e6), Real(0.5), false, seed);
+    auto y = random_values<Real>(x.size() * cols, seed + 1, Real(-1), Real(1));
+    for (std::size_t c = 0; c < cols; ++c) y[(x.size() - 1) * cols + c] = y[c];
+    const auto e = splinekit::cubic_end<Real>::periodic();
+    expect_level_matches_baseline(
+        level,
+        [&] {
+          const auto s = splinekit::cubic_spline(std::span<const Real>(x), std::span<const Real>(y),
+                                                 cols, e, e);
+          const auto c = s.coefficients();
+          return std::vector<Real>(c.begin(), c.end());
+        },
+        "periodic cubic_spline cols " + std::to_string(cols));
+    if (::testing::Test::HasFailure() || ::testing::Test::IsSkipped()) return;
+  }
+}
+
+TEST_P(isa_levels, InterpolationGivesTheBaselineBits) {
+  check_interpolation<double>(GetParam());
+  if (!HasFailure() && !IsSkipped()) check_interpolation<float>(GetParam());
 }
 
 TEST(isa, NamesLevelsAndRefusesWhatIsMissing) {

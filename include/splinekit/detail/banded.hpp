@@ -13,6 +13,7 @@
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/scalar.hpp>
 #include <string_view>
 #include <utility>
@@ -64,9 +65,10 @@ class banded_matrix {
 /// dominate the pivot choice). A is destroyed.
 /// @throws numerical_error  if a row is zero or a pivot falls below pivot_tolerance: the
 ///         message names the column, the pivot and the tolerance; `what` names the system.
+/// banded_lu_solve compiled for the caller's level.
 template <scalar Real>
-void banded_lu_solve(banded_matrix<Real>& a, std::span<Real> b, std::size_t cols,
-                     std::string_view what) {
+void banded_lu_solve_at(banded_matrix<Real>& a, std::span<Real> b, std::size_t cols,
+                        std::string_view what) {
   const std::size_t n = a.size(), kl = a.lower(), ku = a.upper();
   for (std::size_t i = 0; i < n; ++i) {
     Real scale(0);
@@ -111,6 +113,17 @@ void banded_lu_solve(banded_matrix<Real>& a, std::span<Real> b, std::size_t cols
       b[k * cols + c] = s / a.at(k, k);
     }
   }
+}
+
+/// Floating point: compiled for the CPU's level (dispatch.hpp: isa_invoke; the same operations
+/// in the same order, no contraction, so the same bits at every level).
+template <scalar Real>
+void banded_lu_solve(banded_matrix<Real>& a, std::span<Real> b, std::size_t cols,
+                     std::string_view what) {
+  if constexpr (std::floating_point<Real>)
+    isa_invoke([&] { banded_lu_solve_at(a, b, cols, what); });
+  else
+    banded_lu_solve_at(a, b, cols, what);
 }
 
 /// A symmetric n x n band matrix with `band` subdiagonals, lower triangle stored row by row:

@@ -165,49 +165,118 @@ template <scalar Real>
   return ppoly<Real>(std::move(x), std::move(coef), 4, cols);
 }
 
+/// Whether the product form of a Hermite segment (hermite_segment_by_products with rh = 1/h)
+/// may have met K8's underflow (hermite_underflows) or a non-finite coefficient; false
+/// guarantees neither (floating point; exact types: false). A superset of hermite_underflows
+/// without its three divisions: a quotient num / h (|h| > 1) that leaves the normal range has
+/// a product num * rh below 2^-1000 (the two differ by a few ulps while normal, and the
+/// margin 2^22 over the smallest normal number covers that), so every segment that
+/// hermite_underflows would flag is flagged here; hermite_ppoly's second pass then decides
+/// exactly. Bitwise, no branch: the loop over it vectorizes.
+template <scalar Real>
+using hermite_flag = std::conditional_t<sizeof(Real) == 8, std::uint64_t, std::uint32_t>;
+/// (The flag is as wide as Real: a 32-bit flag beside 64-bit compares keeps GCC from
+/// vectorizing the loop's reduction, "reduc op not supported by target".)
+template <scalar Real>
+[[nodiscard]] inline hermite_flag<Real> hermite_product_suspect(const Real& rh, const Real& slope,
+                                                                const Real& s0, const Real& s1) {
+  using flag = hermite_flag<Real>;
+  if constexpr (std::floating_point<Real>) {
+    const Real tiny = Real(0x1p-1000), big = std::numeric_limits<Real>::max();
+    const auto mag = [](const Real& v) { return v < Real(0) ? -v : v; };
+    const auto lost = [&](const Real& num, const Real& p) {  // num != 0, |p| < 2^-1000
+      return static_cast<flag>(num != Real(0)) & static_cast<flag>(mag(p) < tiny);
+    };
+    // the same operations as hermite_segment_by_products (a_2 = q rh - t, a_3 = t rh)
+    const Real tn = s0 + s1 - slope - slope, t = tn * rh, q = slope - s0;
+    const Real a2 = q * rh - t, a3 = t * rh;
+    // !(|v| <= max) is true for an infinity and for NaN
+    const flag nonfinite = static_cast<flag>(!(mag(s0) <= big)) |
+                           static_cast<flag>(!(mag(a2) <= big)) |
+                           static_cast<flag>(!(mag(a3) <= big));
+    const Real mrh = mag(rh), mslope = mag(slope);
+    const flag unusable = static_cast<flag>(!(mrh >= std::numeric_limits<Real>::min())) |
+                          static_cast<flag>(!(mrh <= big));  // !hermite_reciprocal_usable
+    const flag subnormal_slope = static_cast<flag>(mslope < std::numeric_limits<Real>::min()) &
+                                 static_cast<flag>(slope != Real(0));
+    return unusable | nonfinite | subnormal_slope | lost(tn, t) | lost(q, Real(q * rh)) |
+           lost(t, Real(t * rh));
+  } else {
+    (void)rh, (void)slope, (void)s0, (void)s1;
+    return flag(0);
+  }
+}
+
 /// The piecewise cubic Hermite interpolant of (x_i, y_i) with slopes s_i (both point-major,
 /// `cols` values per point), taking the breakpoints by value (moved in, not copied, when the
-/// caller owns them). Inputs already validated. Exact for exact Real. O(n cols) time.
+/// caller owns them). Inputs already validated (x finite and strictly increasing, at least 2
+/// points, y finite). `chord`, when not empty, holds the n chord slopes (y_{k+1} - y_k) /
+/// (x_{k+1} - x_k) of a single column (cols == 1), computed exactly so: they are not divided
+/// again. Exact for exact Real. O(n cols) time.
 ///
-/// One pass without a branch writes every segment by products with 1/h and gathers two
-/// flags: a reciprocal that is not a normal number (a span below ~1e-308 or above ~1e308)
-/// and a coefficient that underflowed (K8). Only when a flag is up does a second pass redo
-/// those segments by division and throw at the first that underflows; the result is the one
-/// of deciding per segment (the same bits), at a third of the time at 10^6 points.
+/// One pass without a branch writes every segment by products with 1/h and gathers one
+/// flag (hermite_product_suspect): a reciprocal that is not a normal number (a span below
+/// ~1e-308 or above ~1e308), a coefficient that may have underflowed (K8) or is not finite.
+/// Only when the flag is up does a second pass redo those segments by division, throw at
+/// the first that underflows, and check every coefficient (checked_hermite_ppoly); the
+/// result is the one of deciding per segment (the same bits). Without the flag the ppoly is
+/// built unchecked: the caller's checks and the pass's flag are every guarantee the checked
+/// constructor would test again (three more passes over x and the coefficients).
 template <scalar Real>
 [[nodiscard]] ppoly<Real> hermite_ppoly(uninit_vector<Real> x, std::span<const Real> y,
                                         std::span<const Real> s, std::size_t cols,
-                                        std::string_view method) {
+                                        std::string_view method, std::span<const Real> chord = {}) {
   const std::size_t n = x.size() - 1, seg = 4 * cols;
   uninit_vector<Real> coef(n * seg);  // every value written below
   Real* const a = coef.data();
-  const auto fast = [&](std::size_t k, std::size_t c) -> bool {
-    const Real h = x[k + 1] - x[k], rh = Real(1) / h;
-    const Real y0 = y[k * cols + c], s0 = s[k * cols + c], s1 = s[(k + 1) * cols + c];
-    const Real slope = (y[(k + 1) * cols + c] - y0) / h;
-    hermite_segment_by_products(rh, y0, slope, s0, s1, a + k * seg + c, cols);
-    return static_cast<bool>(static_cast<unsigned>(!hermite_reciprocal_usable(rh)) |
-                             static_cast<unsigned>(hermite_underflows(h, slope, s0, s1)));
-  };
-  bool rare = false;
-  if (cols == 1) {
-    for (std::size_t k = 0; k < n; ++k) rare |= fast(k, 0);
-  } else {
-    for (std::size_t k = 0; k < n; ++k)
-      for (std::size_t c = 0; c < cols; ++c) rare |= fast(k, c);
-  }
-  if (rare)
-    for (std::size_t k = 0; k < n; ++k) {
-      const Real h = x[k + 1] - x[k];
-      for (std::size_t c = 0; c < cols; ++c) {
-        const Real y0 = y[k * cols + c], s0 = s[k * cols + c], s1 = s[(k + 1) * cols + c];
-        const Real slope = (y[(k + 1) * cols + c] - y0) / h;
-        if (!hermite_reciprocal_usable(Real(Real(1) / h)))
-          hermite_segment_by_division(h, y0, slope, s0, s1, a + k * seg + c, cols);
-        if (hermite_underflows(h, slope, s0, s1))
-          throw_hermite_underflow(method, k, x[k], x[k + 1]);
+  const Real* const xs = x.data();
+  const Real* const ys = y.data();
+  const Real* const ss = s.data();
+  const Real* const ch = chord.data();
+  const bool one = cols == 1 && !chord.empty();
+  const auto pass = [&]() {
+    hermite_flag<Real> flag = 0;
+    if (one) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const Real rh = Real(1) / Real(xs[k + 1] - xs[k]);
+        hermite_segment_by_products(rh, ys[k], ch[k], ss[k], ss[k + 1], a + 4 * k, 1);
+        flag |= hermite_product_suspect(rh, ch[k], ss[k], ss[k + 1]);
+      }
+    } else {
+      for (std::size_t k = 0; k < n; ++k) {
+        const Real h = xs[k + 1] - xs[k], rh = Real(1) / h;
+        for (std::size_t c = 0; c < cols; ++c) {
+          const Real y0 = ys[k * cols + c], s0 = ss[k * cols + c], s1 = ss[(k + 1) * cols + c];
+          const Real slope = (ys[(k + 1) * cols + c] - y0) / h;
+          Real* const ak = a + k * seg + c;
+          hermite_segment_by_products(rh, y0, slope, s0, s1, ak, cols);
+          flag |= hermite_product_suspect(rh, slope, s0, s1);
+        }
       }
     }
+    return flag;
+  };
+  // floating point: the pass compiled for the CPU's level (dispatch.hpp; the same bits)
+  hermite_flag<Real> rare = 0;
+  if constexpr (std::floating_point<Real>)
+    rare = isa_invoke(pass);
+  else
+    rare = pass();
+  if (rare == 0) {
+    ppoly<Real> p(ppoly_trusted{}, std::move(x), std::move(coef), 4, cols);
+    pin_last_key(p, y.subspan(n * cols, cols));  // the last key exactly (detail/ppoly.hpp)
+    return p;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Real h = x[k + 1] - x[k];
+    for (std::size_t c = 0; c < cols; ++c) {
+      const Real y0 = y[k * cols + c], s0 = s[k * cols + c], s1 = s[(k + 1) * cols + c];
+      const Real slope = (y[(k + 1) * cols + c] - y0) / h;
+      if (!hermite_reciprocal_usable(Real(Real(1) / h)))
+        hermite_segment_by_division(h, y0, slope, s0, s1, a + k * seg + c, cols);
+      if (hermite_underflows(h, slope, s0, s1)) throw_hermite_underflow(method, k, x[k], x[k + 1]);
+    }
+  }
   auto p = checked_hermite_ppoly(std::move(x), std::move(coef), cols, method);
   pin_last_key(p, y.subspan(n * cols, cols));  // the last key exactly (detail/ppoly.hpp)
   return p;
@@ -217,8 +286,8 @@ template <scalar Real>
 template <scalar Real>
 [[nodiscard]] ppoly<Real> hermite_ppoly(std::span<const Real> x, std::span<const Real> y,
                                         std::span<const Real> s, std::size_t cols,
-                                        std::string_view method) {
-  return hermite_ppoly(uninit_vector<Real>(x.begin(), x.end()), y, s, cols, method);
+                                        std::string_view method, std::span<const Real> chord = {}) {
+  return hermite_ppoly(uninit_vector<Real>(x.begin(), x.end()), y, s, cols, method, chord);
 }
 
 #if defined(SPLINEKIT_CLANG_NO_CONTRACT)

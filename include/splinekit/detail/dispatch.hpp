@@ -174,4 +174,35 @@ inline isa set_isa(isa level) {
   return old;
 }
 
+/// Runs f() compiled for the active level: f (a lambda over a kernel's loops, which must
+/// not throw) is inlined with everything it calls into one wrapper per level (flatten), as
+/// the entry points of the batch kernels are. For loops the compiler vectorizes by itself
+/// (the construction and solve loops of pchip, hermite_ppoly, the banded and tridiagonal
+/// solves): the same source, the same operations in the same order at every level, no
+/// contraction, so the same bits.
+#if defined(SPLINEKIT_DISPATCH)
+template <class F>
+SPLINEKIT_KERNEL_V3 decltype(auto) isa_invoke_v3(F& f) {
+  return f();
+}
+template <class F>
+SPLINEKIT_KERNEL_V4 decltype(auto) isa_invoke_v4(F& f) {
+  return f();
+}
+#endif
+template <class F>
+decltype(auto) isa_invoke(F&& f) {
+#if defined(SPLINEKIT_DISPATCH)
+  switch (active_isa()) {
+    case isa::v4:
+      return isa_invoke_v4(f);
+    case isa::v3:
+      return isa_invoke_v3(f);
+    default:
+      break;
+  }
+#endif
+  return f();
+}
+
 }  // namespace splinekit::detail

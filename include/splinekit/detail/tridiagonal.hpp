@@ -10,6 +10,7 @@
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/scalar.hpp>
 #include <vector>
 
@@ -97,11 +98,18 @@ void tridiagonal_apply(const tridiagonal_lu<Real>& f, std::span<Real> rhs, std::
 }
 
 /// Solves the tridiagonal system for `cols` right-hand sides in place. O(m cols).
+/// Floating point: compiled for the CPU's level (dispatch.hpp: isa_invoke; the same bits).
 template <scalar Real>
 void solve_tridiagonal(std::vector<Real> lower, std::vector<Real> diag, std::vector<Real> upper,
                        std::span<Real> rhs, std::size_t cols) {
-  tridiagonal_apply(tridiagonal_factor(std::move(lower), std::move(diag), std::move(upper)), rhs,
-                    cols);
+  const auto run = [&] {
+    tridiagonal_apply(tridiagonal_factor(std::move(lower), std::move(diag), std::move(upper)), rhs,
+                      cols);
+  };
+  if constexpr (std::floating_point<Real>)
+    isa_invoke(run);
+  else
+    run();
 }
 
 /// Solves the cyclic tridiagonal system (m >= 3) whose row 0 also has lower[0] x[m-1] and whose
@@ -109,8 +117,8 @@ void solve_tridiagonal(std::vector<Real> lower, std::vector<Real> diag, std::vec
 /// on the tridiagonal part (Numerical Recipes, 3rd ed., sec. 2.7.2). O(m cols).
 /// @throws numerical_error  a negligible pivot or a singular correction
 template <scalar Real>
-void solve_cyclic_tridiagonal(std::vector<Real> lower, std::vector<Real> diag,
-                              std::vector<Real> upper, std::span<Real> rhs, std::size_t cols) {
+void solve_cyclic_tridiagonal_at(std::vector<Real>& lower, std::vector<Real>& diag,
+                                 std::vector<Real>& upper, std::span<Real> rhs, std::size_t cols) {
   const std::size_t m = diag.size();
   const Real alpha = upper[m - 1];  // A[m-1][0]
   const Real beta = lower[0];       // A[0][m-1]
@@ -134,6 +142,16 @@ void solve_cyclic_tridiagonal(std::vector<Real> lower, std::vector<Real> diag,
     const Real fact = (rhs[c] + beta * rhs[(m - 1) * cols + c] / gamma) / denom;
     for (std::size_t i = 0; i < m; ++i) rhs[i * cols + c] -= fact * z[i];
   }
+}
+
+/// Floating point: compiled for the CPU's level (dispatch.hpp: isa_invoke; the same bits).
+template <scalar Real>
+void solve_cyclic_tridiagonal(std::vector<Real> lower, std::vector<Real> diag,
+                              std::vector<Real> upper, std::span<Real> rhs, std::size_t cols) {
+  if constexpr (std::floating_point<Real>)
+    isa_invoke([&] { solve_cyclic_tridiagonal_at(lower, diag, upper, rhs, cols); });
+  else
+    solve_cyclic_tridiagonal_at(lower, diag, upper, rhs, cols);
 }
 
 }  // namespace splinekit::detail
