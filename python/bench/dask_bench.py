@@ -4,7 +4,8 @@
 thread each), in that order, repeated `--rounds` times so that a shared machine's load
 falls on all alike. For each: wall time, and CPU time (this process plus every worker
 process, from psutil), so that on a loaded machine the speed-up in wall time can be read
-against the work done. The results are checked equal bit for bit across the runs.
+against the work done (under a load of L runnable jobs on 2 cores each process gets about
+2 / L of a core, so wall times there mostly measure waiting). The results are checked equal bit for bit across the runs.
 
     python bench/dask_bench.py [--trajectories N] [--points M] [--rounds R]
 """
@@ -13,6 +14,7 @@ import argparse
 import os
 import statistics
 import time
+import uuid
 
 import dask
 import dask.array as da
@@ -26,6 +28,13 @@ import splinekit.dask
 from workloads import cpu_name  # noqa: E402  (same directory)
 
 
+def fresh(a):
+    """a under new task keys: a cluster still holding the blocks of an earlier, identical
+    graph (its futures are released asynchronously) would otherwise hand them back without
+    computing them again."""
+    return a.map_blocks(np.asarray, name="fresh-" + uuid.uuid4().hex, dtype=a.dtype)
+
+
 def recipes(n_traj, n_pts):
     x = np.linspace(0, 1, 30)
     y = da.random.RandomState(1).random_sample((n_traj, 30), chunks=(n_traj // 10, 30))
@@ -33,10 +42,10 @@ def recipes(n_traj, n_pts):
     u = da.random.RandomState(2).uniform(0, 1, n_pts, chunks=n_pts // 10)
 
     def fit():
-        return splinekit.dask.fit_trajectories(x, y, k=3).compute()
+        return splinekit.dask.fit_trajectories(x, fresh(y), k=3).compute()
 
     def evaluate():
-        return splinekit.dask.evaluate(s, u).sum().compute()
+        return splinekit.dask.evaluate(s, fresh(u)).sum().compute()
 
     return {"fit": fit, "evaluate": evaluate}
 
