@@ -14,12 +14,17 @@
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/knots.hpp>
 #include <splinekit/scalar.hpp>
 #include <type_traits>
 #include <vector>
 
 namespace splinekit {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 namespace detail {
 
@@ -321,4 +326,7 @@ template <scalar Real>
   return pieces;
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit

@@ -12,11 +12,16 @@
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/scalar.hpp>
 #include <vector>
 
 namespace splinekit {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 namespace detail {
 
@@ -216,4 +221,7 @@ template <scalar Real>
   return makima(std::span<const Real>(x), std::span<const Real>(y), columns);
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit

@@ -18,6 +18,10 @@
 #include <vector>
 
 namespace splinekit {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// How curve points P_0..P_{n-1} get their parameters: u_0 = 0, u_{i+1} = u_i + d_i, then
 /// divided by u_{n-1}, so that they run over [0, 1] (u_{n-1} = 1 exactly; The NURBS Book
@@ -144,4 +148,7 @@ template <scalar Real>
   }
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit

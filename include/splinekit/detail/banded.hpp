@@ -20,6 +20,10 @@
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// The smallest pivot accepted relative to the scale of its (equilibrated) column: zero for
 /// exact types (only an exact zero is singular), a few ulps times the band width otherwise.
@@ -290,4 +294,7 @@ void cyclic_band_solve(const cyclic_band<Real>& a, std::span<Real> b, std::size_
     for (std::size_t c = 0; c < cols; ++c) b[(m + r) * cols + c] = z[r * cols + c];
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

@@ -24,10 +24,15 @@
 #include <splinekit/basis.hpp>
 #include <splinekit/detail/banded.hpp>
 #include <splinekit/detail/memory.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/knots.hpp>
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// The knot span of every parameter of a non-decreasing sequence, walked instead of searched:
 /// next(u) equals knot_vector::find_span(u) for each u of the sequence. O(n + count) in all.
@@ -577,4 +582,7 @@ template <std::floating_point Real, std::size_t Dim = 0>
   return true;
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail

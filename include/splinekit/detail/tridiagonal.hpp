@@ -15,6 +15,10 @@
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// True when `pivot` is too small to divide by: exactly zero for exact types; for floating
 /// point, not above a few ulps of the row's scale (the sum of the row's magnitudes), where
@@ -154,4 +158,7 @@ void solve_cyclic_tridiagonal(std::vector<Real> lower, std::vector<Real> diag,
     solve_cyclic_tridiagonal_at(lower, diag, upper, rhs, cols);
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail
