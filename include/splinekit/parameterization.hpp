@@ -13,10 +13,15 @@
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/scalar.hpp>
 #include <vector>
 
 namespace splinekit {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// How curve points P_0..P_{n-1} get their parameters: u_0 = 0, u_{i+1} = u_i + d_i, then
 /// divided by u_{n-1}, so that they run over [0, 1] (u_{n-1} = 1 exactly; The NURBS Book
@@ -94,10 +99,13 @@ template <scalar Real>
   if constexpr (std::floating_point<Real>) {
     if (kind != parameterization::uniform) {
       std::vector<Real> u;
-      const bool done = dim == 3   ? detail::chord_parameters<Real, 3>(points, dim, kind, u)
-                        : dim == 2 ? detail::chord_parameters<Real, 2>(points, dim, kind, u)
-                        : dim == 1 ? detail::chord_parameters<Real, 1>(points, dim, kind, u)
-                                   : detail::chord_parameters<Real>(points, dim, kind, u);
+      // compiled for the CPU's level (dispatch.hpp: isa_invoke; the same bits)
+      const bool done = detail::isa_invoke([&] {
+        return dim == 3   ? detail::chord_parameters<Real, 3>(points, dim, kind, u)
+               : dim == 2 ? detail::chord_parameters<Real, 2>(points, dim, kind, u)
+               : dim == 1 ? detail::chord_parameters<Real, 1>(points, dim, kind, u)
+                          : detail::chord_parameters<Real>(points, dim, kind, u);
+      });
       if (done) return u;
     }
   }
@@ -140,4 +148,7 @@ template <scalar Real>
   }
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit

@@ -10,10 +10,15 @@
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/isa.hpp>
 #include <splinekit/scalar.hpp>
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// True when `pivot` is too small to divide by: exactly zero for exact types; for floating
 /// point, not above a few ulps of the row's scale (the sum of the row's magnitudes), where
@@ -97,11 +102,18 @@ void tridiagonal_apply(const tridiagonal_lu<Real>& f, std::span<Real> rhs, std::
 }
 
 /// Solves the tridiagonal system for `cols` right-hand sides in place. O(m cols).
+/// Floating point: compiled for the CPU's level (dispatch.hpp: isa_invoke; the same bits).
 template <scalar Real>
 void solve_tridiagonal(std::vector<Real> lower, std::vector<Real> diag, std::vector<Real> upper,
                        std::span<Real> rhs, std::size_t cols) {
-  tridiagonal_apply(tridiagonal_factor(std::move(lower), std::move(diag), std::move(upper)), rhs,
-                    cols);
+  const auto run = [&] {
+    tridiagonal_apply(tridiagonal_factor(std::move(lower), std::move(diag), std::move(upper)), rhs,
+                      cols);
+  };
+  if constexpr (std::floating_point<Real>)
+    isa_invoke(run);
+  else
+    run();
 }
 
 /// Solves the cyclic tridiagonal system (m >= 3) whose row 0 also has lower[0] x[m-1] and whose
@@ -109,8 +121,8 @@ void solve_tridiagonal(std::vector<Real> lower, std::vector<Real> diag, std::vec
 /// on the tridiagonal part (Numerical Recipes, 3rd ed., sec. 2.7.2). O(m cols).
 /// @throws numerical_error  a negligible pivot or a singular correction
 template <scalar Real>
-void solve_cyclic_tridiagonal(std::vector<Real> lower, std::vector<Real> diag,
-                              std::vector<Real> upper, std::span<Real> rhs, std::size_t cols) {
+void solve_cyclic_tridiagonal_at(std::vector<Real>& lower, std::vector<Real>& diag,
+                                 std::vector<Real>& upper, std::span<Real> rhs, std::size_t cols) {
   const std::size_t m = diag.size();
   const Real alpha = upper[m - 1];  // A[m-1][0]
   const Real beta = lower[0];       // A[0][m-1]
@@ -136,4 +148,17 @@ void solve_cyclic_tridiagonal(std::vector<Real> lower, std::vector<Real> diag,
   }
 }
 
+/// Floating point: compiled for the CPU's level (dispatch.hpp: isa_invoke; the same bits).
+template <scalar Real>
+void solve_cyclic_tridiagonal(std::vector<Real> lower, std::vector<Real> diag,
+                              std::vector<Real> upper, std::span<Real> rhs, std::size_t cols) {
+  if constexpr (std::floating_point<Real>)
+    isa_invoke([&] { solve_cyclic_tridiagonal_at(lower, diag, upper, rhs, cols); });
+  else
+    solve_cyclic_tridiagonal_at(lower, diag, upper, rhs, cols);
+}
+
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail
