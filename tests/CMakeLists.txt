@@ -31,7 +31,9 @@ set(unit_analysis calculus calculus_property fit_auto periodic smoothing)
 set(property_analysis periodic_eval smoothing)
 set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
-set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
+# issue 17's rotation splines and glTF samplers
+set(unit_animation rotation gltf)
+set(splinekit_test_areas unit_animation unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
                          unit_keys)
 

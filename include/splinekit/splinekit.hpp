@@ -47,5 +47,9 @@
 #include <splinekit/project.hpp>
 #include <splinekit/reparam.hpp>
 
+// animation: quaternions, rotation splines, glTF samplers
+#include <splinekit/quaternion.hpp>
+#include <splinekit/rotation.hpp>
+
 // fast evaluation
 #include <splinekit/batch.hpp>
