@@ -14,7 +14,7 @@ seconds=${FUZZ_SECONDS:-30}
 jobs=${FUZZ_JOBS:-2}
 (cd "$root" && cmake --preset fuzz >/dev/null && cmake --build --preset fuzz) || exit 1
 work=$(mktemp -d /tmp/splinekit-fuzz.XXXXXX)
-targets=(fuzz_document fuzz_points fuzz_construct fuzz_eval)
+targets=(fuzz_document fuzz_points fuzz_construct fuzz_eval fuzz_gltf)
 run_one() {
   local t=$1
   mkdir -p "$work/$t/corpus" "$work/$t/artifacts"

@@ -5,7 +5,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 
-add_library(splinekit_cli_io STATIC io/input.cpp io/numbers.cpp io/points.cpp io/document.cpp)
+add_library(splinekit_cli_io STATIC io/input.cpp io/numbers.cpp io/points.cpp io/document.cpp
+                                     io/rotation_document.cpp)
 target_include_directories(splinekit_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(splinekit_cli_io PUBLIC splinekit::splinekit nlohmann_json::nlohmann_json
                                               fmt::fmt)
@@ -52,6 +53,8 @@ list(APPEND splinekit_cli_sources cmd_bench.cpp)
 # calculus: integrate, antiderivative, solve, extrema (calculus_common.hpp).
 list(APPEND splinekit_cli_sources cmd_integrate.cpp cmd_antiderivative.cpp cmd_solve.cpp
      cmd_extrema.cpp)
+# issue 17: rotation documents (cmd_rotation.cpp; eval reads them too), glTF files.
+list(APPEND splinekit_cli_sources cmd_rotation.cpp cmd_gltf.cpp exchange/gltf.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

@@ -5,7 +5,9 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "io/rotation_document.hpp"
 #include "point_output.hpp"
+#include "rotation_output.hpp"
 
 namespace splinekit::cli {
 
@@ -23,7 +25,14 @@ struct eval_options {
 void run(const eval_options& o) {
   if (o.derivative < 0) throw usage_error("--derivative must be >= 0");
   const auto us = parse_parameter_list(o.at, "--at");
-  const document doc = load_document(o.spline);
+  const input in = read_input(o.spline);
+  // a rotation document (splinekit rotation) before the curve reader
+  if (is_rotation_document(in)) {
+    const auto r = read_rotation_document(in).spline();
+    write_output(o.output, rotation_eval_output(r, us, o.derivative, o.policy, o.format));
+    return;
+  }
+  const document doc = read_document(in);
   std::vector<std::vector<double>> pts;
   for (const double u : us) pts.push_back(curve_eval(doc.shape, u, o.derivative, o.policy));
   write_output(o.output,

@@ -29,6 +29,8 @@ void register_integrate_command(CLI::App& app);
 void register_antiderivative_command(CLI::App& app);
 void register_solve_command(CLI::App& app);
 void register_extrema_command(CLI::App& app);
+void register_rotation_command(CLI::App& app);
+void register_gltf_command(CLI::App& app);
 
 }  // namespace splinekit::cli
 

@@ -91,6 +91,10 @@ class rotation_spline {
   /// @throws invalid_input  out.size() < 4 ts.size(); out_of_domain naming u[i]
   void eval(std::span<const Real> ts, std::span<Real> out, boundary b = boundary::error) const;
 
+  /// d^k q / dt^k (k = 0, 1, 2) of the quaternion's components, analytic (the unit
+  /// quaternion for k = 0). @throws invalid_input  k outside 0..2
+  [[nodiscard]] quaternion<Real> derivative(Real t, int k = 1, boundary b = boundary::error) const;
+
   /// Angular velocity omega(t) (radians per unit of t) in the world or body frame.
   [[nodiscard]] std::array<Real, 3> angular_velocity(Real t,
                                                      rotation_frame f = rotation_frame::world,
@@ -106,6 +110,8 @@ class rotation_spline {
   [[nodiscard]] std::span<const Real> times() const noexcept { return times_; }
   /// The keys: unit, hemisphere-consistent (each may be the negated input).
   [[nodiscard]] std::span<const quaternion<Real>> keys() const noexcept { return keys_; }
+  /// The keys as given (not normalized), negated where keys() is: what a writer stores.
+  [[nodiscard]] std::span<const quaternion<Real>> input_keys() const noexcept { return raw_; }
   [[nodiscard]] std::span<const Real> tension() const noexcept { return tension_; }
   [[nodiscard]] std::span<const Real> continuity() const noexcept { return continuity_; }
   [[nodiscard]] std::span<const Real> bias() const noexcept { return bias_; }
@@ -128,7 +134,7 @@ class rotation_spline {
   [[nodiscard]] std::array<quaternion<Real>, 3> jets(Real t, boundary b) const;
   void build();
   std::vector<Real> times_, tension_, continuity_, bias_;
-  std::vector<quaternion<Real>> keys_, seg_, in_, out_;
+  std::vector<quaternion<Real>> keys_, raw_, seg_, in_, out_;
   rotation_method method_ = rotation_method::slerp;
 };
 

@@ -53,7 +53,8 @@ namespace detail {
 /// Validated times and unit keys (4 values per key, w x y z), key i named keys[i].
 template <std::floating_point Real>
 void read_rotation_keys(std::span<const Real> times, std::span<const Real> q,
-                        std::vector<Real>& t_out, std::vector<quaternion<Real>>& k_out) {
+                        std::vector<Real>& t_out, std::vector<quaternion<Real>>& k_out,
+                        std::vector<quaternion<Real>>& raw) {
   if (times.size() < 2)
     throw invalid_input(cat("a rotation spline needs at least 2 keys, got ", times.size()));
   require_increasing(times, "t");
@@ -62,9 +63,11 @@ void read_rotation_keys(std::span<const Real> times, std::span<const Real> q,
         cat("quaternions has ", q.size(), " values; expected 4 per key = ", 4 * times.size()));
   t_out.assign(times.begin(), times.end());
   k_out.resize(times.size());
-  for (std::size_t i = 0; i < times.size(); ++i)
-    k_out[i] = normalize(quaternion<Real>{q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]},
-                         cat("keys[", i, "]"));
+  raw.resize(times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    raw[i] = {q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]};
+    k_out[i] = normalize(raw[i], cat("keys[", i, "]"));
+  }
 }
 
 template <class S>
@@ -83,10 +86,13 @@ rotation_spline<Real>::rotation_spline(std::span<const Real> times,
   if (method == rotation_method::gltf_cubic)
     throw invalid_input(
         "rotation method gltf-cubic needs tangents: use rotation_spline::gltf_cubic");
-  detail::read_rotation_keys(times, quaternions, times_, keys_);
+  detail::read_rotation_keys(times, quaternions, times_, keys_, raw_);
   // neighbours on one hemisphere: the shorter arc between consecutive keys
   for (std::size_t i = 1; i < keys_.size(); ++i)
-    if (dot(keys_[i - 1], keys_[i]) < Real(0)) keys_[i] = -keys_[i];
+    if (dot(keys_[i - 1], keys_[i]) < Real(0)) {
+      keys_[i] = -keys_[i];
+      raw_[i] = -raw_[i];
+    }
   if (method == rotation_method::kochanek_bartels) {
     tension_ = detail::broadcast(tension, times_.size(), "tension");
     continuity_ = detail::broadcast(continuity, times_.size(), "continuity");
@@ -102,7 +108,7 @@ rotation_spline<Real> rotation_spline<Real>::gltf_cubic(std::span<const Real> ti
                                                         std::span<const Real> out_tangents) {
   rotation_spline r;
   r.method_ = rotation_method::gltf_cubic;
-  detail::read_rotation_keys(times, values, r.times_, r.keys_);
+  detail::read_rotation_keys(times, values, r.times_, r.keys_, r.raw_);
   const std::size_t n = r.times_.size();
   const auto read = [n](std::span<const Real> v, std::string_view name) {
     if (v.size() != 4 * n)
@@ -200,8 +206,9 @@ quaternion<S> rotation_spline<Real>::piece(std::size_t i, const S& t) const {
       const S u2 = u * u, u3 = u2 * u;
       const S h00 = S(2) * u3 - S(3) * u2 + S(1), h10 = u3 - S(2) * u2 + u,
               h01 = S(3) * u2 - S(2) * u3, h11 = u3 - u2;
-      const quaternion<S> p = h00 * qi + (S(h) * h10) * lift<S>(out_[i]) +
-                              h01 * lift<S>(keys_[i + 1]) + (S(h) * h11) * lift<S>(in_[i + 1]);
+      // on the values as given (a float32 unit quaternion is unit only to ~1e-7)
+      const quaternion<S> p = h00 * lift<S>(raw_[i]) + (S(h) * h10) * lift<S>(out_[i]) +
+                              h01 * lift<S>(raw_[i + 1]) + (S(h) * h11) * lift<S>(in_[i + 1]);
       const S n2 = dot(p, p);
       if (!(detail::value_of(n2) > Real(0)))
         throw numerical_error(
@@ -279,6 +286,15 @@ std::array<quaternion<Real>, 3> rotation_spline<Real>::jets(Real t, boundary b) 
   return {quaternion<Real>{q.w.v, q.x.v, q.y.v, q.z.v},
           quaternion<Real>{q.w.d1, q.x.d1, q.y.d1, q.z.d1},
           quaternion<Real>{q.w.d2, q.x.d2, q.y.d2, q.z.d2}};
+}
+
+template <std::floating_point Real>
+quaternion<Real> rotation_spline<Real>::derivative(Real t, int k, boundary b) const {
+  if (k < 0 || k > 2)
+    throw invalid_input(
+        detail::cat("derivative order = ", k, " of a rotation spline must be 0, 1 or 2"));
+  if (k == 0) return (*this)(t, b);
+  return jets(t, b)[static_cast<std::size_t>(k)];
 }
 
 namespace detail {
