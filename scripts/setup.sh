@@ -9,6 +9,7 @@ packages=(
   clang-14 libclang-rt-14-dev ccache
   librsvg2-bin
   python3-numpy python3-scipy
+  nodejs  # tests/gltf: the Khronos glTF validator (npm gltf-validator; npm comes with it)
 )
 missing=()
 for p in "${packages[@]}"; do

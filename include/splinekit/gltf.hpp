@@ -6,6 +6,7 @@
 // sampler, exactly where the form allows and within a tolerance otherwise. docs/gltf.md.
 
 #include <cstddef>
+#include <splinekit/convert.hpp>
 #include <splinekit/hermite.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/rotation.hpp>

@@ -34,3 +34,12 @@ foreach(f IN LISTS errors)
                                           $<TARGET_FILE:splinekit_cli> ${repo} error ${name})
   set_tests_properties(cli.error.${name} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# issue 17: glTF files written by the CLI pass the Khronos validator (npm gltf-validator,
+# installed into tests/gltf/node_modules by the test) and round-trip exactly.
+find_program(SPLINEKIT_NODE node)
+if(SPLINEKIT_NODE)
+  add_test(NAME cli.gltf.validator COMMAND ${SPLINEKIT_PYTHON3} ${repo}/tests/gltf/run_gltf_test.py
+                                           $<TARGET_FILE:splinekit_cli> ${repo})
+  set_tests_properties(cli.gltf.validator PROPERTIES LABELS "cli;gltf" TIMEOUT 300)
+endif()

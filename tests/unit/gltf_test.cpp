@@ -99,9 +99,10 @@ std::vector<double> probe_times(const sk::gltf_sampler& s) {
 TEST(gltf, cubicspline_is_a_hermite_spline_with_the_specs_tangent_scaling) {
   for (unsigned seed = 1; seed <= 40; ++seed) {
     const float t0 = seed % 4 == 0 ? 1000.0f : 0.0f;  // far from 0 as well
+    const bool weights = seed % 3 == 0;
     const auto s = random_sampler(seed, gltf_interpolation::cubicspline,
-                                  seed % 3 ? gltf_path::translation : gltf_path::weights,
-                                  2 + seed % 6, 1 + seed % 5, t0);
+                                  weights ? gltf_path::weights : gltf_path::translation,
+                                  2 + seed % 6, weights ? 1 + seed % 5 : 3, t0);
     const auto c = sk::to_curve(s);
     ASSERT_TRUE(std::holds_alternative<sk::hermite_spline<double>>(c));
     for (double t : probe_times(s)) {

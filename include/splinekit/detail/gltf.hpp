@@ -172,7 +172,6 @@ template <class Real>
 [[nodiscard]] gltf_written ppoly_sampler(const ppoly<Real>& p, gltf_path path, double tolerance) {
   const std::size_t m = p.segments(), d = p.dim(), o = p.order();
   const auto x = p.breakpoints();
-  // C0 to rounding: the end of piece k against the start of piece k+1
   const auto end_value = [&](std::size_t k, std::size_t c, int deriv) {
     const double h = x[k + 1] - x[k];
     double v = 0;
@@ -183,12 +182,17 @@ template <class Real>
     }
     return v;
   };
+  // C0 to rounding: the end of piece k (Horner's sum of |a_j| h^j rounds on that scale)
+  // against the start of piece k+1
   bool c0 = true;
   for (std::size_t k = 0; k + 1 < m && o > 1; ++k)
     for (std::size_t c = 0; c < d; ++c) {
+      const double h = x[k + 1] - x[k];
+      double scale = 0, hj = 1;
+      for (std::size_t j = 0; j < o; ++j, hj *= h) scale += std::fabs(p.coefficient(k, j, c)) * hj;
       const double a = end_value(k, c, 0), b = p.coefficient(k + 1, 0, c);
       c0 = c0 && std::fabs(a - b) <= 16 * std::numeric_limits<double>::epsilon() *
-                                         std::max({std::fabs(a), std::fabs(b), 1e-300});
+                                         std::max({scale, std::fabs(b), 1e-300});
     }
   if (o > 4 || !c0) return sample_curve(p, path, tolerance);
   gltf_written w;
