@@ -79,9 +79,10 @@ template <class Curve>
 [[nodiscard]] gltf_written to_gltf_sampler(const Curve& c, gltf_path path, double tolerance = 1e-6);
 
 /// A rotation spline as a rotation sampler: step -> STEP, slerp -> LINEAR, gltf_cubic ->
-/// CUBICSPLINE exactly; squad, Catmull-Rom, Kochanek-Bartels sampled as CUBICSPLINE
-/// (values and component derivatives q'(t) at the keys and at m steps between, m doubling)
-/// until the max rotation angle between the two, measured at 8 points per step, is
+/// CUBICSPLINE exactly (keys unit to 1e-6 as given, others normalized); squad, Catmull-Rom,
+/// Kochanek-Bartels sampled as CUBICSPLINE (values and component derivatives q'(t) at the keys and
+/// at m steps between, m doubling) until the max rotation angle between the two, measured at 8
+/// points per step, is
 /// <= tolerance (radians).
 [[nodiscard]] gltf_written to_gltf_sampler(const rotation_spline<double>& r,
                                            double tolerance = 1e-6);

@@ -342,7 +342,9 @@ inline gltf_written to_gltf_sampler(const rotation_spline<double>& r, double tol
       if (!s.input.empty() && !(static_cast<float>(times[k]) > s.input.back())) continue;
       s.input.push_back(static_cast<float>(times[k]));
       if (m == rotation_method::gltf_cubic) push(r.in_tangents()[k]);
-      push(given[k]);
+      // the keys as given when they are unit to float32 precision (exact round trips of
+      // a file's data), else normalized (glTF requires unit rotations)
+      push(std::fabs(norm(given[k]) - 1) <= 1e-6 ? given[k] : r.keys()[k]);
       if (m == rotation_method::gltf_cubic) push(r.out_tangents()[k]);
     }
     return w;
