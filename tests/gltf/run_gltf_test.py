@@ -89,8 +89,10 @@ def main():
                     json.dump(ch["document"], g)
                 again_docs.append((ch["node"], p))
             again = f + ".again" + os.path.splitext(f)[1]
+            curve_paths = [ch["path"] for ch in imported if ch["path"] != "rotation"]
+            path = curve_paths[0] if curve_paths else "translation"
             run("gltf", "export", *[p for _, p in again_docs], "--node",
-                ",".join(n for n, _ in again_docs), "-o", again)
+                ",".join(n for n, _ in again_docs), "--path", path, "-o", again)
             validate([again])
             if open(f, "rb").read() != open(again, "rb").read():
                 failures.append(f"{os.path.basename(f)}: write -> import -> write changed the file")
@@ -100,11 +102,13 @@ def main():
                 if doc.get("type") != "rotation_spline":
                     continue
                 times = [k[0] for k in doc["keys"]]
-                at = ",".join(repr(t) for t in times)
+                at = os.path.join(tmp, "at.txt")
+                with open(at, "w") as g:
+                    g.write("\n".join(repr(t) for t in times))
                 p = os.path.join(tmp, "one.json")
                 with open(p, "w") as g:
                     json.dump(doc, g)
-                q = json.loads(run("eval", p, "--at", at, "--format", "json"))["quaternions"]
+                q = json.loads(run("eval", p, "--at", "@" + at, "--format", "json"))["quaternions"]
                 for k, row in zip(doc["keys"], q):
                     n = sum(x * x for x in k[1:]) ** 0.5
                     if max(abs(a - b / n) for a, b in zip(row, k[1:])) > 1e-15:
