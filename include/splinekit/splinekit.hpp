@@ -48,6 +48,7 @@
 #include <splinekit/reparam.hpp>
 
 // animation: quaternions, rotation splines, glTF samplers
+#include <splinekit/gltf.hpp>
 #include <splinekit/quaternion.hpp>
 #include <splinekit/rotation.hpp>
 

@@ -92,7 +92,7 @@ TEST(quaternion, product_conjugate_rotate_matrix_and_axis_angle_agree) {
     const auto m = sk::to_matrix(q);
     const auto r = sk::rotate(q, v);
     const quat p = q * quat{0, v[0], v[1], v[2]} * sk::conjugate(q);  // q v q*
-    for (int i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < 3; ++i) {
       const double mv = m[3 * i] * v[0] + m[3 * i + 1] * v[1] + m[3 * i + 2] * v[2];
       EXPECT_NEAR(r[i], mv, 1e-15 * 8);  // a few roundings of O(1) terms
       EXPECT_NEAR(r[i], (i == 0 ? p.x : i == 1 ? p.y : p.z), 1e-15 * 8);
@@ -199,7 +199,7 @@ void expect_constant_rate(double t0, double h, double phi) {
         const auto al = r.angular_acceleration(tt, f);
         // relative 1e-12: the keys are rounded rotations (eps), their logs lose eps / phi
         // and the jets add a few dozen roundings; nothing is differenced numerically
-        for (int i = 0; i < 3; ++i) EXPECT_NEAR(w[i], rate * a[i], 1e-12 * rate) << tt;
+        for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(w[i], rate * a[i], 1e-12 * rate) << tt;
         // a zero acceleration to the same relative level (rate^2 / ... scale: rate / h)
         EXPECT_LT(len(al), 1e-10 * rate / h) << tt;
       }
@@ -424,7 +424,7 @@ TEST(camera_rig, follows_the_rotation_minimizing_frames_of_a_helix_like_curve) {
     const auto pose = rig(u[i]);
     const auto x = sk::rotate(pose.orientation, {1.0, 0.0, 0.0});
     const auto y = sk::rotate(pose.orientation, {0.0, 1.0, 0.0});
-    for (int j = 0; j < 3; ++j) {
+    for (std::size_t j = 0; j < 3; ++j) {
       EXPECT_NEAR(x[j], frames[i].tangent[j], 1e-14);  // from_matrix of an orthonormal frame
       EXPECT_NEAR(y[j], frames[i].normal[j], 1e-14);
       EXPECT_EQ(pose.position[j], c(u[i])[j]);

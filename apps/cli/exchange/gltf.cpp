@@ -25,7 +25,7 @@ std::string base64_encode(const std::string& in) {
   std::string out;
   out.reserve((in.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < in.size(); i += 3) {
-    std::uint32_t v = static_cast<std::uint8_t>(in[i]) << 16;
+    std::uint32_t v = static_cast<std::uint32_t>(static_cast<std::uint8_t>(in[i])) << 16;
     if (i + 1 < in.size())
       v |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(in[i + 1])) << 8;
     if (i + 2 < in.size()) v |= static_cast<std::uint8_t>(in[i + 2]);
@@ -66,7 +66,8 @@ void put_u32(std::string& s, std::uint32_t v) {
 std::uint32_t get_u32(const std::string& s, std::size_t at) {
   std::uint32_t v = 0;
   for (int i = 0; i < 4; ++i)
-    v |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(s[at + i])) << (8 * i);
+    v |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(s[at + static_cast<std::size_t>(i)]))
+         << (8 * i);
   return v;
 }
 

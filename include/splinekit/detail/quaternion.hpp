@@ -236,10 +236,10 @@ quaternion<Real> from_matrix(const std::array<Real, 9>& m) {
       throw invalid_input(detail::cat("matrix[", i, "] = ", m[i], " is not finite"));
   // R R^T = I and det R = 1, to 1e-6 (a looser check would accept a reflection's neighbours)
   Real worst = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
       Real s = 0;
-      for (int k = 0; k < 3; ++k) s += m[3 * i + k] * m[3 * j + k];
+      for (std::size_t k = 0; k < 3; ++k) s += m[3 * i + k] * m[3 * j + k];
       worst = std::fmax(worst, std::fabs(s - (i == j ? Real(1) : Real(0))));
     }
   const Real det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
