@@ -48,5 +48,10 @@
 #include <splinekit/project.hpp>
 #include <splinekit/reparam.hpp>
 
+// animation: quaternions, rotation splines, glTF samplers
+#include <splinekit/gltf.hpp>
+#include <splinekit/quaternion.hpp>
+#include <splinekit/rotation.hpp>
+
 // fast evaluation
 #include <splinekit/batch.hpp>
