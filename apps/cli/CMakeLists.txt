@@ -6,8 +6,7 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 
 add_library(splinekit_cli_io STATIC io/input.cpp io/numbers.cpp io/points.cpp io/document.cpp
-                                    io/surface_document.cpp)
-                                     io/rotation_document.cpp)
+                                    io/surface_document.cpp io/rotation_document.cpp)
 target_include_directories(splinekit_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(splinekit_cli_io PUBLIC splinekit::splinekit nlohmann_json::nlohmann_json
                                               fmt::fmt)
