@@ -11,6 +11,9 @@ packages=(
   python3-numpy python3-scipy
   nodejs  # tests/gltf: the Khronos glTF validator (npm gltf-validator; npm comes with it)
 )
+# npm: bundled with nodesource's nodejs; Debian's nodejs needs Debian's npm (which conflicts
+# with nodesource's, so it is added only when no npm is on PATH)
+command -v npm >/dev/null || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
