@@ -31,7 +31,8 @@ set(unit_analysis calculus calculus_property fit_auto periodic smoothing)
 set(property_analysis periodic_eval smoothing)
 set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
-set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
+set(unit_exchange exchange)  # CAD exchange (issue 17): STEP, IGES, DXF, SVG
+set(splinekit_test_areas unit_exchange unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
                          unit_keys)
 

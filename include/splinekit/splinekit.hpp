@@ -41,6 +41,7 @@
 #include <splinekit/bounds.hpp>
 #include <splinekit/calculus.hpp>
 #include <splinekit/curve_form.hpp>
+#include <splinekit/exchange.hpp>
 #include <splinekit/flatten.hpp>
 #include <splinekit/frames.hpp>
 #include <splinekit/intersect.hpp>
