@@ -113,6 +113,7 @@ target_link_libraries(splinekit_header_check PRIVATE splinekit::splinekit)
 splinekit_warnings(splinekit_header_check)
 
 add_subdirectory(package)
+add_subdirectory(exchange)  # independent readers of the exchange formats (issue 17)
 if(SPLINEKIT_BUILD_CLI)
   add_subdirectory(cli)
   add_subdirectory(cli_corpus)

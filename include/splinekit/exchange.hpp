@@ -57,7 +57,8 @@ inline void validate_exchange_curve(const exchange_curve& c, std::string_view wh
 
 /// A Part 21 file with the curves in a GEOMETRIC_CURVE_SET of a
 /// GEOMETRICALLY_BOUNDED_WIREFRAME_SHAPE_REPRESENTATION and a minimal AP214 product chain
-/// (what OpenCASCADE's default reader transfers). Points have dim (2 or 3) coordinates.
+/// (what OpenCASCADE's default reader transfers). Points are written in 3-D, z = 0 for 2-D
+/// curves (OpenCASCADE transfers no 2-D wireframe curve), so they read back as 3-D.
 [[nodiscard]] inline std::string write_step(std::span<const exchange_curve> curves,
                                             std::string_view file_name = "splinekit.stp");
 

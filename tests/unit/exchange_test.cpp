@@ -15,52 +15,15 @@
 #include <string>
 #include <vector>
 
+#include "exchange_curves.hpp"
+
 namespace {
 
 using splinekit::exchange_curve;
+using splinekit_test::lifted;
+using splinekit_test::random_curves;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
-
-/// A random curve: degree 1..5, n in [p+1, p+9], non-uniform clamped knots with an interior
-/// double knot sometimes, coordinates offset by `offset` and scaled by `scale`.
-exchange_curve random_curve(std::mt19937& g, std::size_t dim, bool rational, double offset,
-                            double scale) {
-  std::uniform_int_distribution<int> deg(1, 5), extra(0, 8);
-  std::uniform_real_distribution<double> u01(0, 1);
-  exchange_curve c;
-  c.degree = deg(g);
-  c.dim = dim;
-  const std::size_t p = static_cast<std::size_t>(c.degree);
-  const std::size_t n = p + 1 + static_cast<std::size_t>(extra(g));
-  // Knots on their own scale (a far-off start, spans of 1e-3..1e3) so that distinct knots
-  // stay distinct in double.
-  const double knot_scales[] = {1, 1e-3, 1e3};
-  const double a = (offset == 0 ? 0 : 1e6) * u01(g);
-  const double span = knot_scales[g() % 3] * (0.5 + u01(g));
-  std::vector<double> interior;
-  for (std::size_t i = 0; i + p + 1 < n; ++i) interior.push_back(a + span * u01(g));
-  std::sort(interior.begin(), interior.end());
-  if (interior.size() >= 2 && p >= 2 && u01(g) < 0.3) interior[1] = interior[0];  // a double knot
-  c.knots.assign(p + 1, a);
-  c.knots.insert(c.knots.end(), interior.begin(), interior.end());
-  c.knots.insert(c.knots.end(), p + 1, a + span);
-  for (std::size_t i = 0; i < n * dim; ++i)
-    c.control_points.push_back(offset + scale * (u01(g) - 0.5));
-  if (rational)
-    for (std::size_t i = 0; i < n; ++i) c.weights.push_back(0.2 + 3 * u01(g));
-  c.closed = u01(g) < 0.2;
-  return c;
-}
-
-std::vector<exchange_curve> random_curves(unsigned seed, std::size_t count) {
-  std::mt19937 g(seed);
-  std::vector<exchange_curve> out;
-  const double offsets[] = {0, 1e6, -3e7};
-  const double scales[] = {1, 1e-8, 1e8, 3.7};
-  for (std::size_t i = 0; i < count; ++i)
-    out.push_back(random_curve(g, 2 + i % 2, (i / 2) % 2 == 1, offsets[i % 3], scales[i % 4]));
-  return out;
-}
 
 void expect_same(const exchange_curve& a, const exchange_curve& b, const std::string& what) {
   EXPECT_EQ(a.degree, b.degree) << what;
@@ -81,7 +44,7 @@ TEST(exchange_round_trip, step_iges_dxf_are_bit_for_bit_on_random_curves) {
     ASSERT_EQ(d.size(), curves.size());
     for (std::size_t k = 0; k < curves.size(); ++k) {
       const std::string what = "seed " + std::to_string(seed) + ", curve " + std::to_string(k);
-      expect_same(s[k], curves[k], "STEP " + what);
+      expect_same(s[k], lifted(curves[k]), "STEP " + what);  // 2-D is written with z = 0
       expect_same(i[k], curves[k], "IGES " + what);
       expect_same(d[k], curves[k], "DXF " + what);
       EXPECT_EQ(s[k].closed, curves[k].closed) << what;
@@ -96,7 +59,7 @@ TEST(exchange_round_trip, forms_convert_exactly_and_keep_their_values) {
                                      {0, 0, 1, 2, 2, 3, 3, 1, 4, 0, 5, 2}, 2);
   const auto q = splinekit::nurbs<double>::circle({1e6, -2e6}, 3.5);
   const std::vector<exchange_curve> cs{splinekit::to_exchange(b), splinekit::to_exchange(q)};
-  const auto back = splinekit::read_step(splinekit::write_step(cs));
+  const auto back = splinekit::read_iges(splinekit::write_iges(cs));  // IGES keeps 2-D
   const auto fb = std::get<splinekit::bspline<double>>(splinekit::to_form(back[0]));
   const auto fq = std::get<splinekit::nurbs<double>>(splinekit::to_form(back[1]));
   for (double u = 0; u <= 1; u += 1.0 / 64) {
@@ -138,6 +101,7 @@ TEST(exchange_step, tokenizer_reads_comments_escapes_typed_values_and_forward_re
   EXPECT_EQ(c[0].degree, 2);
   EXPECT_EQ(c[0].dim, 3U);
   EXPECT_EQ(c[0].knots, (std::vector<double>{0, 0, 0, 2.5, 2.5, 2.5}));
+  EXPECT_EQ(splinekit::write_step(c).find("(0.,0.,0.)") != std::string::npos, true);
   EXPECT_EQ(c[0].control_points, (std::vector<double>{0, 0, 0, 1, 0.25, -3, 4, 5, 60}));
   EXPECT_FALSE(c[0].rational());
 }
@@ -165,6 +129,36 @@ TEST(exchange_step, reads_the_rational_complex_instance_in_any_record_order) {
 
 std::string step_with(const std::string& data) {
   return std::string(step_head) + data + "ENDSEC;\nEND-ISO-10303-21;\n";
+}
+
+TEST(exchange_step, a_trimmed_curve_of_the_whole_domain_reads_as_its_basis_any_other_does_not) {
+  // What OpenCASCADE writes around every edge: TRIMMED_CURVE(name, basis, (PARAMETER_VALUE(a)),
+  // (PARAMETER_VALUE(b)), .T., .PARAMETER.).
+  const std::string curve =
+      "#2=B_SPLINE_CURVE_WITH_KNOTS('',1,(#3,#4),.UNSPECIFIED.,.F.,.F.,(2,2),(0.5,2.),"
+      ".UNSPECIFIED.);#3=CARTESIAN_POINT('',(0.,0.,0.));#4=CARTESIAN_POINT('',(1.,0.,0.));\n";
+  const auto whole = splinekit::read_step(
+      step_with("#1=TRIMMED_CURVE('',#2,(#3,PARAMETER_VALUE(0.5)),(PARAMETER_VALUE(2.)),.T.,"
+                ".PARAMETER.);\n" +
+                curve));
+  ASSERT_EQ(whole.size(), 1U);
+  EXPECT_EQ(whole[0].knots, (std::vector<double>{0.5, 0.5, 2, 2}));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::read_step(
+            step_with("#1=TRIMMED_CURVE('',#2,(PARAMETER_VALUE(0.7)),(PARAMETER_VALUE(2.)),.T.,"
+                      ".PARAMETER.);\n" +
+                      curve));
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("are read): #1 TRIMMED_CURVE")));
+  EXPECT_THAT(
+      [&] {
+        (void)splinekit::read_step(
+            step_with("#1=TRIMMED_CURVE('',#2,(PARAMETER_VALUE(0.5)),(PARAMETER_VALUE(2.)),.F.,"
+                      ".PARAMETER.);\n" +
+                      curve));
+      },
+      ThrowsMessage<splinekit::invalid_input>(HasSubstr("#1 TRIMMED_CURVE")));
 }
 
 TEST(exchange_step, errors_name_the_line_column_entity_and_unsupported_types) {
@@ -198,9 +192,7 @@ TEST(exchange_step, errors_name_the_line_column_entity_and_unsupported_types) {
                       "#6=B_SPLINE_CURVE_WITH_KNOTS('',1,(#7,#7),.UNSPECIFIED.,.F.,"
                       ".F.,(2,2),(0.,1.),.UNSPECIFIED.);#7=CARTESIAN_POINT('',(0.,0.));"));
       },
-      ThrowsMessage<invalid_input>(HasSubstr("unsupported curve entities (only "
-                                             "B_SPLINE_CURVE_WITH_KNOTS and its rational form "
-                                             "are read): #1 LINE, #4 CIRCLE")));
+      ThrowsMessage<invalid_input>(HasSubstr("are read): #1 LINE, #4 CIRCLE")));
   EXPECT_THAT([] { (void)read_step(step_with("#1=CARTESIAN_POINT('',(0.,0.));\n")); },
               ThrowsMessage<invalid_input>(HasSubstr("no B_SPLINE_CURVE_WITH_KNOTS")));
   EXPECT_THAT([] { (void)read_step(step_with("#1=CARTESIAN_POINT('',(0.,0.));#1=X();")); },

@@ -409,14 +409,19 @@ class curve_reader {
     std::vector<exchange_curve> out;
     std::vector<std::string> unsupported;
     for (const auto& [id, inst] : data_) {
-      for (const auto& r : inst.records)
-        if (unsupported_curve(r.name)) unsupported.push_back(cat("#", id, " ", r.name));
+      for (const auto& r : inst.records) {
+        if (r.name == "TRIMMED_CURVE") {
+          if (!full_trim(id, r)) unsupported.push_back(cat("#", id, " TRIMMED_CURVE"));
+        } else if (unsupported_curve(r.name)) {
+          unsupported.push_back(cat("#", id, " ", r.name));
+        }
+      }
       if (inst.find("B_SPLINE_CURVE_WITH_KNOTS") != nullptr) out.push_back(curve(inst));
     }
     if (!unsupported.empty())
       throw invalid_input(
-          cat("STEP: unsupported curve entities (only B_SPLINE_CURVE_WITH_KNOTS "
-              "and its rational form are read): ",
+          cat("STEP: unsupported curve entities (only B_SPLINE_CURVE_WITH_KNOTS, its rational "
+              "form and a TRIMMED_CURVE of its whole domain are read): ",
               exchange::name_list(unsupported)));
     if (out.empty()) throw invalid_input("STEP: the file has no B_SPLINE_CURVE_WITH_KNOTS");
     return out;
@@ -424,6 +429,36 @@ class curve_reader {
 
  private:
   const std::map<long long, instance>& data_;
+
+  /// The PARAMETER_VALUE of a trimming select list, if it has one.
+  static const value* parameter_value(const value& list) {
+    if (list.kind != value::list) return nullptr;
+    for (const auto& v : list.items)
+      if (v.kind == value::typed && v.text == "PARAMETER_VALUE" && v.items.size() == 1 &&
+          (v.items[0].kind == value::real || v.items[0].kind == value::integer))
+        return &v.items[0];
+    return nullptr;
+  }
+
+  /// A TRIMMED_CURVE (name, basis, trim_1, trim_2, sense, master) that keeps the whole domain
+  /// of a B-spline basis curve in its own sense (what OpenCASCADE writes around every edge):
+  /// the basis curve is read, the trim adds nothing. Any other trim is unsupported.
+  bool full_trim(long long id, const record& r) const {
+    if (r.params.size() != 6 || r.params[1].kind != value::ref) return false;
+    const auto it = data_.find(r.params[1].id);
+    if (it == data_.end() || it->second.find("B_SPLINE_CURVE_WITH_KNOTS") == nullptr) return false;
+    if (r.params[4].kind != value::enumeration || r.params[4].text != "T") return false;
+    const value* a = parameter_value(r.params[2]);
+    const value* b = parameter_value(r.params[3]);
+    if (a == nullptr || b == nullptr) return false;
+    const exchange_curve basis = curve(it->second);
+    const double lo = basis.knots[static_cast<std::size_t>(basis.degree)];
+    const double hi = basis.knots[basis.size()];
+    // The trim parameters are printed from the same doubles; allow their last digits.
+    const double tol = 1e-12 * std::max({std::abs(lo), std::abs(hi), hi - lo});
+    (void)id;
+    return std::abs(a->number - lo) <= tol && std::abs(b->number - hi) <= tol;
+  }
 
   [[noreturn]] static void fail(long long id, const std::string& what) {
     throw invalid_input(cat("STEP: #", id, ": ", what));
@@ -582,8 +617,8 @@ inline std::string write_step(std::span<const exchange_curve> curves, std::strin
     std::vector<std::string> pts;
     for (std::size_t i = 0; i < c.size(); ++i) {
       std::vector<std::string> xyz;
-      for (std::size_t d = 0; d < c.dim; ++d)
-        xyz.push_back(real_text(c.control_points[i * c.dim + d]));
+      for (std::size_t d = 0; d < 3; ++d)
+        xyz.push_back(real_text(detail::exchange::coord(c, i, d)));
       data += cat("#", next, "=CARTESIAN_POINT('',", join_list(xyz), ");\n");
       pts.push_back(cat("#", next++));
     }
@@ -611,8 +646,6 @@ inline std::string write_step(std::span<const exchange_curve> curves, std::strin
                   join_list(ws), ")REPRESENTATION_ITEM(", quote(c.name), "));\n");
     }
   }
-  std::size_t context_dim = 1;
-  for (const auto& c : curves) context_dim = std::max(context_dim, c.dim);
   std::string out;
   out += "ISO-10303-21;\nHEADER;\n";
   out += "FILE_DESCRIPTION(('splinekit curves'),'2;1');\n";
@@ -635,9 +668,10 @@ inline std::string write_step(std::span<const exchange_curve> curves, std::strin
   out +=
       "#12=UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(1.E-07),#9,'distance_accuracy_value',"
       "'confusion accuracy');\n";
-  out += cat("#13=(GEOMETRIC_REPRESENTATION_CONTEXT(", context_dim,
-             ")GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT((#12))GLOBAL_UNIT_ASSIGNED_CONTEXT((#9,#10,"
-             "#11))REPRESENTATION_CONTEXT('',''));\n");
+  out +=
+      cat("#13=(GEOMETRIC_REPRESENTATION_CONTEXT(3)GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT((#12))"
+          "GLOBAL_UNIT_ASSIGNED_CONTEXT((#9,#10,"
+          "#11))REPRESENTATION_CONTEXT('',''));\n");
   out += "#14=SHAPE_DEFINITION_REPRESENTATION(#8,#15);\n";
   out += "#15=GEOMETRICALLY_BOUNDED_WIREFRAME_SHAPE_REPRESENTATION('',(#16),#13);\n";
   out += cat("#16=GEOMETRIC_CURVE_SET('',", join_list(curve_ids), ");\n");
