@@ -4,7 +4,7 @@
 # purpose). Fails on any crash, hang (-timeout), out-of-memory, sanitizer report or contract
 # violation (a target abort()s when accepted input gives a non-finite value or a wrong
 # exception type escapes). Prints one line per target: executions and corpus sizes.
-#   FUZZ_SECONDS   seconds per target (default 30; 4 targets on 2 cores: about 1 minute)
+#   FUZZ_SECONDS   seconds per target (default 30; 8 targets on 2 cores: about 2 minutes)
 #   FUZZ_JOBS      targets run at once (default 2)
 #   SPLINEKIT_FUZZ_TOLERATE  known-bug ids to skip (docs/robustness.md); unset in CI
 set -uo pipefail
@@ -14,7 +14,7 @@ seconds=${FUZZ_SECONDS:-30}
 jobs=${FUZZ_JOBS:-2}
 (cd "$root" && cmake --preset fuzz >/dev/null && cmake --build --preset fuzz) || exit 1
 work=$(mktemp -d /tmp/splinekit-fuzz.XXXXXX)
-targets=(fuzz_document fuzz_points fuzz_construct fuzz_eval)
+targets=(fuzz_document fuzz_points fuzz_construct fuzz_eval fuzz_step fuzz_iges fuzz_dxf fuzz_svg)
 run_one() {
   local t=$1
   mkdir -p "$work/$t/corpus" "$work/$t/artifacts"

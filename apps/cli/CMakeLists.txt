@@ -52,6 +52,8 @@ list(APPEND splinekit_cli_sources cmd_bench.cpp)
 # calculus: integrate, antiderivative, solve, extrema (calculus_common.hpp).
 list(APPEND splinekit_cli_sources cmd_integrate.cpp cmd_antiderivative.cpp cmd_solve.cpp
      cmd_extrema.cpp)
+# exchange formats: export, import (exchange/formats.cpp: the table of formats).
+list(APPEND splinekit_cli_sources cmd_export.cpp cmd_import.cpp exchange/formats.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

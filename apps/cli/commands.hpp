@@ -29,6 +29,8 @@ void register_integrate_command(CLI::App& app);
 void register_antiderivative_command(CLI::App& app);
 void register_solve_command(CLI::App& app);
 void register_extrema_command(CLI::App& app);
+void register_export_command(CLI::App& app);  // exchange formats (docs/exchange.md)
+void register_import_command(CLI::App& app);
 
 }  // namespace splinekit::cli
 

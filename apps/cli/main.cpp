@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
     cli::register_antiderivative_command(app);
     cli::register_solve_command(app);
     cli::register_extrema_command(app);
+    cli::register_export_command(app);
+    cli::register_import_command(app);
     register_bench_command(app);
     // CLI11 reports an unknown command only as a missing one; name it.
     if (argc > 1 && argv[1][0] != '-') {

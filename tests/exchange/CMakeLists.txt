@@ -35,3 +35,13 @@ else()
            COMMAND sh -c "echo 'SKIPPED: OpenCASCADE not found; apt-get install libocct-data-exchange-dev'; exit 77")
   set_tests_properties(exchange.occt PROPERTIES LABELS "exchange;unit" SKIP_RETURN_CODE 77)
 endif()
+
+# DXF against ezdxf, through the command-line tool (export / import / eval).
+if(SPLINEKIT_BUILD_CLI)
+  find_program(SPLINEKIT_EXCHANGE_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME exchange.ezdxf
+           COMMAND ${SPLINEKIT_EXCHANGE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_ezdxf.py
+                   $<TARGET_FILE:splinekit_cli> ${CMAKE_CURRENT_BINARY_DIR}/ezdxf)
+  set_tests_properties(exchange.ezdxf PROPERTIES LABELS "exchange;cli" SKIP_RETURN_CODE 77
+                                                 TIMEOUT 120)
+endif()
