@@ -92,6 +92,19 @@ def params(knots, p):
     return [lo + (hi - lo) * i / 32 for i in range(32)] + [hi]
 
 
+def ezdxf_points(spline, knots, us, dim):
+    """ezdxf's evaluation at our parameters u: its construction tool normalizes a knot
+    vector that does not start at 0 to [0, 1] (ezdxf.math.BSpline), so u is mapped affinely
+    from [t_0, t_last] onto the tool's knot range."""
+    ct = spline.construction_tool()
+    t0, t1 = knots[0], knots[-1]
+    k = list(ct.knots())
+    if k[0] == t0 and k[-1] == t1:
+        return [list(ct.point(u))[:dim] for u in us]
+    return [list(ct.point(min(k[-1], max(k[0], k[0] + (k[-1] - k[0]) * (u - t0) / (t1 - t0)))))[:dim]
+            for u in us]
+
+
 # --- 1. splinekit writes, ezdxf reads ----------------------------------------------------------
 rng = random.Random(17)
 docs = []
@@ -118,8 +131,16 @@ for i, (d, s) in enumerate(zip(docs, splines)):
     ct = s.construction_tool()
     if ct.degree != d["degree"]:
         failures.append(f"curve {i}: ezdxf degree {ct.degree}, ours {d['degree']}")
+    # The entity's own data (not normalized) is the file's: bit for bit ours.
+    dim = len(d["control_points"][0])
+    if list(s.knots) != d["knots"]:
+        failures.append(f"curve {i}: ezdxf reads the knots {list(s.knots)}, ours {d['knots']}")
+    if [list(p)[:dim] for p in s.control_points] != d["control_points"]:
+        failures.append(f"curve {i}: ezdxf reads other control points")
+    if list(s.weights) != d.get("weights", []):
+        failures.append(f"curve {i}: ezdxf reads the weights {list(s.weights)}")
     us = params(d["knots"], d["degree"])
-    theirs = [list(ct.point(u))[: len(d["control_points"][0])] for u in us]
+    theirs = ezdxf_points(s, d["knots"], us, dim)
     ours = splinekit_points(paths[i], us)
     compare(f"our DXF, curve {i}", (us, ours), theirs, magnitude(d["control_points"]))
 if degrees != {1, 2, 3, 4, 5}:
@@ -150,9 +171,10 @@ else:
         path = os.path.join(WORK, f"imported{i}.json")
         with open(path, "w") as f:
             json.dump(doc, f)
-        ct = s.construction_tool()
-        us = params(list(ct.knots()), ct.degree)
-        theirs = [list(ct.point(u)) for u in us]
+        if doc["knots"] != list(s.knots):
+            failures.append(f"ezdxf curve {i}: imported knots {doc['knots']}, file {list(s.knots)}")
+        us = params(doc["knots"], doc["degree"])
+        theirs = ezdxf_points(s, doc["knots"], us, 3)
         ours = splinekit_points(path, us)
         if ("weights" in doc) != ("weights" in made[i]):
             failures.append(f"ezdxf curve {i}: rational {('weights' in made[i])}, "

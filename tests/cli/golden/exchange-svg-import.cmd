@@ -1,0 +1,1 @@
+splinekit import tests/cli/data/exchange/shape.svg
