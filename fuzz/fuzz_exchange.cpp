@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <splinekit/exchange.hpp>
 #include <string>
 #include <variant>
@@ -64,9 +65,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (curves.empty()) fuzz::fail("a reader accepted a file and returned no curve");
   std::vector<splinekit::exchange_curve> planar;  // what IGES and DXF keep bit for bit
   for (const auto& c : curves) {
-    std::variant<splinekit::bspline<double>, splinekit::nurbs<double>> form;
+    std::optional<std::variant<splinekit::bspline<double>, splinekit::nurbs<double>>> form;
     try {
-      form = splinekit::to_form(c);
+      form.emplace(splinekit::to_form(c));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "to_form: %s\n", e.what());
       fuzz::fail("a reader returned a record that to_form rejects");
@@ -83,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 fuzz::fail("an accepted curve evaluates to a non-finite value");
           }
         },
-        form);
+        *form);
   }
   if (planar.empty()) return 0;
   try {
