@@ -6,8 +6,10 @@
 // 65-72) and Terminate sections.
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <splinekit/detail/exchange_common.hpp>
 #include <string>
 #include <string_view>
