@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 #include <splinekit/detail/exchange_common.hpp>
 #include <string>
@@ -92,6 +93,21 @@ inline exchange_curve assemble(std::vector<piece> pieces, bool closed) {
   return c;
 }
 
+/// cos t and sin t, exact (0, 1, -1) where t is a multiple of 90 degrees to a few ulps: an
+/// axis-aligned arc's points then land on the axes exactly (cos(pi/2) rounds to 6e-17).
+inline void exact_cos_sin(double t, double& c, double& s) {
+  const double q = t / (std::numbers::pi / 2);
+  const double k = std::round(q);
+  if (std::abs(q - k) <= 8 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(q))) {
+    const long long m = ((static_cast<long long>(k) % 4) + 4) % 4;
+    c = m == 0 ? 1 : (m == 2 ? -1 : 0);
+    s = m == 1 ? 1 : (m == 3 ? -1 : 0);
+    return;
+  }
+  c = std::cos(t);
+  s = std::sin(t);
+}
+
 /// Appends the arc from (x1, y1) to (x2, y2) (SVG's parameters) as rational quadratic pieces.
 inline void arc(std::vector<piece>& out, double x1, double y1, double rx, double ry, double phi_deg,
                 bool large, bool sweep, double x2, double y2) {
@@ -129,8 +145,14 @@ inline void arc(std::vector<piece>& out, double x1, double y1, double rx, double
       static_cast<int>(std::max(1.0, std::ceil(std::abs(delta) / (std::numbers::pi / 2))));
   const double step = delta / k;
   const double w1 = std::cos(step / 2);
+  const double th =
+      std::abs(std::abs(step) - std::numbers::pi / 2) <= 4 * std::numeric_limits<double>::epsilon()
+          ? (step > 0 ? 1.0 : -1.0)
+          : std::tan(step / 2);
   const auto on = [&](double t, double scale, double& x, double& y) {
-    const double ex = rx * std::cos(t) * scale, ey = ry * std::sin(t) * scale;
+    double c = 0, s = 0;
+    exact_cos_sin(t, c, s);
+    const double ex = rx * c * scale, ey = ry * s * scale;
     x = cx + cp * ex - sp * ey;
     y = cy + sp * ex + cp * ey;
   };
@@ -138,7 +160,14 @@ inline void arc(std::vector<piece>& out, double x1, double y1, double rx, double
   for (int i = 0; i < k; ++i) {
     const double a = theta1 + i * step, b = a + step;
     double mx = 0, my = 0, qx = 0, qy = 0;
-    on((a + b) / 2, 1 / w1, mx, my);
+    // The middle control point, where the end tangents meet: P0 + tan(step / 2) P0' on the
+    // unit circle (tan(pi/4) is taken as 1 exactly, so quarter arcs of axis-aligned circles
+    // have exact control points).
+    double ca = 0, sa = 0;
+    exact_cos_sin(a, ca, sa);
+    const double ux0 = ca - th * sa, uy0 = sa + th * ca;
+    mx = cx + cp * rx * ux0 - sp * ry * uy0;
+    my = cy + sp * rx * ux0 + cp * ry * uy0;
     if (i + 1 == k) {
       qx = x2;
       qy = y2;
