@@ -34,6 +34,7 @@ endif
 py.extension_module('_core',
   'src/module.cpp', 'src/forms.cpp', 'src/constructors.cpp', 'src/geometry.cpp',
   'src/exact.cpp', 'src/fitting.cpp', 'src/smoothing.cpp', 'src/calculus.cpp',
+  'src/exchange.cpp',
   dependencies : [pybind11_dep, splinekit_inc],
   cpp_args : cpp_args,
   override_options : ['unity=off'],
@@ -47,3 +48,4 @@ py.install_sources(
   'splinekit/__init__.pyi', 'splinekit/py.typed',
   subdir : 'splinekit')
 py.install_sources('splinekit/_fitting.py', subdir : 'splinekit')  # fitting with automatic knots
+py.install_sources('splinekit/_exchange.py', subdir : 'splinekit')  # CAD exchange (docs/exchange.md)

@@ -23,6 +23,8 @@ from ._fitting import fit_tolerance, fit_tolerance_curve, reduce, splprep, splre
 from ._forms import NURBS, BSpline, Bezier, Curve, PPoly
 from ._interp import (Akima1DInterpolator, CubicSpline, PchipInterpolator, fit_periodic,
                       interpolate_closed_curve, make_interp_spline, make_lsq_spline)
+from ._exchange import (read_dxf, read_iges, read_step, read_svg, read_svg_path, write_dxf,
+                        write_iges, write_step)
 from ._json import from_json
 from ._scipy import from_scipy
 from ._smoothing import make_smoothing_spline, smoothing_curve
@@ -35,3 +37,5 @@ __all__ = [
     "interpolate_closed_curve", "fit_periodic", "make_smoothing_spline", "smoothing_curve",
 ]
 __all__ += ["splrep", "splprep", "fit_tolerance", "fit_tolerance_curve", "reduce"]
+__all__ += ["read_step", "write_step", "read_iges", "write_iges", "read_dxf", "write_dxf",
+            "read_svg", "read_svg_path"]

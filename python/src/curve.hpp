@@ -138,5 +138,6 @@ void bind_exact(py::module_& m);
 void bind_fitting(py::module_& m);
 void bind_smoothing(py::module_& m);
 void bind_calculus(py::module_& m);
+void bind_exchange(py::module_& m);
 
 }  // namespace splinekit_py

@@ -19,4 +19,5 @@ PYBIND11_MODULE(_core, m) {
   splinekit_py::bind_fitting(m);
   splinekit_py::bind_smoothing(m);
   splinekit_py::bind_calculus(m);
+  splinekit_py::bind_exchange(m);
 }
