@@ -9,7 +9,8 @@ packages=(
   clang-14 libclang-rt-14-dev ccache
   librsvg2-bin
   python3-numpy python3-scipy
-  nodejs  # tests/gltf: the Khronos glTF validator (npm gltf-validator; npm comes with it)
+  nodejs  # tests/gltf: the Khronos glTF validator (npm gltf-validator)
+  libocct-data-exchange-dev python3-ezdxf  # exchange: independent STEP/IGES/DXF readers
 )
 # npm: bundled with nodesource's nodejs; Debian's nodejs needs Debian's npm (which conflicts
 # with nodesource's, so it is added only when no npm is on PATH)

@@ -35,7 +35,9 @@ set(reference_analysis calculus_reference fit_auto_reference periodic_reference
 set(unit_surface surface)
 # issue 17's rotation splines and glTF samplers
 set(unit_animation rotation gltf)
-set(splinekit_test_areas unit_surface unit_animation unit_forms unit_interp unit_geometry unit_batch unit_archetype
+set(unit_exchange exchange)  # CAD exchange (issue 17): STEP, IGES, DXF, SVG
+set(splinekit_test_areas unit_surface unit_animation unit_exchange unit_forms unit_interp
+                         unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
                          unit_keys)
 
@@ -116,6 +118,7 @@ target_link_libraries(splinekit_header_check PRIVATE splinekit::splinekit)
 splinekit_warnings(splinekit_header_check)
 
 add_subdirectory(package)
+add_subdirectory(exchange)  # independent readers of the exchange formats (issue 17)
 if(SPLINEKIT_BUILD_CLI)
   add_subdirectory(cli)
   add_subdirectory(cli_corpus)

@@ -57,6 +57,8 @@ list(APPEND splinekit_cli_sources cmd_integrate.cpp cmd_antiderivative.cpp cmd_s
 list(APPEND splinekit_cli_sources cmd_surface.cpp cmd_surface_eval.cpp)
 # issue 17: rotation documents (cmd_rotation.cpp; eval reads them too), glTF files.
 list(APPEND splinekit_cli_sources cmd_rotation.cpp cmd_gltf.cpp exchange/gltf.cpp)
+# exchange formats: export, import (exchange/formats.cpp: the table of formats).
+list(APPEND splinekit_cli_sources cmd_export.cpp cmd_import.cpp exchange/formats.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

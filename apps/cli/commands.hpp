@@ -32,6 +32,8 @@ void register_extrema_command(CLI::App& app);
 void register_surface_command(CLI::App& app);
 void register_rotation_command(CLI::App& app);
 void register_gltf_command(CLI::App& app);
+void register_export_command(CLI::App& app);  // exchange formats (docs/exchange.md)
+void register_import_command(CLI::App& app);
 
 }  // namespace splinekit::cli
 

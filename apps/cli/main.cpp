@@ -117,6 +117,8 @@ int main(int argc, char** argv) {
     cli::register_surface_command(app);
     cli::register_rotation_command(app);
     cli::register_gltf_command(app);
+    cli::register_export_command(app);
+    cli::register_import_command(app);
     register_bench_command(app);
     // CLI11 reports an unknown command only as a missing one; name it.
     if (argc > 1 && argv[1][0] != '-') {
