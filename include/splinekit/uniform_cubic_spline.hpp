@@ -17,6 +17,7 @@
 #include <splinekit/detail/batch_table.hpp>
 #include <splinekit/detail/form_verbs.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/ppoly.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/threads.hpp>
 #include <splinekit/detail/uniform_cubic_spline.hpp>
@@ -39,12 +40,14 @@ namespace splinekit {
 /// The same spline as cubic_spline on the same nodes and end conditions (natural,
 /// first/second derivative, not-a-knot, periodic: cubic_end), in a form made for large
 /// sampled signals: one coefficient per sample per column (8 bytes for a double signal, the
-/// ppoly form needs 32 and the batch evaluator's records 64), the span found by one multiply
-/// and a floor, four neighbouring coefficients per point. Build O(n) (one tridiagonal solve
-/// with the constant rows 1 4 1), evaluation O(1). `columns` signals share one grid; y is
-/// row-major, y[k * columns + c].
+/// ppoly form needs 32 and the batch evaluator's records 64) and the sample itself, the span
+/// found by one multiply and a floor, four neighbouring coefficients per point. Build O(n)
+/// (one tridiagonal solve with the constant rows 1 4 1), evaluation O(1). `columns` signals
+/// share one grid; y is row-major, y[k * columns + c].
 ///
-/// Accuracy: evaluation is a convex combination of the coefficients (the weights are
+/// Accuracy: at every grid point x0 + k h (breakpoints(), the last the domain's end) the
+/// value is the sample y_k bit for bit, through every evaluation path and to_ppoly (issue
+/// 19); elsewhere evaluation is a convex combination of the coefficients (the weights are
 /// non-negative and sum to 6 inside the domain), so its rounding error is a few ulps of the
 /// coefficients' magnitude; it differs from the ppoly form of the same spline in the last
 /// bits, not more (tests/unit/uniform_cubic_spline_test.cpp bounds it at 1e-13 relative).
@@ -178,7 +181,8 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
     const auto g = grid();
     const Real f = g.local(u, span);
     for (std::size_t c = 0; c < cols_; ++c)
-      out[c] = g.point(coef_.data() + span * cols_ + c, cols_, f, m);
+      out[c] = m == 0 ? g.value(u, span, f, c, cols_)
+                      : g.point(coef_.data() + span * cols_ + c, cols_, f, m);
   }
 
   /// The k-th derivative at every u[i] into out[i * dim() + c] (k in 0..3; higher orders are
@@ -239,10 +243,24 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
     inv_h_ = Real(1) / h_;
     if (!detail::is_finite(inv_h_))
       throw invalid_input(detail::cat("h = ", h_, " is too small: 1 / h is not finite"));
+    {
+      // How far t = (u - x0) / h, as the kernels compute it, lies from k at the grid point
+      // u = x0 + k h (breakpoints()) or from n - 1 at hi: the roundings of k h, of the sum and
+      // of u - x0 are each at most eps/2 of M = max(|x0|, |hi|) + (n - 1) h, 1 / h and the
+      // product add eps/2 of t each, and hi may be off x0 + (n - 1) h (the constructor from
+      // abscissas). A factor of 8 above that: the kernels test a point for being a grid point
+      // only when its local f is within near_ of 0 or 1 (a superset, so a cheap prefilter).
+      const Real eps = std::numeric_limits<Real>::epsilon();
+      const Real nm = static_cast<Real>(n - 1);
+      const Real M = std::max(std::fabs(x0_), std::fabs(hi_)) + nm * h_;
+      near_ = Real(8) * (eps * (M * inv_h_ + nm) + std::fabs(hi_ - (x0_ + nm * h_)) * inv_h_);
+    }
     detail::require_end_value(left, C, "left");
     detail::require_end_value(right, C, "right");
     detail::require_finite(y, "y");
     coef_.resize((n + 2) * C);
+    y_.resize(n * C);
+    std::copy(y.begin(), y.end(), y_.begin());
     if (left.kind == K::periodic) {
       for (std::size_t c = 0; c < C; ++c)
         if (!(y[c] == y[(n - 1) * C + c]))
@@ -260,15 +278,16 @@ class uniform_cubic_spline : public detail::form_verbs<uniform_cubic_spline<Real
   }
   /// The evaluation kernels and the solvers (detail/uniform_cubic_spline.hpp) on this grid.
   [[nodiscard]] detail::uniform_cubic_eval<Real> grid() const noexcept {
-    return {x0_, inv_h_, n_, coef_.data()};
+    return {x0_, inv_h_, n_, coef_.data(), h_, hi_, y_.data(), near_};
   }
   [[nodiscard]] detail::uniform_cubic_solver<Real> solver() noexcept {
     return {x0_, h_, hi_, n_, cols_, coef_};
   }
 
-  Real x0_ = Real(0), h_ = Real(1), inv_h_ = Real(1), hi_ = Real(0);
+  Real x0_ = Real(0), h_ = Real(1), inv_h_ = Real(1), hi_ = Real(0), near_ = Real(1);
   std::size_t n_ = 0, cols_ = 1;
   detail::uninit_vector<Real> coef_;  // every value written by build
+  detail::uninit_vector<Real> y_;     // the samples, returned exactly at the grid points
 };
 
 // Conversions (friends of the class, declared there: found by qualified lookup too).
@@ -298,13 +317,16 @@ template <std::floating_point Real>
       const Real* p = coef.data() + k * cols + c;
       const Real p0 = p[0], p1 = p[cols], p2 = p[2 * cols], p3 = p[3 * cols];
       Real* r = a.data() + k * 4 * cols + c;
-      r[0] = (p0 + Real(4) * p1 + p2) / Real(6);
+      r[0] = s.y_[k * cols + c];  // the sample itself: (p0 + 4 p1 + p2) / 6 is it to rounding
       r[cols] = (p2 - p0) / (Real(2) * hk);
       r[2 * cols] = (p0 - Real(2) * p1 + p2) / (Real(2) * hk * hk);
       r[3 * cols] = (p3 - p0 + Real(3) * (p1 - p2)) / (Real(6) * hk * hk * hk);
     }
   }
-  return ppoly<Real>(std::move(x), std::move(a), 4, cols);
+  ppoly<Real> p(std::move(x), std::move(a), 4, cols);
+  // the last sample as the interpolants' end expansion's constant term (detail/ppoly.hpp)
+  detail::pin_last_key(p, std::span<const Real>(s.y_.data() + (n - 1) * cols, cols));
+  return p;
 }
 
 }  // namespace splinekit

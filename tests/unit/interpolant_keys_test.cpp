@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <random>
 #include <span>
@@ -282,6 +283,95 @@ TEST(InterpolantKeys, BsplineInterpolateEnds) {
           return "";
         },
         3);
+}
+
+// uniform_cubic_spline evaluates (c_{k-1} + 4 c_k + c_{k+1}) / 6 at a grid point, y_k only to
+// rounding (71% of the keys were off by an ulp or so); it now returns the sample itself at
+// every grid point x0 + k h (breakpoints(): the last one the domain's end) through every path,
+// at every ISA level the CPU has (each level's kernel selects the sample alike), and its
+// to_ppoly holds the samples as constant terms and its last one as the end expansion. Grids of
+// every spacing and offset, every end condition, short (scalar paths) and long (the 4- and
+// 8-wide kernels, sorted windows, one-span groups and gathers), 1 and 3 columns.
+TEST(InterpolantKeys, UniformCubicSpline) {
+  using E = cubic_end<double>;
+  std::vector<splinekit::isa> levels;
+  for (auto l : {splinekit::isa::baseline, splinekit::isa::v3, splinekit::isa::v4})
+    if (splinekit::isa_supported(l)) levels.push_back(l);
+  const splinekit::isa before = splinekit::active_isa();
+  std::mt19937_64 g(19);
+  std::uniform_real_distribution<double> val(-1.0, 1.0);
+  std::size_t cases = 0;
+  for (double x0 : {0.0, 1e6, -3.7e3, 1e12})
+    for (double h : {1e-8, 1e-3, 0.1, 1.0, 7.3, 1e8})
+      for (std::size_t n : {3u, 7u, 40u, 2000u})
+        for (std::size_t cols : {1u, 3u})
+          for (int end = 0; end < 4; ++end) {
+            std::vector<double> y(n * cols);
+            const double ys = end % 2 ? 1e8 : 1e-8, y0 = x0 == 0 ? 0.0 : 1e6 * ys;
+            for (auto& v : y) v = y0 + ys * val(g);
+            E l = E::natural(), r = E::natural();
+            if (end == 1) l = r = E::not_a_knot();
+            if (end == 2) {
+              l = E::first_derivative(std::vector<double>(cols, ys / h));
+              r = E::second_derivative(std::vector<double>(cols, -ys / (h * h)));
+            }
+            if (end == 3) {
+              l = r = E::periodic();
+              for (std::size_t c = 0; c < cols; ++c) y[(n - 1) * cols + c] = y[c];
+            }
+            if (end == 1 && n < 4) continue;
+            if (h < 1e-15 * std::fabs(x0)) continue;  // h below a few ulps of x0: no grid
+            const splinekit::uniform_cubic_spline<double> s(x0, h, y, cols, l, r);
+            const auto keys = s.breakpoints();
+            for (auto level : levels) {
+              splinekit::set_isa(level);
+              ++cases;
+              const std::string what =
+                  "x0 = " + std::to_string(x0) + ", h = " + std::to_string(h) +
+                  ", n = " + std::to_string(n) + ", cols = " + std::to_string(cols) + ", ends " +
+                  std::to_string(end) + ", level " + std::to_string(static_cast<int>(level));
+              EXPECT_EQ(mismatch(s, keys, y, cols, all_keys(n)), "") << what;
+              EXPECT_EQ(mismatch(to_ppoly(s), keys, y, cols, all_keys(n)), "")
+                  << "to_ppoly: " << what;
+              // the keys among many sorted parameters (the sorted windows and one-span groups)
+              std::vector<double> dense;
+              for (std::size_t k = 0; k + 1 < n; ++k)
+                for (int j = 0; j < 5; ++j)
+                  dense.push_back(keys[k] + (keys[k + 1] - keys[k]) * j / 5);
+              dense.push_back(keys.back());
+              std::vector<double> out(dense.size() * cols);
+              s(std::span<const double>(dense), std::span<double>(out));
+              for (std::size_t k = 0; k < n; ++k)
+                for (std::size_t c = 0; c < cols; ++c) {
+                  const std::size_t at = k + 1 < n ? 5 * k : dense.size() - 1;
+                  ASSERT_EQ(out[at * cols + c], y[k * cols + c])
+                      << "sorted, key " << k << " column " << c << ": " << what;
+                }
+            }
+          }
+  splinekit::set_isa(before);
+  EXPECT_GT(cases, 300u);
+}
+
+// From abscissas: the grid points are x0 + k h with h = (x_{n-1} - x_0) / (n - 1) and the
+// domain's end x_{n-1} exactly; at abscissas equal to them the samples come back exactly (the
+// W3u grid of the benchmarks: x_k = k * step, every one on the grid).
+TEST(InterpolantKeys, UniformCubicSplineFromAbscissas) {
+  std::mt19937_64 g(7);
+  std::uniform_real_distribution<double> val(-1.0, 1.0);
+  for (double step : {1e-3, 0.1, 3.0}) {
+    const std::size_t n = 5000;
+    std::vector<double> x(n), y(n);
+    for (std::size_t k = 0; k < n; ++k) x[k] = static_cast<double>(k) * step, y[k] = val(g);
+    const splinekit::uniform_cubic_spline<double> s(x, y);
+    const auto keys = s.breakpoints();
+    std::vector<std::size_t> on;
+    for (std::size_t k = 0; k < n; ++k)
+      if (keys[k] == x[k]) on.push_back(k);
+    EXPECT_GT(on.size(), n / 2);
+    EXPECT_EQ(on.back(), n - 1);
+    EXPECT_EQ(mismatch(s, x, y, 1, on), "") << "step " << step;
+  }
 }
 
 }  // namespace

@@ -114,6 +114,10 @@ SPLINEKIT_TARGET_V3 inline std::size_t uniform_cubic_values4(const Grid& g, cons
   const __m256d one = _mm256_set1_pd(1.0), four = _mm256_set1_pd(4.0);
   const __m256d six = _mm256_set1_pd(6.0), three = _mm256_set1_pd(3.0);
   const __m256d sixth = _mm256_set1_pd(1.0 / 6.0);
+  const __m256d half = _mm256_set1_pd(0.5), vh = _mm256_set1_pd(g.h_);
+  const __m256d vhi = _mm256_set1_pd(g.hi_);
+  const __m256d vnear = _mm256_set1_pd(g.near_), vfar = _mm256_set1_pd(1.0 - g.near_);
+  const double* y = g.y_;
   for (; i + 4 <= cnt; i += 4) {
     if constexpr (Random) {
       for (std::size_t q = i + ahead; q < i + ahead + 4 && q < cnt; ++q) {
@@ -152,7 +156,22 @@ SPLINEKIT_TARGET_V3 inline std::size_t uniform_cubic_values4(const Grid& g, cons
     const __m256d f2 = f * f, g2 = gf * gf;
     const __m256d w1 = four - six * f2 + three * f2 * f;
     const __m256d w2 = four - six * g2 + three * g2 * gf;
-    _mm256_storeu_pd(out + i, (p0 * (g2 * gf) + p1 * w1 + p2 * w2 + p3 * (f2 * f)) * sixth);
+    __m256d v = (p0 * (g2 * gf) + p1 * w1 + p2 * w2 + p3 * (f2 * f)) * sixth;
+    // at a grid point the sample itself (uniform_cubic_eval::key, the same operations):
+    // r = k + (f >= 1/2), u == x0 + min(r, n-2) h or u == hi (then r = n-1), tested only for
+    // groups with a lane whose f is within near_ of 0 or 1 (rare on generic parameters; a
+    // select in every group costs 20-30 %); the selected lanes by a masked gather
+    if (_mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(f, vnear, _CMP_LE_OQ),
+                                        _mm256_cmp_pd(f, vfar, _CMP_GE_OQ))) != 0) {
+      const __m256d up = _mm256_cmp_pd(f, half, _CMP_GE_OQ);
+      const __m256d r = kf + _mm256_and_pd(up, one);
+      const __m256d vu = _mm256_loadu_pd(u + i);
+      const __m256d on =
+          _mm256_or_pd(_mm256_cmp_pd(vu, vx0 + _mm256_min_pd(r, vtop) * vh, _CMP_EQ_OQ),
+                       _mm256_cmp_pd(vu, vhi, _CMP_EQ_OQ));
+      v = _mm256_mask_i32gather_pd(v, y, _mm256_cvttpd_epi32(r), on, 8);
+    }
+    _mm256_storeu_pd(out + i, v);
   }
   return i;
 }

@@ -190,6 +190,11 @@ SPLINEKIT_TARGET_V4 inline std::size_t uniform_cubic_values8(const Grid& g, cons
       const __m512d one = _mm512_set1_pd(1.0), four = _mm512_set1_pd(4.0);
       const __m512d six = _mm512_set1_pd(6.0), three = _mm512_set1_pd(3.0);
       const __m512d sixth = _mm512_set1_pd(1.0 / 6.0);
+      const __m512d half = _mm512_set1_pd(0.5), vh = _mm512_set1_pd(g.h_);
+      const __m512d vhi = _mm512_set1_pd(g.hi_);
+      const __m512i vone = _mm512_set1_epi64(1);
+      const __m512d vnear = _mm512_set1_pd(g.near_), vfar = _mm512_set1_pd(1.0 - g.near_);
+      const double* y = g.y_;
       for (; i + 8 <= cnt; i += 8) {
         if constexpr (Random) {
           for (std::size_t q = i + ahead; q < i + ahead + 8 && q < cnt; ++q) {
@@ -239,7 +244,22 @@ SPLINEKIT_TARGET_V4 inline std::size_t uniform_cubic_values8(const Grid& g, cons
         const __m512d f2 = f * f, g2 = gf * gf;
         const __m512d w1 = four - six * f2 + three * f2 * f;
         const __m512d w2 = four - six * g2 + three * g2 * gf;
-        _mm512_storeu_pd(out + i, (p0 * (g2 * gf) + p1 * w1 + p2 * w2 + p3 * (f2 * f)) * sixth);
+        __m512d v = (p0 * (g2 * gf) + p1 * w1 + p2 * w2 + p3 * (f2 * f)) * sixth;
+        // at a grid point the sample itself (uniform_cubic_eval::key, the same operations):
+        // r = k + (f >= 1/2), u == x0 + min(r, n-2) h or u == hi (then r = n-1), tested only
+        // for groups with a lane whose f is within near_ of 0 or 1 (rare on generic
+        // parameters; a select in every group, a permute of the samples' window or a gather
+        // masked to no lane, cost 20-30 %); the selected lanes by a masked gather
+        if (_mm512_cmp_pd_mask(f, vnear, _CMP_LE_OQ) | _mm512_cmp_pd_mask(f, vfar, _CMP_GE_OQ)) {
+          const __mmask8 up = _mm512_cmp_pd_mask(f, half, _CMP_GE_OQ);
+          const __m512d rf =
+              _mm512_mask_min_pd(zero, 0xFF, _mm512_mask_add_pd(kf, up, kf, one), vtop);
+          const __m512d vu = _mm512_loadu_pd(u + i);
+          const __mmask8 on = _mm512_cmp_pd_mask(vu, vx0 + rf * vh, _CMP_EQ_OQ) |
+                              _mm512_cmp_pd_mask(vu, vhi, _CMP_EQ_OQ);
+          v = _mm512_mask_i64gather_pd(v, on, _mm512_mask_add_epi64(k, up, k, vone), y, 8);
+        }
+        _mm512_storeu_pd(out + i, v);
       }
     }
   }

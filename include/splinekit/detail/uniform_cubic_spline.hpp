@@ -32,12 +32,41 @@ namespace splinekit::detail {
 #endif
 
 /// Evaluation of a uniform cubic spline: grid start x0_, 1 / h inv_h_, n_ samples, the
-/// coefficients c_ (c_{-1} at c_[0]); a view, made on the fly by the spline's members.
+/// coefficients c_ (c_{-1} at c_[0]); for the values at the grid points the spacing h_, the
+/// domain's end hi_ and the samples y_ (y_[k * cols + c]); a view, made on the fly by the
+/// spline's members.
 template <std::floating_point Real>
 struct uniform_cubic_eval {
   Real x0_, inv_h_;
   std::size_t n_;
   const Real* c_;
+  Real h_, hi_;
+  const Real* y_;
+  Real near_;  // |t - k| at a grid point is at most this (uniform_cubic_spline::build)
+
+  /// Whether u, at span k (clamped to [0, n-2]) and local f (local(u, k)), is a grid point:
+  /// x0 + r h for r = k + (f >= 1/2) <= n-2 (as breakpoints() computes it) or the domain's
+  /// end hi (r = n-1, where k = n-2 and f ~ 1). r then indexes the sample that u returns
+  /// exactly (issue 19: the kernel's (c_{k-1} + 4 c_k + c_{k+1}) / 6 is y_k only to rounding).
+  /// The same operations in the vector kernels (batch_avx2.hpp, batch_avx512.hpp), so that
+  /// every level selects alike.
+  [[nodiscard]] bool key(Real u, std::size_t k, Real f, std::size_t& r) const noexcept {
+    const bool up = f >= Real(0.5);
+    r = k + (up ? 1 : 0);
+    const Real top = static_cast<Real>(n_ - 2);
+    const Real rf = static_cast<Real>(k) + (up ? Real(1) : Real(0));
+    return u == x0_ + (rf < top ? rf : top) * h_ || u == hi_;
+  }
+
+  /// The value at u (span k, local f from local(u, k)) of column `col` of `cols`: the sample
+  /// at a grid point, else the kernel's.
+  [[nodiscard]] Real value(Real u, std::size_t k, Real f, std::size_t col,
+                           std::size_t cols) const noexcept {
+    const Real v = point(c_ + k * cols + col, cols, f, 0);
+    if (!(f <= near_ || f >= Real(1) - near_)) return v;  // far from every grid point
+    std::size_t r;
+    return key(u, k, f, r) ? y_[r * cols + col] : v;
+  }
 
   /// The span k (clamped to [0, n-2]) and the local f = t - k of u (f outside [0, 1] only
   /// when extrapolating).
@@ -129,7 +158,8 @@ struct uniform_cubic_eval {
           std::size_t k;
           const Real f = local(ub[q], k);
           for (std::size_t c = 0; c < cols; ++c)
-            out[(i + q) * cols + c] = point(c_ + k * cols + c, cols, f, m);
+            out[(i + q) * cols + c] =
+                m == 0 ? value(ub[q], k, f, c, cols) : point(c_ + k * cols + c, cols, f, m);
         }
     }
   }
@@ -163,7 +193,7 @@ struct uniform_cubic_eval {
       }
       std::size_t k;
       const Real f = local(u[i], k);
-      out[i] = point(c + k, 1, f, m);
+      out[i] = m == 0 ? value(u[i], k, f, 0, 1) : point(c + k, 1, f, m);
     }
   }
 };
