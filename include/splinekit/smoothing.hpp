@@ -17,6 +17,7 @@
 #include <splinekit/error.hpp>
 #include <splinekit/knots.hpp>
 #include <splinekit/parameterization.hpp>
+#include <splinekit/periodic.hpp>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -92,6 +93,111 @@ smoothing_result<Real> smoothing_finish(smoothing_system<Real>& sys, std::span<c
           sys.condition(lambda)};
 }
 
+inline void require_gcv_options(const smoothing_options& o) {
+  if (!(o.xatol > 0) || !std::isfinite(o.xatol))
+    throw invalid_input(cat("xatol = ", o.xatol, " must be finite and positive"));
+  if (o.max_evaluations < 1)
+    throw invalid_input(cat("max_evaluations = ", o.max_evaluations, " must be >= 1"));
+}
+
+template <std::floating_point Real>
+void require_periodic_smoothing_data(std::span<const Real> x, std::span<const Real> y,
+                                     std::size_t dim, Real period, std::span<const Real> weights) {
+  require_smoothing_data(x, y, dim, weights);
+  const Real span = x.back() - x.front();
+  if (!is_finite(period) || !(period > span) || !(x.back() < x.front() + period))
+    throw invalid_input(cat("period = ", period, " must be finite and exceed x[", x.size() - 1,
+                            "] - x[0] = ", span,
+                            " (the sites of one period, x_0 + period not repeated)"));
+}
+
+/// The parameters of a closed curve's points in [0, 1) (the closing chord included; the
+/// last, 1, belongs to P_0 again and is left out).
+template <std::floating_point Real>
+[[nodiscard]] std::vector<Real> closed_curve_sites(std::span<const Real> points, std::size_t dim,
+                                                   parameterization kind) {
+  const auto closed = closed_polygon(points, dim, 3);
+  auto u = curve_parameters(std::span<const Real>(closed), dim, kind);
+  u.pop_back();
+  return u;
+}
+
+template <std::floating_point Real>
+smoothing_result<Real> periodic_smoothing_finish(periodic_smoothing_system<Real>& sys,
+                                                 std::span<const Real> x, Real period,
+                                                 std::size_t dim, Real lambda, int evaluations) {
+  const auto e = sys.solve(lambda, true);
+  std::vector<Real> xs(x.begin(), x.end());
+  xs.push_back(x.front() + period);
+  const auto g = sys.values();
+  std::vector<Real> gs(g.begin(), g.end());
+  gs.insert(gs.end(), g.begin(), g.begin() + static_cast<std::ptrdiff_t>(dim));
+  return {
+      interpolate_periodic_checked(std::span<const Real>(xs), std::span<const Real>(gs), dim, 3),
+      lambda,
+      e.gcv,
+      e.dof,
+      e.residual,
+      evaluations,
+      sys.condition(lambda)};
+}
+
+/// The GCV search of smoothing_spline_gcv on a system (smoothing_system or
+/// periodic_smoothing_system: size(), condition(), balance(), solve()); returns lambda and
+/// counts the solves in `evaluations`.
+template <class System, class Real = typename System::real_type>
+[[nodiscard]] Real gcv_lambda(System& sys, const smoothing_options& o, int& evaluations) {
+  Real lambda(0);
+  const Real xatol = static_cast<Real>(o.xatol);
+  // A trial lambda whose system is too ill-conditioned for Real (condition() beyond 1 / eps,
+  // where the solution carries no correct digit of s'', or an LDL^T pivot lost to rounding)
+  // scores worse than any usable one, and worse the larger lambda is (the condition grows
+  // with lambda), so that the search moves towards smaller lambda.
+  const Real hi = static_cast<Real>(sys.size());
+  const Real unusable = Real(1) / std::numeric_limits<Real>::epsilon();
+  auto gcv_at = [&](Real lam) {
+    const Real big = std::numeric_limits<Real>::max() / Real(4);
+    if (!(sys.condition(lam) <= unusable)) return big + big * (lam / (lam + hi));
+    try {
+      // a trace outside [0, n] has lost its digits to rounding (lambda tr(M^-1 P) cancels
+      // against n at large lambda): unusable as well
+      const auto e = sys.solve(lam, true);
+      if (!(e.dof >= Real(0) && e.dof <= hi)) return big + big * (lam / (lam + hi));
+      return e.gcv;
+    } catch (const numerical_error&) {
+      return big + big * (lam / (lam + hi));
+    }
+  };
+  if (o.search == gcv_search::scipy) {
+    auto f = [&](Real lam) { return gcv_at(lam); };
+    lambda =
+        scipy_bounded_minimum<Real>(f, Real(0), hi, xatol, o.max_evaluations, evaluations).first;
+  } else {
+    const Real centre = std::log(sys.balance());
+    const Real half = Real(12) * std::log(Real(10));
+    constexpr int grid = 61;
+    auto f = [&](Real rho) { return gcv_at(std::exp(rho)); };
+    int best = 0;
+    Real fbest = std::numeric_limits<Real>::infinity();
+    for (int k = 0; k < grid; ++k) {
+      const Real rho = centre - half + Real(2) * half * Real(k) / Real(grid - 1);
+      const Real v = f(rho);
+      if (v < fbest) {  // NaN-free: a ratio of positive sums, or the breakdown score
+        fbest = v;
+        best = k;
+      }
+    }
+    const Real step = Real(2) * half / Real(grid - 1);
+    const Real rho0 = centre - half + step * Real(best);
+    int brent = 0;
+    const auto m =
+        scipy_bounded_minimum<Real>(f, rho0 - step, rho0 + step, xatol, o.max_evaluations, brent);
+    lambda = m.second <= fbest ? std::exp(m.first) : std::exp(rho0);
+    evaluations = grid + brent;
+  }
+  return lambda;
+}
+
 }  // namespace detail
 
 /// The cubic smoothing spline of function data with a given lambda: the natural cubic s
@@ -146,57 +252,10 @@ template <std::floating_point Real>
     std::span<const Real> x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
     std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
   detail::require_smoothing_data(x, y, dim, weights);
-  if (!(o.xatol > 0) || !std::isfinite(o.xatol))
-    throw invalid_input(detail::cat("xatol = ", o.xatol, " must be finite and positive"));
-  if (o.max_evaluations < 1)
-    throw invalid_input(detail::cat("max_evaluations = ", o.max_evaluations, " must be >= 1"));
+  detail::require_gcv_options(o);
   detail::smoothing_system<Real> sys(x, y, dim, weights);
   int evaluations = 0;
-  Real lambda(0);
-  const Real xatol = static_cast<Real>(o.xatol);
-  // A trial lambda whose system is too ill-conditioned for Real (condition() beyond 1 / eps,
-  // where the solution carries no correct digit of s'', or an LDL^T pivot lost to rounding)
-  // scores worse than any usable one, and worse the larger lambda is (the condition grows
-  // with lambda), so that the search moves towards smaller lambda.
-  const Real hi = static_cast<Real>(x.size());
-  const Real unusable = Real(1) / std::numeric_limits<Real>::epsilon();
-  auto gcv_at = [&](Real lam) {
-    const Real big = std::numeric_limits<Real>::max() / Real(4);
-    if (!(sys.condition(lam) <= unusable)) return big + big * (lam / (lam + hi));
-    try {
-      return sys.solve(lam, true).gcv;
-    } catch (const numerical_error&) {
-      return big + big * (lam / (lam + hi));
-    }
-  };
-  if (o.search == gcv_search::scipy) {
-    auto f = [&](Real lam) { return gcv_at(lam); };
-    lambda =
-        detail::scipy_bounded_minimum<Real>(f, Real(0), hi, xatol, o.max_evaluations, evaluations)
-            .first;
-  } else {
-    const Real centre = std::log(sys.balance());
-    const Real half = Real(12) * std::log(Real(10));
-    constexpr int grid = 61;
-    auto f = [&](Real rho) { return gcv_at(std::exp(rho)); };
-    int best = 0;
-    Real fbest = std::numeric_limits<Real>::infinity();
-    for (int k = 0; k < grid; ++k) {
-      const Real rho = centre - half + Real(2) * half * Real(k) / Real(grid - 1);
-      const Real v = f(rho);
-      if (v < fbest) {  // NaN-free: a ratio of positive sums, or the breakdown score
-        fbest = v;
-        best = k;
-      }
-    }
-    const Real step = Real(2) * half / Real(grid - 1);
-    const Real rho0 = centre - half + step * Real(best);
-    int brent = 0;
-    const auto m = detail::scipy_bounded_minimum<Real>(f, rho0 - step, rho0 + step, xatol,
-                                                       o.max_evaluations, brent);
-    lambda = m.second <= fbest ? std::exp(m.first) : std::exp(rho0);
-    evaluations = grid + brent;
-  }
+  const Real lambda = detail::gcv_lambda(sys, o, evaluations);
   return detail::smoothing_finish(sys, x, dim, lambda, evaluations + 1);
 }
 
@@ -220,6 +279,76 @@ template <std::floating_point Real>
     std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
   const auto u = curve_parameters(points, dim, kind);
   return smoothing_spline_gcv(std::span<const Real>(u), points, dim, weights, o);
+}
+
+/// The periodic cubic smoothing spline (issue 15): the C2 cubic s of period T that minimises
+/// sum_i w_i |y_i - s(x_i)|^2 + lambda * integral over one period of |s''|^2, with knots at
+/// the sites. x_0 < ... < x_{m-1} < x_0 + T are the sites of one period, each observed once
+/// (do not repeat x_0 + T). lambda = 0 interpolates (the periodic cubic through the data),
+/// lambda -> infinity gives the weighted mean (the constant; a periodic function has no
+/// line). The system is Reinsch's with cyclic bands, (R + lambda Q^T W^-1 Q) gamma = Q^T y,
+/// solved in O(m) as its band part plus a rank-4 correction of the corners (Woodbury), the
+/// GCV trace from the band of the inverse and the same correction
+/// (detail::periodic_smoothing_system). The spline is interpolate_periodic(x..., x_0 + T) of
+/// the smoothed values: a periodic B-spline on [x_0, x_0 + T]; evaluate it with
+/// boundary::periodic anywhere.
+/// @param x        finite, strictly increasing, at least 3 sites, x_{m-1} < x_0 + period
+/// @param period   finite, > x_{m-1} - x_0
+/// @param lambda   finite, >= 0
+/// @param weights  empty (all 1) or one finite w_i > 0 per site
+/// @throws invalid_input    any rule above broken (the message names the value)
+/// @throws numerical_error  the system breaks down in rounding
+///
+///     std::vector<double> x{0, 1, 2, 3, 4, 5}, y{0, 0.9, 0.8, 0.1, -0.9, -0.8};
+///     auto r = splinekit::smoothing_spline_periodic(x, y, 1, 0.1, 6.0);
+///     double v = r.spline.value(7.0, 0, splinekit::boundary::periodic);  // = s(1)
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_spline_periodic(
+    std::span<const Real> x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    std::type_identity_t<Real> lambda, std::type_identity_t<Real> period,
+    std::span<const std::type_identity_t<Real>> weights = {}) {
+  detail::require_periodic_smoothing_data(x, y, dim, period, weights);
+  if (!(lambda >= Real(0)) || !detail::is_finite(lambda))
+    throw invalid_input(detail::cat("lambda = ", lambda, " must be finite and >= 0"));
+  detail::periodic_smoothing_system<Real> sys(x, period, y, dim, weights);
+  return detail::periodic_smoothing_finish(sys, x, period, dim, lambda, 1);
+}
+
+/// smoothing_spline_periodic with lambda by GCV (the criterion and the searches of
+/// smoothing_spline_gcv; n = m sites).
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_spline_periodic_gcv(
+    std::span<const Real> x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    std::type_identity_t<Real> period, std::span<const std::type_identity_t<Real>> weights = {},
+    smoothing_options o = {}) {
+  detail::require_periodic_smoothing_data(x, y, dim, period, weights);
+  detail::require_gcv_options(o);
+  detail::periodic_smoothing_system<Real> sys(x, period, y, dim, weights);
+  int evaluations = 0;
+  const Real lambda = detail::gcv_lambda(sys, o, evaluations);
+  return detail::periodic_smoothing_finish(sys, x, period, dim, lambda, evaluations + 1);
+}
+
+/// A closed smoothing curve through points P_0..P_{m-1} (flat, dim values each; P_0 is not
+/// repeated): parameters by `kind` over the closed polygon (the closing chord included) in
+/// [0, 1], then smoothing_spline_periodic with period 1.
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_closed_curve(
+    std::span<const Real> points, std::size_t dim, std::type_identity_t<Real> lambda,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}) {
+  const auto u = detail::closed_curve_sites(points, dim, kind);
+  return smoothing_spline_periodic(std::span<const Real>(u), points, dim, lambda, Real(1), weights);
+}
+
+/// smoothing_closed_curve with lambda by GCV on the residuals summed over the coordinates.
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_closed_curve_gcv(
+    std::span<const Real> points, std::size_t dim,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
+  const auto u = detail::closed_curve_sites(points, dim, kind);
+  return smoothing_spline_periodic_gcv(std::span<const Real>(u), points, dim, Real(1), weights, o);
 }
 
 /// The same functions deduce Real from a std::vector (docs/vocabulary.md).
@@ -248,6 +377,35 @@ template <std::floating_point Real>
     parameterization kind = parameterization::chord_length,
     std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
   return smoothing_curve_gcv(std::span<const Real>(points), dim, kind, weights, o);
+}
+
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_spline_periodic(
+    const std::vector<Real>& x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    std::type_identity_t<Real> lambda, std::type_identity_t<Real> period,
+    std::span<const std::type_identity_t<Real>> weights = {}) {
+  return smoothing_spline_periodic(std::span<const Real>(x), y, dim, lambda, period, weights);
+}
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_spline_periodic_gcv(
+    const std::vector<Real>& x, std::span<const std::type_identity_t<Real>> y, std::size_t dim,
+    std::type_identity_t<Real> period, std::span<const std::type_identity_t<Real>> weights = {},
+    smoothing_options o = {}) {
+  return smoothing_spline_periodic_gcv(std::span<const Real>(x), y, dim, period, weights, o);
+}
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_closed_curve(
+    const std::vector<Real>& points, std::size_t dim, std::type_identity_t<Real> lambda,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}) {
+  return smoothing_closed_curve(std::span<const Real>(points), dim, lambda, kind, weights);
+}
+template <std::floating_point Real>
+[[nodiscard]] smoothing_result<Real> smoothing_closed_curve_gcv(
+    const std::vector<Real>& points, std::size_t dim,
+    parameterization kind = parameterization::chord_length,
+    std::span<const std::type_identity_t<Real>> weights = {}, smoothing_options o = {}) {
+  return smoothing_closed_curve_gcv(std::span<const Real>(points), dim, kind, weights, o);
 }
 
 }  // namespace splinekit
