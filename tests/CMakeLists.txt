@@ -29,7 +29,7 @@ set(property_threads robust_threads)  # alone, so that the TSan build compiles o
 # kind of test, so that each adds one executable, not one per feature.
 set(unit_analysis calculus calculus_property fit_auto periodic smoothing)
 set(property_analysis periodic_eval smoothing)
-set(unit_smoothing_periodic smoothing_periodic)  # periodic smoothing (issue 15): small, alone
+set(unit_smoothing_periodic smoothing_periodic calculus_periodic)  # issue 15 remainders: small, alone
 set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype

@@ -25,19 +25,30 @@ namespace splinekit::cli {
 /// The polynomial forms over exact rationals that --exact reads.
 using exact_curve = std::variant<bspline<rational>, bezier<rational>, ppoly<rational>>;
 
-/// [from, to]: the domain's ends where not given; each given end inside the domain.
+/// [from, to]: the domain's ends where not given; each given end inside the domain (or
+/// anywhere with `periodic`: --boundary periodic repeats the spline with the domain's period).
 /// @throws data_error  an end outside the domain (named by its option)
 [[nodiscard]] inline std::pair<double, double> calculus_range(const document& doc,
                                                               const std::string& name,
                                                               std::optional<double> from,
-                                                              std::optional<double> to) {
+                                                              std::optional<double> to,
+                                                              bool periodic = false) {
   const auto d = curve_domain(doc.shape);
   for (const auto& [opt, v] : {std::pair{"--from", from}, std::pair{"--to", to}})
-    if (v && (*v < d.lo || *v > d.hi))
+    if (v && !periodic && (*v < d.lo || *v > d.hi))
       throw data_error(fmt::format("{} {} is outside the domain [{}, {}] of {}", opt,
                                    format_number(*v), format_number(d.lo), format_number(d.hi),
                                    name));
   return {from.value_or(d.lo), to.value_or(d.hi)};
+}
+
+/// --boundary error|periodic of integrate and solve: whether [--from, --to] may leave the
+/// domain, the spline repeated with its period there (boundary::periodic).
+inline void add_calculus_boundary_option(CLI::App* sub, std::string& target) {
+  sub->add_option("--boundary", target,
+                  "error: --from/--to inside the domain (default); periodic: anywhere, the "
+                  "spline repeated with the domain's period")
+      ->check(CLI::IsMember({"error", "periodic"}));
 }
 
 /// The coordinate a calculus command works on: --component, or 0 for 1-D documents.

@@ -79,22 +79,8 @@ void run(const fit_options& o) {
   const input in = read_input(o.data);
   const auto table = read_points(in);
   const long wc = o.weights_column;
-  if (wc >= static_cast<long>(table.dim))
-    throw usage_error(
-        fmt::format("--weights-column {} does not exist: the rows of {} have {} "
-                    "columns (0-based)",
-                    wc, in.name, table.dim));
-  if (o.function && wc == 0)
-    throw usage_error("--weights-column 0 is the x column of --function data");
-  std::vector<double> weights;
-  if (wc >= 0)
-    for (std::size_t i = 0; i < table.size(); ++i) {
-      const double w = table.at(i, static_cast<std::size_t>(wc));
-      if (!(w >= 0))
-        throw data_error(fmt::format("{}:{}: weight {} in column {} must be >= 0", in.name,
-                                     table.lines[i], format_number(w), wc));
-      weights.push_back(w);
-    }
+  const std::vector<double> weights =
+      weights_column(table, in.name, wc, o.function, /*positive=*/false);
   json_t meta;
   meta["method"] = "least-squares";
   meta["degree"] = o.degree;
@@ -107,11 +93,7 @@ void run(const fit_options& o) {
     dim = f.dim;
     meta["function"] = true;
   } else {
-    dim = table.dim - (wc >= 0 ? 1 : 0);
-    if (dim == 0) throw data_error(in.name + ": no coordinates left besides the weights column");
-    for (std::size_t i = 0; i < table.size(); ++i)
-      for (std::size_t c = 0; c < table.dim; ++c)
-        if (static_cast<long>(c) != wc) y.push_back(table.at(i, c));
+    y = curve_coordinates(table, in.name, wc, dim);
     x = curve_parameters(std::span<const double>(y), dim, parameterization_of(o));
     meta["parameterization"] = o.parameterization;
   }

@@ -19,6 +19,7 @@ struct integrate_options {
   std::string spline;
   std::string from, to;  // as written: read as double, or exactly with --exact
   std::optional<double> tolerance;
+  std::string boundary = "error";
   bool exact = false;
   output_format format = output_format::text;
   std::string output;
@@ -45,7 +46,12 @@ void run(const integrate_options& o) {
     if (t.empty()) return std::nullopt;
     return parse_option_number<double>(t, opt);
   };
-  const auto range = calculus_range(doc, in.name, given(o.from, "--from"), given(o.to, "--to"));
+  const bool periodic = o.boundary == "periodic";
+  const boundary bd = periodic ? boundary::periodic : boundary::error;
+  if (periodic && std::holds_alternative<nurbs<double>>(doc.shape))
+    throw usage_error("integrate: --boundary periodic is for polynomial forms, not NURBS");
+  const auto range =
+      calculus_range(doc, in.name, given(o.from, "--from"), given(o.to, "--to"), periodic);
   // not a structured binding: the lambdas below capture a and b (Clang 14 cannot)
   const double a = range.first, b = range.second;
   if (o.exact) {
@@ -56,7 +62,7 @@ void run(const integrate_options& o) {
           const rational ea =
               o.from.empty() ? d.lo : parse_option_number<rational>(o.from, "--from");
           const rational eb = o.to.empty() ? d.hi : parse_option_number<rational>(o.to, "--to");
-          return integral(s, ea, eb);
+          return integral(s, ea, eb, bd);
         },
         c);
     write_output(o.output, format_integral(v, std::nullopt, o.format));
@@ -71,7 +77,7 @@ void run(const integrate_options& o) {
           error = r.error;
           return r.value;
         } else {
-          return integral(s, a, b);
+          return integral(s, a, b, bd);
         }
       },
       doc.shape);
@@ -98,6 +104,7 @@ void register_integrate_command(CLI::App& app) {
                     "NURBS only: absolute tolerance of the quadrature (default ~2e-13 of the "
                     "integral's scale)")
       ->type_name("T");
+  add_calculus_boundary_option(sub, o->boundary);
   add_format_option(sub, o->format);
   add_output_option(sub, o->output);
   sub->callback([o] { run(*o); });

@@ -26,6 +26,8 @@ struct smooth_options {
   std::string search = "scipy";
   long weights_column = -1;
   bool function = false;
+  bool closed = false;           // periodic smoothing: a closed curve, or --function with --period
+  std::optional<double> period;  // --function --closed: the period T
   std::string parameterization = "chord";
   bool parameterization_given = false, search_given = false;
   std::string output;
@@ -40,26 +42,16 @@ void run(const smooth_options& o) {
   if (o.function && o.parameterization_given)
     throw usage_error(
         "--parameterization sets curve parameters; with --function the parameters are x");
+  if (o.period && !o.closed) throw usage_error("--period needs --closed");
+  if (o.closed && o.function && !o.period)
+    throw usage_error("--closed --function needs --period T (the sites lie in [x_0, x_0 + T))");
+  if (o.period && !(*o.period > 0))
+    throw usage_error(fmt::format("--period {} must be > 0", format_number(*o.period)));
   const input in = read_input(o.data);
   const auto table = read_points(in);
   const long wc = o.weights_column;
-  if (wc >= static_cast<long>(table.dim))
-    throw usage_error(
-        fmt::format("--weights-column {} does not exist: the rows of {} have {} "
-                    "columns (0-based)",
-                    wc, in.name, table.dim));
-  if (o.function && wc == 0)
-    throw usage_error("--weights-column 0 is the x column of --function data");
-  std::vector<double> weights;
-  if (wc >= 0)
-    for (std::size_t i = 0; i < table.size(); ++i) {
-      const double w = table.at(i, static_cast<std::size_t>(wc));
-      // W^-1 enters the smoothing system: a zero weight is as invalid as a negative one.
-      if (!(w > 0))
-        throw data_error(fmt::format("{}:{}: weight {} in column {} must be positive", in.name,
-                                     table.lines[i], format_number(w), wc));
-      weights.push_back(w);
-    }
+  const std::vector<double> weights =
+      weights_column(table, in.name, wc, o.function, /*positive=*/true);
   json_t meta;
   meta["method"] = "smoothing";
   std::vector<double> x, y;
@@ -71,22 +63,28 @@ void run(const smooth_options& o) {
     dim = f.dim;
     meta["function"] = true;
   } else {
-    dim = table.dim - (wc >= 0 ? 1 : 0);
-    if (dim == 0) throw data_error(in.name + ": no coordinates left besides the weights column");
-    for (std::size_t i = 0; i < table.size(); ++i)
-      for (std::size_t c = 0; c < table.dim; ++c)
-        if (static_cast<long>(c) != wc) y.push_back(table.at(i, c));
+    y = curve_coordinates(table, in.name, wc, dim);
     const auto kind = o.parameterization == "uniform" ? parameterization::uniform
                       : o.parameterization == "chord" ? parameterization::chord_length
                                                       : parameterization::centripetal;
-    x = curve_parameters(std::span<const double>(y), dim, kind);
+    // a closed curve's parameters: over the closed polygon, in [0, 1) (period 1)
+    x = o.closed ? detail::closed_curve_sites(std::span<const double>(y), dim, kind)
+                 : curve_parameters(std::span<const double>(y), dim, kind);
     meta["parameterization"] = o.parameterization;
   }
   const std::span<const double> xs(x), ys(y), ws(weights);
   smoothing_options so;
   so.search = o.search == "log" ? gcv_search::log_scan : gcv_search::scipy;
-  const auto r = o.gcv ? smoothing_spline_gcv<double>(xs, ys, dim, ws, so)
-                       : smoothing_spline<double>(xs, ys, dim, *o.lambda, ws);
+  const double period = o.function ? o.period.value_or(0.0) : 1.0;
+  if (o.closed) {
+    meta["closed"] = true;
+    meta["period"] = period;
+  }
+  const auto r =
+      o.closed ? (o.gcv ? smoothing_spline_periodic_gcv<double>(xs, ys, dim, period, ws, so)
+                        : smoothing_spline_periodic<double>(xs, ys, dim, *o.lambda, period, ws))
+      : o.gcv  ? smoothing_spline_gcv<double>(xs, ys, dim, ws, so)
+               : smoothing_spline<double>(xs, ys, dim, *o.lambda, ws);
   meta["lambda"] = r.lambda;
   if (o.gcv) meta["gcv_search"] = o.search;
   meta["gcv"] = r.gcv;
@@ -113,6 +111,11 @@ void register_smooth_command(CLI::App& app) {
                   "0-based column of positive weights (not squared, as SciPy)")
       ->type_name("K");
   sub->add_flag("--function", o->function, "first column is x, the others y(x)");
+  sub->add_flag("--closed", o->closed,
+                "periodic smoothing: a closed curve (points not repeated), or with --function "
+                "a periodic function (with --period); evaluate with --boundary periodic");
+  add_number_option(sub, "--period", o->period,
+                    "--closed --function: the period T (sites in [x_0, x_0 + T), not repeated)");
   sub->add_option("--parameterization", o->parameterization,
                   "curve parameters: uniform|chord|centripetal (default chord)")
       ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));

@@ -20,17 +20,21 @@ struct solve_cli_options {
   double y = 0;
   std::optional<double> from, to;
   std::optional<int> component;
+  std::string boundary = "error";
   output_format format = output_format::text;
   std::string output;
 };
 
 void run(const solve_cli_options& o) {
   const document doc = load_document(o.spline);
-  const auto range = calculus_range(doc, o.spline == "-" ? "<stdin>" : o.spline, o.from, o.to);
+  const bool periodic = o.boundary == "periodic";
+  const auto range =
+      calculus_range(doc, o.spline == "-" ? "<stdin>" : o.spline, o.from, o.to, periodic);
   // not a structured binding: the lambdas below capture a and b (Clang 14 cannot)
   const double a = range.first, b = range.second;
   solve_options so;
   so.component = component_of(doc, o.component, "solve");
+  if (periodic) so.bounds = boundary::periodic;
   const auto r = std::visit([&](const auto& s) { return solve(s, o.y, a, b, so); }, doc.shape);
   std::string out;
   if (o.format == output_format::json) {
@@ -70,6 +74,7 @@ void register_solve_command(CLI::App& app) {
   sub->add_option("--component", o->component,
                   "for a curve: the coordinate (0, 1, ...) that takes the value")
       ->type_name("J");
+  add_calculus_boundary_option(sub, o->boundary);
   add_format_option(sub, o->format);
   add_output_option(sub, o->output);
   sub->callback([o] { run(*o); });

@@ -69,7 +69,9 @@ using calculus_real_t = typename detail::calculus_traits<std::remove_cvref_t<S>>
 /// exact Real (splinekit::rational), and in floating point a sum of well-conditioned terms.
 /// Outside the domain the boundary policy of evaluation applies: boundary::error (default)
 /// throws, clamp integrates the end value as a constant (as s(u, clamp) evaluates),
-/// extrapolate continues the end pieces (as s(u, extrapolate)). O(pieces degree dim).
+/// extrapolate continues the end pieces (as s(u, extrapolate)), periodic repeats the domain's
+/// pieces with its period (over several periods: O(periods pieces degree dim), exact for exact
+/// Real; at most 10^7 pieces). O(pieces degree dim).
 /// @throws out_of_domain  a or b not finite, or outside the domain with boundary::error
 ///
 ///     splinekit::ppoly<double> q({0, 1}, {0, 0, 1}, 3, 1);  // u^2 on [0, 1]
@@ -229,7 +231,8 @@ struct solve_options {
   /// Needed when dim() > 1; 0 for functions.
   std::optional<std::size_t> component{};
   /// Outside the domain, as for integral(): error, clamp (a constant end at the end value),
-  /// extrapolate (the end pieces continued).
+  /// extrapolate (the end pieces continued), periodic (the pieces of one period repeated:
+  /// every root in [a, b], each once, also at the seams).
   boundary bounds = boundary::error;
   /// A breakpoint where s jumps across y (from above y to below it, or back) counts as a root,
   /// as SciPy's PPoly.roots(discontinuity=True).

@@ -149,9 +149,37 @@ template <class S>
     return s.bezier_segments();
 }
 
+/// The pieces of one period repeated over [lo, hi] (boundary::periodic; issue 15): copy t
+/// is shifted by s_t = s_0 + t T, s_0 = lo - wrap_periodic(lo) (exact for exact Real), its
+/// first piece starting at d.lo + s_t and its last ending at d.lo + s_{t+1}, so that copies
+/// meet at one value (a root at a seam is one root). At most 10^7 pieces in all.
+/// @throws invalid_input  [lo, hi] spans more periods than that
+template <scalar Real>
+[[nodiscard]] std::vector<splinekit::bezier_piece<Real>> periodic_tiles(
+    std::vector<splinekit::bezier_piece<Real>> one, const interval<Real>& d, const Real& lo,
+    const Real& hi, std::string_view what) {
+  const Real period = d.hi - d.lo;
+  const Real s0 = lo - wrap_periodic(lo, d);
+  std::vector<splinekit::bezier_piece<Real>> out;
+  for (Real shift = s0; d.lo + shift < hi; shift = shift + period) {
+    if (out.size() + one.size() > std::size_t{10000000})
+      throw invalid_input(cat(what, ": [", lo, ", ", hi, "] spans too many periods of ", period,
+                              " (more than 10^7 pieces)"));
+    const Real start = d.lo + shift, end = d.lo + (shift + period);
+    for (std::size_t k = 0; k < one.size(); ++k) {
+      auto p = one[k];
+      p.range.lo = k == 0 ? start : one[k].range.lo + shift;
+      p.range.hi = k + 1 == one.size() ? end : one[k].range.hi + shift;
+      out.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
 /// The Bézier pieces of a form covering [lo, hi] (lo <= hi): cut at lo and hi; beyond the
 /// domain `b` decides: error throws out_of_domain, clamp adds a constant piece (the end value,
-/// as eval clamps), extrapolate continues the end piece (as eval extrapolates). `a_name` and
+/// as eval clamps), extrapolate continues the end piece (as eval extrapolates), periodic
+/// repeats the pieces of one period (periodic_tiles). `a_name` and
 /// `b_name` name the two bounds in messages (after sorting, lo is min(a, b)).
 template <scalar Real>
 [[nodiscard]] std::vector<splinekit::bezier_piece<Real>> pieces_on(
@@ -161,12 +189,17 @@ template <scalar Real>
     if (!is_finite(*v))
       throw out_of_domain(cat(what, ": ", v == &a ? "a" : "b", " = ", *v, " is not finite"));
   for (const Real* v : {&a, &b})
-    if (!d.contains(*v) && bd != boundary::clamp && bd != boundary::extrapolate)
+    if (!d.contains(*v) && bd != boundary::clamp && bd != boundary::extrapolate &&
+        bd != boundary::periodic)
       throw out_of_domain(cat(what, ": ", v == &a ? "a" : "b", " = ", *v,
                               " is outside the domain [", d.lo, ", ", d.hi,
-                              "] (boundary::clamp or boundary::extrapolate extend it)"));
+                              "] (boundary::clamp, extrapolate or periodic extend it)"));
   const Real lo = a < b ? a : b, hi = a < b ? b : a;
   if (!(lo < hi)) return {};
+  if (bd == boundary::periodic && (lo < d.lo || hi > d.hi)) {
+    segs = periodic_tiles(std::move(segs), d, lo, hi, what);
+    return cut_to(std::move(segs), lo, hi);
+  }
   if (lo < d.lo) {
     auto& f = segs.front();
     if (bd == boundary::clamp) {
@@ -185,7 +218,13 @@ template <scalar Real>
       l.range.hi = hi;
     }
   }
-  // in place: the pieces that meet [lo, hi], cut at its ends (no copy of the others)
+  return cut_to(std::move(segs), lo, hi);
+}
+
+/// The pieces that meet [lo, hi], cut at its ends, in place (no copy of the others).
+template <scalar Real>
+[[nodiscard]] std::vector<splinekit::bezier_piece<Real>> cut_to(
+    std::vector<splinekit::bezier_piece<Real>> segs, const Real& lo, const Real& hi) {
   std::size_t kept = 0;
   for (std::size_t k = 0; k < segs.size(); ++k) {
     auto& p = segs[k];
