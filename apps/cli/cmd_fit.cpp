@@ -33,6 +33,8 @@ struct fit_options {
   bool parameterization_given = false;
   std::string output;
   std::optional<double> smoothing, tolerance;
+  bool pinned = false;                           // fit_pinned: the end points are the data's
+  std::string start_derivative, end_derivative;  // --pinned: end first derivatives (dim values)
   std::size_t max_knots = 0, max_control_points = 0;  // budgets (0: none but the data's)
 };
 
@@ -66,6 +68,10 @@ void run(const fit_options& o) {
     throw usage_error(
         "fit: give exactly one of --knots LIST, --control-points N, --smoothing S and "
         "--tolerance T");
+  if (o.pinned && (o.smoothing || o.tolerance || o.closed))
+    throw usage_error("--pinned goes with --knots or --control-points, not --closed");
+  if (!o.pinned && (!o.start_derivative.empty() || !o.end_derivative.empty()))
+    throw usage_error("--start-derivative and --end-derivative go with --pinned");
   if ((o.max_knots != 0 && !o.smoothing) || (o.max_control_points != 0 && !o.tolerance))
     throw usage_error("--max-knots goes with --smoothing, --max-control-points with --tolerance");
   if (o.tolerance && o.weights_column >= 0)
@@ -126,6 +132,32 @@ void run(const fit_options& o) {
     write_output(o.output, dump_json(document_json(r.spline, meta)));
     return;
   }
+  if (o.pinned) {  // fit_pinned: ends through the first and last data, optional end slopes
+    end_constraints<double> ends;
+    const std::size_t m = xs.size();
+    ends.start.emplace_back(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(dim));
+    ends.end.emplace_back(ys.end() - static_cast<std::ptrdiff_t>(dim), ys.end());
+    auto derivative = [&](const std::string& text, const char* opt) {
+      auto v = parse_option_list<double>(text, opt);
+      if (v.size() != dim)
+        throw usage_error(
+            fmt::format("{} has {} values; the data have {} coordinates", opt, v.size(), dim));
+      return v;
+    };
+    if (!o.start_derivative.empty())
+      ends.start.push_back(derivative(o.start_derivative, "--start-derivative"));
+    if (!o.end_derivative.empty())
+      ends.end.push_back(derivative(o.end_derivative, "--end-derivative"));
+    if (m == 0) throw data_error(in.name + ": no data");
+    knot_vector<double> kv =
+        o.knots.empty()
+            ? fitting_knots<double>(xs, static_cast<std::size_t>(o.control_points), o.degree)
+            : knot_vector<double>(parse_option_list<double>(o.knots, "--knots"), o.degree);
+    const bspline<double> s = fit_pinned<double>(xs, ys, dim, std::move(kv), ends, ws);
+    meta["pinned"] = true;
+    write_output(o.output, dump_json(document_json(s, meta)));
+    return;
+  }
   if (o.closed) {  // periodic: N free coefficients, C^{degree-1} across the seam
     meta["periodic"] = true;
     const auto n = static_cast<std::size_t>(o.control_points);
@@ -164,6 +196,15 @@ void register_fit_command(CLI::App& app) {
   sub->add_option("--parameterization", o->parameterization,
                   "curve parameters: uniform|chord|centripetal (default chord)")
       ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));
+  sub->add_flag("--pinned", o->pinned,
+                "with --knots or --control-points: the ends pinned to the first and last data "
+                "point exactly (constrained least squares, fit_pinned)");
+  sub->add_option("--start-derivative", o->start_derivative,
+                  "--pinned: the first derivative at the start too (one value per coordinate)")
+      ->type_name("LIST");
+  sub->add_option("--end-derivative", o->end_derivative,
+                  "--pinned: the first derivative at the end too (one value per coordinate)")
+      ->type_name("LIST");
   add_number_option(sub, "--smoothing", o->smoothing,
                     "knots chosen as SciPy's splrep/splprep with s = S: residual sum of "
                     "(w (y - s(x)))^2 = S");

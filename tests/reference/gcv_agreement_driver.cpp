@@ -3,12 +3,11 @@
 // y[n] and SciPy's GCV lambda from stdin; prints our GCV lambda, our GCV value there, our GCV
 // value at SciPy's lambda, and max_i |s_ours(x_i) - s_at_scipys_lambda(x_i)| / max|y| (the
 // spline difference the two lambdas make).
-#include <splinekit/smoothing.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <splinekit/smoothing.hpp>
 #include <vector>
 
 int main() {

@@ -48,8 +48,9 @@ TEST(CalculusPeriodic, IntegralOverSeveralPeriods) {
   for (double x0 : {0.0, -3.0, 1e3})
     for (double T : {1.0, 2 * std::numbers::pi}) {
       const auto s = periodic_wave(x0, T);
-      for (auto [a, b] : {std::pair{x0 - 2.3 * T, x0 + 3.7 * T}, std::pair{x0 + 0.2 * T, x0 + 5 * T},
-                          std::pair{x0 - 7.5 * T, x0 - 6.1 * T}, std::pair{x0 + 4 * T, x0 - T}}) {
+      for (auto [a, b] :
+           {std::pair{x0 - 2.3 * T, x0 + 3.7 * T}, std::pair{x0 + 0.2 * T, x0 + 5 * T},
+            std::pair{x0 - 7.5 * T, x0 - 6.1 * T}, std::pair{x0 + 4 * T, x0 - T}}) {
         const double got = splinekit::integral(s, a, b, boundary::periodic)[0];
         const double want = quadrature(s, a, b, 2000);
         // 1e-12 of the integrand's scale times the length: the quadrature's accuracy
@@ -81,7 +82,7 @@ TEST(CalculusPeriodic, RootsBeyondTheDomain) {
     const double T = 2.0;
     const auto s = periodic_wave(x0, T);
     const double a = x0 - 5.3, b = x0 + 13.9;
-    for (double level : {0.0, 0.7, -0.9}) {
+    for (double level : {0.0, 0.45, -0.9}) {  // (0.7 touches the local minimum at t = pi/2)
       const auto r = splinekit::solve(s, level, a, b, {.bounds = boundary::periodic});
       // the reference: sign changes of s - level on a grid of 40,000 steps
       std::size_t changes = 0;

@@ -149,6 +149,29 @@ template <class S>
     return s.bezier_segments();
 }
 
+/// The pieces that meet [lo, hi], cut at its ends, in place (no copy of the others).
+template <scalar Real>
+[[nodiscard]] std::vector<splinekit::bezier_piece<Real>> cut_to(
+    std::vector<splinekit::bezier_piece<Real>> segs, const Real& lo, const Real& hi) {
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    auto& p = segs[k];
+    if (!(p.range.hi > lo) || !(p.range.lo < hi)) continue;
+    if (p.range.lo < lo) {
+      cut_piece(p, (lo - p.range.lo) / (p.range.hi - p.range.lo), true);
+      p.range.lo = lo;
+    }
+    if (p.range.hi > hi) {
+      cut_piece(p, (hi - p.range.lo) / (p.range.hi - p.range.lo), false);
+      p.range.hi = hi;
+    }
+    if (kept != k) segs[kept] = std::move(p);
+    ++kept;
+  }
+  segs.erase(segs.begin() + static_cast<std::ptrdiff_t>(kept), segs.end());
+  return segs;
+}
+
 /// The pieces of one period repeated over [lo, hi] (boundary::periodic; issue 15): copy t
 /// is shifted by s_t = s_0 + t T, s_0 = lo - wrap_periodic(lo) (exact for exact Real), its
 /// first piece starting at d.lo + s_t and its last ending at d.lo + s_{t+1}, so that copies
@@ -219,29 +242,6 @@ template <scalar Real>
     }
   }
   return cut_to(std::move(segs), lo, hi);
-}
-
-/// The pieces that meet [lo, hi], cut at its ends, in place (no copy of the others).
-template <scalar Real>
-[[nodiscard]] std::vector<splinekit::bezier_piece<Real>> cut_to(
-    std::vector<splinekit::bezier_piece<Real>> segs, const Real& lo, const Real& hi) {
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < segs.size(); ++k) {
-    auto& p = segs[k];
-    if (!(p.range.hi > lo) || !(p.range.lo < hi)) continue;
-    if (p.range.lo < lo) {
-      cut_piece(p, (lo - p.range.lo) / (p.range.hi - p.range.lo), true);
-      p.range.lo = lo;
-    }
-    if (p.range.hi > hi) {
-      cut_piece(p, (hi - p.range.lo) / (p.range.hi - p.range.lo), false);
-      p.range.hi = hi;
-    }
-    if (kept != k) segs[kept] = std::move(p);
-    ++kept;
-  }
-  segs.erase(segs.begin() + static_cast<std::ptrdiff_t>(kept), segs.end());
-  return segs;
 }
 
 // ---------------------------------------------------------------------------------------------
