@@ -98,7 +98,9 @@ TEST(CalculusPeriodic, RootsBeyondTheDomain) {
         EXPECT_GE(r.roots[i], a);
         EXPECT_LE(r.roots[i], b);
         EXPECT_NEAR(s.value(r.roots[i], 0, boundary::periodic), level, 1e-12);
-        if (i > 0) EXPECT_GT(r.roots[i] - r.roots[i - 1], 1e-6);  // each once, seams included
+        if (i > 0) {
+          EXPECT_GT(r.roots[i] - r.roots[i - 1], 1e-6);  // each once, seams included
+        }
       }
     }
   }
