@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The table of exchange formats: STEP, IGES and DXF through the library's exchange.hpp, SVG
-// (export: the plot; import: path data), glTF (wired by the animation work).
+// (export: the plot; import: path data), glTF (exchange/gltf.hpp: translation channels).
 
 #include "exchange/formats.hpp"
 
@@ -13,6 +13,7 @@
 #include <splinekit/exchange.hpp>
 
 #include "common.hpp"
+#include "exchange/gltf.hpp"
 #include "plot.hpp"
 
 namespace splinekit::cli {
@@ -60,8 +61,39 @@ std::string svg_plot(const std::vector<curve>& curves) {
   return plot_svg(layers, po);
 }
 
-[[noreturn]] void gltf_not_wired(const char* what) {
-  throw data_error(fmt::format("gltf {} is wired by the animation branch", what));
+/// glTF: each curve (3-D) a translation channel of its own node "curve<i>"; binary when the
+/// output path ends in ".glb".
+std::string gltf_export(const std::vector<curve>& curves, const std::string& path) {
+  std::vector<animation_channel> channels;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    animation_channel ch;
+    ch.node = fmt::format("curve{}", i);
+    ch.path = gltf_path::translation;
+    ch.value = curves[i];
+    channels.push_back(std::move(ch));
+  }
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return gltf_bytes(channels, ext == ".glb");
+}
+
+/// glTF: the curves of the translation, scale and weights channels. A rotation channel has
+/// no curve document: it is an error that points to `splinekit gltf import`.
+std::vector<curve> gltf_import(const std::string& text, const std::string& name) {
+  std::vector<curve> out;
+  const auto channels = read_gltf(input{name, text});
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    if (const auto* c = std::get_if<curve>(&channels[i].value)) {
+      out.push_back(*c);
+      continue;
+    }
+    throw data_error(fmt::format("{}: channel {} (node '{}') animates a rotation, which a curve "
+                                 "document cannot hold; use `splinekit gltf import {}`",
+                                 name, i, channels[i].node, name));
+  }
+  if (out.empty()) throw data_error(name + ": no animation channels");
+  return out;
 }
 
 }  // namespace
@@ -82,8 +114,8 @@ const std::vector<exchange_format>& exchange_formats() {
        [](const auto& text, const auto&) { return forms(read_dxf(text)); }},
       {"gltf",
        {".gltf", ".glb"},
-       [](const auto&, const auto&) -> std::string { gltf_not_wired("export"); },
-       [](const auto&, const auto&) -> std::vector<curve> { gltf_not_wired("import"); }},
+       [](const auto& c, const auto& path) { return gltf_export(c, path); },
+       [](const auto& text, const auto& name) { return gltf_import(text, name); }},
       {"svg",
        {".svg"},
        [](const auto& c, const auto&) { return svg_plot(c); },
