@@ -31,7 +31,9 @@ set(unit_analysis calculus calculus_property fit_auto periodic smoothing)
 set(property_analysis periodic_eval smoothing)
 set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
-set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
+# The CAD curve toolkit (issue 17): edits, conics, offsets
+set(unit_cad curve_edit conics offset)
+set(splinekit_test_areas unit_cad unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
                          unit_keys)
 

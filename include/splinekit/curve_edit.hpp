@@ -23,7 +23,10 @@ enum class continuity { c0, g1, c1, c2 };
 
 /// "c0", "g1", "c1", "c2".
 [[nodiscard]] inline const char* continuity_name(continuity c) noexcept {
-  return c == continuity::c0 ? "c0" : c == continuity::g1 ? "g1" : c == continuity::c1 ? "c1" : "c2";
+  return c == continuity::c0   ? "c0"
+         : c == continuity::g1 ? "g1"
+         : c == continuity::c1 ? "c1"
+                               : "c2";
 }
 
 /// A joined curve and what the join changed to reach the continuity asked for.
@@ -49,7 +52,7 @@ struct knot_continuity {
 /// A reduced curve and the bound on its distance to the original (max over u of |C(u) - R(u)|
 /// <= error_bound, from the Bézier control points of the difference).
 template <class Curve, class Real>
-struct reduction_result {
+struct degree_reduction {
   Curve curve;
   Real error_bound;
 };
@@ -145,8 +148,7 @@ template <scalar Real>
 [[nodiscard]] bspline<Real> transform(const bspline<Real>& s,
                                       const std::vector<std::vector<Real>>& matrix) {
   const std::size_t r = detail::check_matrix(matrix, s.dim(), false);
-  return bspline<Real>(s.knots(), detail::affine_points(matrix, r, s.control_points(), s.dim()),
-                       r);
+  return bspline<Real>(s.knots(), detail::affine_points(matrix, r, s.control_points(), s.dim()), r);
 }
 template <scalar Real>
 [[nodiscard]] bezier<Real> transform(const bezier<Real>& s,
@@ -173,13 +175,16 @@ enum class curve_end { start, end };
 /// k + 1 points continue s's derivatives, the others lie on the segment to `point`). The new
 /// span's parameter length is |point - end| / |s'(end)| (floating point; exact types use the
 /// projection (point - end).s' / |s'|^2), the mean span when s' = 0. The degree is raised to
-/// k + 1 when lower. The original part is unchanged (clamped at its ends). Exact for exact Real.
+/// k + 1 when lower. The original part keeps its parameters (a start extension runs on
+/// [lo - h, lo]) and is unchanged (clamped at its ends). Exact for exact Real.
 /// @throws invalid_input  point has the wrong size or a non-finite coordinate.
 template <scalar Real>
 [[nodiscard]] bspline<Real> extend(const bspline<Real>& s, std::span<const Real> point,
                                    continuity c, curve_end at = curve_end::end) {
   if (at == curve_end::end) return detail::extend_end(s, point, c);
-  return reverse(detail::extend_end(reverse(s), point, c));
+  // at the start: extend the curve run backwards as u -> -u (exact), and turn it back; the
+  // new span is on [lo - h, lo]
+  return detail::negated(detail::extend_end(detail::negated(s), point, c));
 }
 
 /// For each interior breakpoint of s, the C^k and G^k order reached (knot_continuity), from
@@ -197,20 +202,21 @@ template <class S>
 
 /// The curve with its degree lowered by one, within `tolerance`: a Bézier curve by Piegl and
 /// Tiller's reduction from both ends (eqs. 5.41-5.46; the end points are kept); a B-spline
-/// piece by piece (the NURBS Book sec. 5.6), then the interior knots brought back to their
-/// original multiplicity (continuity C^{p-1-m}) by knot removal where the bound allows. The
+/// piece by piece (the NURBS Book sec. 5.6; C0 joints), then each interior knot of
+/// multiplicity m brought down towards m - 1 (the original continuity C^{p-m}) by knot removal
+/// as far as the tolerance allows (the multiplicities of the result show what was reached). The
 /// reported error_bound is max |P_i - E_i| over the Bézier points of the original and of the
 /// result raised back to degree p: a bound on the distance (convex hull), verified in the tests
 /// by dense sampling.
 /// @throws invalid_input  degree < 2, tolerance negative, or the bound exceeds the tolerance
 ///         (the message gives the bound).
 template <std::floating_point Real>
-[[nodiscard]] reduction_result<bezier<Real>, Real> reduce_degree(const bezier<Real>& s,
+[[nodiscard]] degree_reduction<bezier<Real>, Real> reduce_degree(const bezier<Real>& s,
                                                                  Real tolerance) {
   return detail::reduce_bezier(s, tolerance);
 }
 template <std::floating_point Real>
-[[nodiscard]] reduction_result<bspline<Real>, Real> reduce_degree(const bspline<Real>& s,
+[[nodiscard]] degree_reduction<bspline<Real>, Real> reduce_degree(const bspline<Real>& s,
                                                                   Real tolerance) {
   return detail::reduce_bspline(s, tolerance);
 }

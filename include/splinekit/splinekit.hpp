@@ -24,6 +24,7 @@
 // constructors and conversions
 #include <splinekit/cardinal.hpp>
 #include <splinekit/catmull_rom.hpp>
+#include <splinekit/conics.hpp>
 #include <splinekit/convert.hpp>
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/fit.hpp>
@@ -40,10 +41,12 @@
 #include <splinekit/arc_length.hpp>
 #include <splinekit/bounds.hpp>
 #include <splinekit/calculus.hpp>
+#include <splinekit/curve_edit.hpp>
 #include <splinekit/curve_form.hpp>
 #include <splinekit/flatten.hpp>
 #include <splinekit/frames.hpp>
 #include <splinekit/intersect.hpp>
+#include <splinekit/offset.hpp>
 #include <splinekit/project.hpp>
 #include <splinekit/reparam.hpp>
 

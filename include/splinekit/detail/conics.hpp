@@ -45,12 +45,13 @@ template <std::floating_point Real>
   const std::size_t dim = o.size();
   if (dim < 2) throw invalid_input(cat("arc: the center has ", dim, " coordinates, needs >= 2"));
   if (u.size() != dim || v.size() != dim)
-    throw invalid_input(cat("arc: the axes have ", u.size(), " and ", v.size(),
-                            " coordinates, the center ", dim));
+    throw invalid_input(
+        cat("arc: the axes have ", u.size(), " and ", v.size(), " coordinates, the center ", dim));
   require_finite(o, "center");
   require_finite(u, "axis_u");
   require_finite(v, "axis_v");
-  if (!std::isfinite(start)) throw invalid_input(cat("arc: start angle = ", start, " is not finite"));
+  if (!std::isfinite(start))
+    throw invalid_input(cat("arc: start angle = ", start, " is not finite"));
   if (!std::isfinite(end)) throw invalid_input(cat("arc: end angle = ", end, " is not finite"));
   const Real full = unit == angle_unit::degrees ? Real(360) : 2 * std::numbers::pi_v<Real>;
   const Real sweep = end - start;
@@ -93,13 +94,14 @@ template <std::floating_point Real>
 
 /// U = r x / |x|, V = r (y - (y.x) x / |x|^2) / |...|: an orthonormal frame from two directions.
 template <std::floating_point Real>
-[[nodiscard]] std::pair<std::vector<Real>, std::vector<Real>> circle_frame(
-    std::span<const Real> x, std::span<const Real> y, Real r) {
+[[nodiscard]] std::pair<std::vector<Real>, std::vector<Real>> circle_frame(std::span<const Real> x,
+                                                                           std::span<const Real> y,
+                                                                           Real r) {
   if (!(r > 0) || !std::isfinite(r))
     throw invalid_input(cat("arc: radius = ", r, " must be positive and finite"));
   if (x.size() != y.size())
-    throw invalid_input(cat("arc: the directions have ", x.size(), " and ", y.size(),
-                            " coordinates"));
+    throw invalid_input(
+        cat("arc: the directions have ", x.size(), " and ", y.size(), " coordinates"));
   Real xx = 0, xy = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     xx += x[i] * x[i];

@@ -57,6 +57,16 @@ template <scalar Real>
                        s.dim());
 }
 
+/// The curve run backwards on [-hi, -lo], s_neg(-u) = s(u): exact in floating point too.
+template <scalar Real>
+[[nodiscard]] bspline<Real> negated(const bspline<Real>& s) {
+  const auto tv = s.knots().values();
+  std::vector<Real> t(tv.size());
+  for (std::size_t i = 0; i < tv.size(); ++i) t[i] = -tv[tv.size() - 1 - i];
+  return bspline<Real>(s.degree(), std::move(t), reversed_points(s.control_points(), s.dim()),
+                       s.dim());
+}
+
 /// p(h - s) for the ascending coefficients a_0..a_{n-1} of one dim-valued segment (an exact
 /// Taylor shift with binomials: sum_j a_j sum_i C(j, i) h^(j-i) (-s)^i).
 template <scalar Real>
@@ -95,8 +105,8 @@ template <scalar Real>
 template <scalar Real>
 void check_subrange(const Real& a, const Real& b, const interval<Real>& d) {
   if (!(d.lo <= a && a <= d.hi))
-    throw invalid_input(cat("subcurve start a = ", a, " is outside the domain [", d.lo, ", ", d.hi,
-                            "]"));
+    throw invalid_input(
+        cat("subcurve start a = ", a, " is outside the domain [", d.lo, ", ", d.hi, "]"));
   if (!(d.lo <= b && b <= d.hi))
     throw invalid_input(
         cat("subcurve end b = ", b, " is outside the domain [", d.lo, ", ", d.hi, "]"));
@@ -165,8 +175,8 @@ template <scalar Real>
                               " entries; a curve in ", d, "-D needs ", d + 1));
     for (std::size_t j = 0; j < rows[i].size(); ++j)
       if (!is_finite(rows[i][j]))
-        throw invalid_input(cat("transform matrix[", i, "][", j, "] = ", rows[i][j],
-                                " is not finite"));
+        throw invalid_input(
+            cat("transform matrix[", i, "][", j, "] = ", rows[i][j], " is not finite"));
   }
   if (rows.size() == d + 1) {
     bool affine = rows[d][d] == Real(1);
@@ -269,8 +279,13 @@ template <scalar Real>
   const auto tv = s.knots().values();
   const Real lo = s.domain().lo;
   std::vector<Real> t(tv.size());
-  for (std::size_t i = 0; i < tv.size(); ++i)
+  for (std::size_t i = 0; i < tv.size(); ++i) {
     t[i] = tv[i] == lo ? start : start + (tv[i] - lo) * scale;
+    if (i > 0 && tv[i] > tv[i - 1] && !(t[i] > t[i - 1]))
+      throw invalid_input(cat("join: the knot span [", tv[i - 1], ", ", tv[i],
+                              "] vanishes when moved to start at u = ", start, " (scale ", scale,
+                              "): rescale the curves' parameters first"));
+  }
   const auto cp = s.control_points();
   return bspline<Real>(s.degree(), std::move(t), std::vector<Real>(cp.begin(), cp.end()), s.dim());
 }
@@ -290,7 +305,6 @@ template <scalar Real>
   cp.insert(cp.end(), cb.begin() + static_cast<std::ptrdiff_t>(dim), cb.end());
   return bspline<Real>(static_cast<int>(p), std::move(t), std::move(cp), dim);
 }
-
 
 /// How many derivatives a continuity asks to match: C0 0, G1 and C1 1, C2 2.
 [[nodiscard]] inline std::size_t order_of(continuity c) {
@@ -387,7 +401,13 @@ template <scalar Real>
       slack = Real(1e-9) * size;  // rounding in both curves' derivatives
     if (mu > Real(0) && off <= slack) out.scale = mu;
   }
-  b = shifted(b, joint, out.scale);
+  try {
+    b = shifted(b, joint, out.scale);
+  } catch (const invalid_input&) {
+    if (out.scale == Real(1)) throw;
+    out.scale = Real(1);  // the scaled spans do not fit next to the joint: move P_1 instead
+    b = shifted(b, joint, out.scale);
+  }
   std::vector<Real> cp(b.control_points().begin(), b.control_points().end());
   const std::vector<Real> before = cp;
   std::copy(end_a.begin(), end_a.end(), cp.begin());  // C0: b starts where a ends
@@ -397,19 +417,22 @@ template <scalar Real>
     for (std::size_t i = 0; i < dim; ++i) v[i] = cp[dim + i] - cp[i];
     const Real lambda = dot<Real>(v, d1) / dd;
     if (!(lambda > Real(0)))
-      throw invalid_input(cat("join: b's start tangent points against a's end tangent (angle >= "
-                              "90 degrees at u = ",
-                              joint, "): reverse b or join with c0"));
+      throw invalid_input(
+          cat("join: b's start tangent points against a's end tangent (angle >= "
+              "90 degrees at u = ",
+              joint, "): reverse b or join with c0"));
     for (std::size_t i = 0; i < dim; ++i) cp[dim + i] = cp[i] + lambda * d1[i];
   } else if (k >= 1) {
     set_first_derivative<Real>(cp, t, p, dim, d1);
   }
   if (k >= 2) set_second_derivative<Real>(cp, t, p, dim, a.derivative(joint, 2));
   for (std::size_t i = 1; i <= k; ++i)
-    out.moved = std::max(out.moved, max_change<Real>(std::span<const Real>(cp).subspan(i * dim, dim),
-                                                     std::span<const Real>(before).subspan(i * dim, dim)));
+    out.moved =
+        std::max(out.moved, max_change<Real>(std::span<const Real>(cp).subspan(i * dim, dim),
+                                             std::span<const Real>(before).subspan(i * dim, dim)));
   const bspline<Real> bb(b.knots(), std::move(cp), dim);
-  out.curve = c == continuity::g1 ? concatenate(a, bb) : simplify_joint(concatenate(a, bb), joint, k);
+  out.curve =
+      c == continuity::g1 ? concatenate(a, bb) : simplify_joint(concatenate(a, bb), joint, k);
   return out;
 }
 
@@ -439,11 +462,13 @@ template <scalar Real>
   for (auto& v : h) v *= f;
   const auto hae = ha.control_points().subspan(ha.control_points().size() - dim - 1, dim + 1);
   std::copy(hae.begin(), hae.end(), h.begin());
-  const bspline<Real> hb2 = shifted(bspline<Real>(hb.knots(), std::move(h), dim + 1),
-                                    ha.domain().hi, Real(1));
+  const bspline<Real> hb2 =
+      shifted(bspline<Real>(hb.knots(), std::move(h), dim + 1), ha.domain().hi, Real(1));
   auto ha2 = ha, hb3 = hb2;
-  if (ha2.degree() < hb3.degree()) ha2 = ha2.elevate(static_cast<std::size_t>(hb3.degree() - ha2.degree()));
-  if (hb3.degree() < ha2.degree()) hb3 = hb3.elevate(static_cast<std::size_t>(ha2.degree() - hb3.degree()));
+  if (ha2.degree() < hb3.degree())
+    ha2 = ha2.elevate(static_cast<std::size_t>(hb3.degree() - ha2.degree()));
+  if (hb3.degree() < ha2.degree())
+    hb3 = hb3.elevate(static_cast<std::size_t>(ha2.degree() - hb3.degree()));
   return {nurbs<Real>(concatenate(ha2, hb3)), gap, Real(0), Real(1)};
 }
 
@@ -477,6 +502,12 @@ template <scalar Real>
   }
   if (!(h > Real(0)) || !is_finite(hi + h))
     h = (d.hi - d.lo) / from_int<Real>(s.breakpoints().size() - 1);
+  if constexpr (std::floating_point<Real>) {
+    h = (hi + h) - hi;  // the span as the knots will hold it
+    if (!(h > Real(0)))
+      throw invalid_input(cat("extend: the new span vanishes next to u = ", hi,
+                              " (its length is below the knot's rounding)"));
+  }
   std::vector<Real> b((p + 1) * dim);
   for (std::size_t i = 0; i < dim; ++i) {
     b[i] = e[i];
@@ -485,8 +516,8 @@ template <scalar Real>
     if (k >= 2)
       b[2 * dim + i] = Real(2) * b[dim + i] - e[i] + h * h * d2[i] / from_int<Real>(p * (p - 1));
     for (std::size_t j = k + 1; j < p; ++j)  // the free points on the segment to q
-      b[j * dim + i] = b[k * dim + i] + (q[i] - b[k * dim + i]) * from_int<Real>(j - k) /
-                                            from_int<Real>(p - k);
+      b[j * dim + i] =
+          b[k * dim + i] + (q[i] - b[k * dim + i]) * from_int<Real>(j - k) / from_int<Real>(p - k);
   }
   std::vector<Real> t(p + 1, hi);
   t.insert(t.end(), p + 1, hi + h);
@@ -499,7 +530,7 @@ template <scalar Real>
 /// A polynomial or rational Bézier piece as a curve on its range (clamped nurbs), so that its
 /// derivatives at range.hi are the left limits of the form's.
 template <scalar Real>
-[[nodiscard]] nurbs<Real> piece_curve(const bezier_piece<Real>& piece) {
+[[nodiscard]] nurbs<Real> piece_curve(const splinekit::bezier_piece<Real>& piece) {
   const std::size_t n = piece.size();
   std::vector<Real> t(n, piece.range.lo);
   t.insert(t.end(), n, piece.range.hi);
@@ -516,7 +547,7 @@ template <std::floating_point Real>
 
 template <std::floating_point Real>
 [[nodiscard]] std::vector<knot_continuity<Real>> continuity_pieces(
-    const std::vector<bezier_piece<Real>>& pieces, int degree, const Real& tolerance) {
+    const std::vector<splinekit::bezier_piece<Real>>& pieces, int degree, const Real& tolerance) {
   if (!(tolerance >= Real(0)) || !std::isfinite(tolerance))
     throw invalid_input(cat("continuity: tolerance = ", tolerance, " must be finite and >= 0"));
   std::vector<knot_continuity<Real>> out;
@@ -556,8 +587,7 @@ template <std::floating_point Real>
         for (std::size_t c = 0; c < dim; ++c) tan[c] = d[dim + c] / sp;
         if (p >= 2) {
           const Real a2 = dot<Real>(d.subspan(2 * dim, dim), tan);
-          for (std::size_t c = 0; c < dim; ++c)
-            kv[c] = (d[2 * dim + c] - a2 * tan[c]) / (sp * sp);
+          for (std::size_t c = 0; c < dim; ++c) kv[c] = (d[2 * dim + c] - a2 * tan[c]) / (sp * sp);
         }
         return true;
       };
@@ -619,8 +649,8 @@ template <std::floating_point Real>
 /// max_i |P_i - E_i| over the Bézier control points of two curves of the same degree on the
 /// same pieces: a bound on max_u |C(u) - D(u)| (the difference lies in the hull of P_i - E_i).
 template <std::floating_point Real>
-[[nodiscard]] Real hull_distance(const std::vector<bezier_piece<Real>>& a,
-                                 const std::vector<bezier_piece<Real>>& b) {
+[[nodiscard]] Real hull_distance(const std::vector<splinekit::bezier_piece<Real>>& a,
+                                 const std::vector<splinekit::bezier_piece<Real>>& b) {
   Real m(0);
   for (std::size_t s = 0; s < a.size(); ++s) {
     const std::size_t dim = a[s].dim;
@@ -647,12 +677,12 @@ void check_reduction(int degree, const Real& tolerance) {
 template <std::floating_point Real>
 [[noreturn]] void reduction_exceeds(int degree, const Real& bound, const Real& tolerance) {
   throw invalid_input(cat("reduce_degree: lowering degree ", degree, " to ", degree - 1,
-                          " moves the curve by up to ", bound, " (the bound), more than tolerance = ",
-                          tolerance));
+                          " moves the curve by up to ", bound,
+                          " (the bound), more than tolerance = ", tolerance));
 }
 
 template <std::floating_point Real>
-[[nodiscard]] reduction_result<bezier<Real>, Real> reduce_bezier(const bezier<Real>& s,
+[[nodiscard]] degree_reduction<bezier<Real>, Real> reduce_bezier(const bezier<Real>& s,
                                                                  const Real& tolerance) {
   check_reduction(s.degree(), tolerance);
   bezier<Real> q(reduce_bezier_points<Real>(s.control_points(), s.dim()), s.dim());
@@ -662,7 +692,7 @@ template <std::floating_point Real>
 }
 
 template <std::floating_point Real>
-[[nodiscard]] reduction_result<bspline<Real>, Real> reduce_bspline(const bspline<Real>& s0,
+[[nodiscard]] degree_reduction<bspline<Real>, Real> reduce_bspline(const bspline<Real>& s0,
                                                                    const Real& tolerance) {
   check_reduction(s0.degree(), tolerance);
   const bspline<Real> s = subcurve_bspline(s0, s0.domain().lo, s0.domain().hi);
@@ -683,7 +713,8 @@ template <std::floating_point Real>
   // Back to the original continuity (one order less) by knot removal where the bound allows.
   for (std::size_t k = 0; k + 1 < segs.size(); ++k) {
     const Real u = segs[k].range.hi;
-    const std::size_t want = std::min(s.knots().multiplicity(u), q);
+    // the same continuity C^{p-m} needs multiplicity m - 1 at degree p - 1
+    const std::size_t want = std::max<std::size_t>(s.knots().multiplicity(u), 2) - 1;
     const std::size_t have = out.knots().multiplicity(u);
     if (have <= want) continue;
     auto r = out.remove_knot(u, have - want, tolerance - bound);

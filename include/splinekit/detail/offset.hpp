@@ -134,8 +134,8 @@ template <std::floating_point Real, class Pieces>
     const offset_sampler<Real> f{base, d};
     while (k + 1 < bp.size() && bp[k + 1] <= piece.range.hi) {
       for (int i = 0; i <= offset_samples; ++i) {
-        const Real u = i == offset_samples ? bp[k + 1]
-                                           : bp[k] + (bp[k + 1] - bp[k]) * i / offset_samples;
+        const Real u =
+            i == offset_samples ? bp[k + 1] : bp[k] + (bp[k + 1] - bp[k]) * i / offset_samples;
         const auto o = f.at(u).o;
         const auto q = fit(u);
         err = std::max(err, std::hypot(q[0] - o[0], q[1] - o[1]));
