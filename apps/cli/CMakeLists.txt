@@ -52,6 +52,10 @@ list(APPEND splinekit_cli_sources cmd_bench.cpp)
 # calculus: integrate, antiderivative, solve, extrema (calculus_common.hpp).
 list(APPEND splinekit_cli_sources cmd_integrate.cpp cmd_antiderivative.cpp cmd_solve.cpp
      cmd_extrema.cpp)
+# the CAD curve toolkit (cad_common.hpp)
+list(APPEND splinekit_cli_sources cmd_reverse.cpp cmd_subcurve.cpp cmd_join.cpp cmd_transform.cpp
+     cmd_offset.cpp cmd_extend.cpp cmd_continuity.cpp cmd_reduce_degree.cpp cmd_arc.cpp
+     cmd_ellipse.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

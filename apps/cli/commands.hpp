@@ -29,6 +29,17 @@ void register_integrate_command(CLI::App& app);
 void register_antiderivative_command(CLI::App& app);
 void register_solve_command(CLI::App& app);
 void register_extrema_command(CLI::App& app);
+// the CAD curve toolkit (cad_common.hpp)
+void register_reverse_command(CLI::App& app);
+void register_subcurve_command(CLI::App& app);
+void register_join_command(CLI::App& app);
+void register_transform_command(CLI::App& app);
+void register_offset_command(CLI::App& app);
+void register_extend_command(CLI::App& app);
+void register_continuity_command(CLI::App& app);
+void register_reduce_degree_command(CLI::App& app);
+void register_arc_command(CLI::App& app);
+void register_ellipse_command(CLI::App& app);
 
 }  // namespace splinekit::cli
 

@@ -114,6 +114,16 @@ int main(int argc, char** argv) {
     cli::register_antiderivative_command(app);
     cli::register_solve_command(app);
     cli::register_extrema_command(app);
+    cli::register_reverse_command(app);
+    cli::register_subcurve_command(app);
+    cli::register_join_command(app);
+    cli::register_transform_command(app);
+    cli::register_offset_command(app);
+    cli::register_extend_command(app);
+    cli::register_continuity_command(app);
+    cli::register_reduce_degree_command(app);
+    cli::register_arc_command(app);
+    cli::register_ellipse_command(app);
     register_bench_command(app);
     // CLI11 reports an unknown command only as a missing one; name it.
     if (argc > 1 && argv[1][0] != '-') {

@@ -135,7 +135,9 @@ TEST(Offset, RefusesADistanceBeyondTheRadiusOfCurvature) {
   const auto c = sk::circular_arc<double>({0, 0}, 2.0, 0, 90, sk::angle_unit::degrees);
   EXPECT_THAT([&] { (void)sk::offset(c, 2.5, 1e-6); },
               ThrowsMessage<sk::invalid_input>(
-                  HasSubstr("distance = 2.5 exceeds the radius of curvature 1.99999")));
+                  HasSubstr("distance = 2.5 exceeds the radius of curvature")));
+  EXPECT_THAT([&] { (void)sk::offset(c, 2.5, 1e-6); },
+              ThrowsMessage<sk::invalid_input>(HasSubstr(" at u = 0 (the offset folds back")));
   EXPECT_THAT([&] { (void)sk::offset(c, 0.5, 0.0); },
               ThrowsMessage<sk::invalid_input>(HasSubstr("tolerance = 0")));
   const sk::bspline<double> s3(1, {0, 0, 1, 1}, {0, 0, 0, 1, 1, 1}, 3);

@@ -67,20 +67,31 @@ template <std::floating_point Real>
   const std::size_t n = as <= quarter ? 1 : as <= 2 * quarter ? 2 : as <= 3 * quarter ? 3 : 4;
   const Real step = sweep / static_cast<Real>(n);
   const Real w1 = cos_sin(step / 2, unit).first;
+  const bool exact_quarters = unit == angle_unit::degrees && std::fabs(step) == Real(90) &&
+                              std::fmod(start, Real(90)) == Real(0);
   std::vector<Real> cp((2 * n + 1) * dim), w(2 * n + 1, Real(1));
-  const auto put = [&](std::size_t k, Real c, Real s, Real scale) {
-    for (std::size_t i = 0; i < dim; ++i) cp[k * dim + i] = o[i] + (c * u[i] + s * v[i]) * scale;
-  };
+  std::vector<std::pair<Real, Real>> ends(n + 1);
+  for (std::size_t k = 0; k <= n; ++k)  // each piece's end from its own angle (the last: `end`)
+    ends[k] = cos_sin(k == n ? end : start + step * static_cast<Real>(k), unit);
   for (std::size_t k = 0; k <= n; ++k) {
-    // the ends of each piece from their own angle (the last one: `end` itself, not a sum)
-    const Real a = k == n ? end : start + step * static_cast<Real>(k);
-    const auto [c, s] = cos_sin(a, unit);
-    put(2 * k, c, s, Real(1));
-    if (k < n) {  // the middle point: where the end tangents meet, at 1 / cos(dθ / 2)
-      const auto [cm, sm] = cos_sin(start + step * (static_cast<Real>(k) + Real(0.5)), unit);
-      put(2 * k + 1, cm, sm, Real(1) / w1);
-      w[2 * k + 1] = w1;
+    const auto [c, s] = ends[k];
+    for (std::size_t i = 0; i < dim; ++i) cp[2 * k * dim + i] = o[i] + (c * u[i] + s * v[i]);
+    if (k == n) break;
+    // the middle point, where the end tangents meet: the mid direction / cos(dθ / 2); for
+    // quarter pieces at multiples of 90 degrees (ends exact) the same point as
+    // (E_k + E_{k+1}) / (1 + cos dθ), which is then exact too (a full circle's (1, 1))
+    Real cm, sm;
+    if (exact_quarters) {
+      cm = c + ends[k + 1].first;
+      sm = s + ends[k + 1].second;
+    } else {
+      const auto mid = cos_sin(start + step * (static_cast<Real>(k) + Real(0.5)), unit);
+      cm = mid.first / w1;
+      sm = mid.second / w1;
     }
+    for (std::size_t i = 0; i < dim; ++i)
+      cp[(2 * k + 1) * dim + i] = o[i] + (cm * u[i] + sm * v[i]);
+    w[2 * k + 1] = w1;
   }
   std::vector<Real> t{0, 0, 0};
   for (std::size_t k = 1; k < n; ++k) {

@@ -1,0 +1,1 @@
+splinekit join tests/cli/data/cad_a.json tests/cli/data/cad_b.json --continuity c2 | splinekit continuity -
