@@ -64,7 +64,7 @@ with tempfile.TemporaryDirectory() as tmp:
     a = os.path.join(tmp, "a.json")
     b = os.path.join(tmp, "b.json")
     bspline(a, 3, [0, 0, 0, 0, 1, 1, 1, 1], [[0, 0], [1, 1.2], [2, 1.2], [3, 0.5]])
-    bspline(b, 3, [0, 0, 0, 0, 1, 1, 1, 1], [[3, 0.5], [3.6, 1.4], [4.6, 0.2], [5.5, 0.6]])
+    bspline(b, 3, [0, 0, 0, 0, 1, 1, 1, 1], [[3, 0.5], [3.9, 1.0], [4.6, 0.2], [5.5, 0.6]])
     fig, axes = plt.subplots(1, 2, figsize=(8, 2.8), sharey=True)
     for ax, c in zip(axes, ("g1", "c2")):
         j = os.path.join(tmp, f"j{c}.json")
