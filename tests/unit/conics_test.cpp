@@ -35,7 +35,8 @@ TEST(Conics, EverySampleIsAtTheRadius) {
       worst = std::max(worst, std::fabs(std::hypot(p[0], p[1]) - r) / r);
     }
   }
-  // relative to R: the quotient of the weighted sums rounds a few times (measured ~4e-16)
+  // relative to R: the quotient of the weighted sums and hypot round a few times (measured
+  // 9.2e-16, 4.1 eps, with these seeds)
   EXPECT_LE(worst, 1e-15);
 }
 
