@@ -4,6 +4,7 @@
 // transforms, extension to a point, continuity at each knot, degree reduction with an error
 // bound. Exact for splinekit::rational wherever the edit uses only + - * / (docs/cad_tools.md).
 
+#include <concepts>
 #include <cstddef>
 #include <span>
 #include <splinekit/bezier.hpp>
@@ -12,6 +13,7 @@
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace splinekit {

@@ -3,10 +3,16 @@
 // Offset curves of planar curves: a cubic B-spline within a tolerance of the exact offset
 // C(u) + d N(u), refused where |d| reaches the radius of curvature.
 
+#include <algorithm>
+#include <cmath>
+#include <concepts>
 #include <cstddef>
+#include <limits>
 #include <splinekit/bspline.hpp>
 #include <splinekit/detail/offset.hpp>
 #include <splinekit/error.hpp>
+#include <type_traits>
+#include <vector>
 
 namespace splinekit {
 

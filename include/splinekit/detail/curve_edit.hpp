@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <splinekit/bezier.hpp>
 #include <splinekit/bspline.hpp>
@@ -16,6 +18,7 @@
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace splinekit::detail {

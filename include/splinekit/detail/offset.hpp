@@ -5,9 +5,12 @@
 // are halved until the error measured at dense samples is within the tolerance.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <limits>
+#include <numbers>
 #include <splinekit/bspline.hpp>
 #include <splinekit/curve_edit.hpp>  // piece_curve
 #include <splinekit/detail/format.hpp>
