@@ -98,7 +98,7 @@ double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) 
 TEST(CurveEditReverse, TwiceIsTheIdentityBitForBit) {
   std::mt19937_64 g(1701);
   for (int trial = 0; trial < 300; ++trial) {
-    const auto [s, size, spread] = make_curve(g, 1 + trial % 3);
+    const auto [s, size, spread] = make_curve(g, static_cast<std::size_t>(1 + trial % 3));
     const auto rr = sk::reverse(sk::reverse(s));
     ASSERT_TRUE(std::ranges::equal(rr.knots().values(), s.knots().values())) << trial;
     ASSERT_TRUE(std::ranges::equal(rr.control_points(), s.control_points())) << trial;
@@ -177,7 +177,7 @@ TEST(CurveEditSubcurve, EvaluatesAsTheCurve) {
   std::mt19937_64 g(99);
   std::uniform_real_distribution<double> f(0, 1);
   for (int trial = 0; trial < 200; ++trial) {
-    const auto [s, size, spread] = make_curve(g, 1 + trial % 3);
+    const auto [s, size, spread] = make_curve(g, static_cast<std::size_t>(1 + trial % 3));
     const auto d = s.domain();
     double a = d.lo + (d.hi - d.lo) * f(g), b = d.lo + (d.hi - d.lo) * f(g);
     if (a > b) std::swap(a, b);
@@ -288,7 +288,7 @@ TEST(CurveEditJoin, ReachesTheContinuityAtTheJoint) {
   const sk::continuity cs[4] = {sk::continuity::c0, sk::continuity::g1, sk::continuity::c1,
                                 sk::continuity::c2};
   for (int trial = 0; trial < 200; ++trial) {
-    const std::size_t dim = 2 + trial % 2;
+    const auto dim = static_cast<std::size_t>(2 + trial % 2);
     // the same knot scale for both (a span of 1e-8 vanishes next to a joint at 1e14)
     const auto ra = make_curve(g, dim, 2 + trial % 4, trial % 3);
     // and the same spread: b's shape must not drown in the rounding of a's coordinates

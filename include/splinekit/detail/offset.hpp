@@ -66,10 +66,10 @@ template <std::floating_point Real>
     const auto s = f.at(u);
     f.check(s, u);
     const Real m = 1 - t;
-    for (int c = 0; c < 2; ++c) {
+    for (std::size_t c = 0; c < 2; ++c) {
       const Real v = m * m * m * b[c] + 3 * m * m * t * b[2 + c] + 3 * m * t * t * b[4 + c] +
                      t * t * t * b[6 + c];
-      err = std::max(err, std::fabs(v - s.o[static_cast<std::size_t>(c)]));
+      err = std::max(err, std::fabs(v - s.o[c]));
     }
   }
   return err;
