@@ -39,6 +39,9 @@ set(unit_animation rotation gltf)
 set(unit_exchange exchange)  # CAD exchange (issue 17): STEP, IGES, DXF, SVG
 set(splinekit_test_areas unit_surface unit_animation unit_exchange unit_forms unit_interp
                          unit_geometry unit_batch unit_archetype
+# The CAD curve toolkit (issue 17): edits, conics, offsets
+set(unit_cad curve_edit conics offset)
+set(splinekit_test_areas unit_cad unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
                          unit_keys unit_smoothing_periodic)
 

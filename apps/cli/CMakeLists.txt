@@ -59,6 +59,10 @@ list(APPEND splinekit_cli_sources cmd_surface.cpp cmd_surface_eval.cpp)
 list(APPEND splinekit_cli_sources cmd_rotation.cpp cmd_gltf.cpp exchange/gltf.cpp)
 # exchange formats: export, import (exchange/formats.cpp: the table of formats).
 list(APPEND splinekit_cli_sources cmd_export.cpp cmd_import.cpp exchange/formats.cpp)
+# the CAD curve toolkit (cad_common.hpp)
+list(APPEND splinekit_cli_sources cmd_reverse.cpp cmd_subcurve.cpp cmd_join.cpp cmd_transform.cpp
+     cmd_offset.cpp cmd_extend.cpp cmd_continuity.cpp cmd_reduce_degree.cpp cmd_arc.cpp
+     cmd_ellipse.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)
