@@ -33,9 +33,11 @@ set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
 # Surfaces and gridded data (issue 16)
 set(unit_surface surface)
+set(unit_grid surface_fit grid_spline)  # interpolation and fitting on grids (task grid)
+set(reference_grid grid_reference)
 set(splinekit_test_areas unit_surface unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
-                         unit_keys)
+                         unit_keys unit_grid reference_grid)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)

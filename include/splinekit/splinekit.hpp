@@ -29,6 +29,7 @@
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/fit.hpp>
 #include <splinekit/fit_auto.hpp>
+#include <splinekit/grid_spline.hpp>
 #include <splinekit/hermite.hpp>
 #include <splinekit/interpolate.hpp>
 #include <splinekit/kochanek_bartels.hpp>
@@ -36,6 +37,7 @@
 #include <splinekit/periodic.hpp>
 #include <splinekit/segment.hpp>
 #include <splinekit/smoothing.hpp>
+#include <splinekit/surface_fit.hpp>
 
 // geometry
 #include <splinekit/arc_length.hpp>
