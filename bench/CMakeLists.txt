@@ -67,3 +67,7 @@ if(SPLINEKIT_BUILD_TESTS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
   set_tests_properties(bench_workloads_smoke PROPERTIES LABELS bench TIMEOUT 60)
 endif()
+
+# Gridded bicubic evaluation against SciPy's RectBivariateSpline (bench/grid_scipy.py).
+add_executable(splinekit_grid_eval grid_eval.cpp)
+splinekit_bench_target(splinekit_grid_eval)

@@ -135,7 +135,8 @@ class grid_spline {
   }
   /// The values (or a partial derivative) on the grid axes[0] x axes[1] x ...: C order, the
   /// last axis fastest (z[i][j] = s(axes[0][i], axes[1][j]) in 2-D). One axis at a time: the
-  /// coefficient array is contracted with the basis values of axis 0, then 1, ...
+  /// coefficient array is contracted with the basis values of axis 0, then 1, ... in place of
+  /// that axis.
   [[nodiscard]] std::vector<Real> grid(const std::vector<std::vector<Real>>& axes,
                                        std::span<const int> orders = {},
                                        boundary b = boundary::error) const {
@@ -144,26 +145,39 @@ class grid_spline {
       throw invalid_input(
           detail::cat("grid: ", axes.size(), " axes for a spline of ", n, " variables"));
     const auto ord = check_orders(orders);
+    // The array has shape (pre, n_a, post) while axis a is contracted: out(pre, e, post) =
+    // sum_k b_e[k] cur(pre, f_e + k, post). The innermost loop runs over post (contiguous, an
+    // axpy) or, for the last axis (post = 1), over the p + 1 contiguous coefficients.
     std::vector<Real> cur(c_), next, work;
-    std::size_t rest = cur.size();  // the product of the other axes' current lengths
+    std::vector<std::size_t> len(shape_.begin(), shape_.end());
     for (std::size_t a = 0; a < n; ++a) {
-      const std::size_t p = static_cast<std::size_t>(t_[a].degree()), na = shape_[a];
+      const std::size_t p = static_cast<std::size_t>(t_[a].degree()), na = len[a];
       const std::size_t ne = axes[a].size();
-      rest /= na;
-      std::vector<Real> bas(p + 1);
-      next.assign(rest * ne, Real(0));
-      for (std::size_t e = 0; e < ne; ++e) {
-        const Real xa = coordinate(axes[a][e], a, b);
-        const std::size_t f = detail::basis_row(t_[a], xa, ord[a], std::span<Real>(bas), work);
-        // out (rest x ne): column e = sum_k bas[k] * cur row (f + k)
-        for (std::size_t k = 0; k <= p; ++k) {
-          const Real w = bas[k];
-          const Real* row = &cur[(f + k) * rest];
-          for (std::size_t r = 0; r < rest; ++r) next[r * ne + e] += w * row[r];
+      std::size_t pre = 1, post = 1;
+      for (std::size_t k = 0; k < a; ++k) pre *= len[k];
+      for (std::size_t k = a + 1; k < n; ++k) post *= len[k];
+      std::vector<Real> bas(ne * (p + 1));
+      std::vector<std::size_t> f(ne);
+      for (std::size_t e = 0; e < ne; ++e)
+        f[e] = detail::basis_row(t_[a], coordinate(axes[a][e], a, b), ord[a],
+                                 std::span<Real>(bas).subspan(e * (p + 1), p + 1), work);
+      next.assign(pre * ne * post, Real(0));
+      for (std::size_t i = 0; i < pre; ++i)
+        for (std::size_t e = 0; e < ne; ++e) {
+          const Real* w = &bas[e * (p + 1)];
+          Real* dst = &next[(i * ne + e) * post];
+          const Real* src = &cur[(i * na + f[e]) * post];
+          if (post == 1) {
+            Real acc(0);
+            for (std::size_t k = 0; k <= p; ++k) acc += w[k] * src[k];
+            *dst = acc;
+          } else {
+            for (std::size_t k = 0; k <= p; ++k)
+              for (std::size_t r = 0; r < post; ++r) dst[r] += w[k] * src[k * post + r];
+          }
         }
-      }
       cur.swap(next);
-      rest *= ne;  // the axis just contracted now sits last
+      len[a] = ne;
     }
     return cur;
   }
@@ -207,6 +221,8 @@ class grid_spline {
     return ord;
   }
   [[nodiscard]] Real coordinate(const Real& x, std::size_t a, boundary b) const {
+    const auto d = t_[a].domain();
+    if (!periodic_[a] && d.lo <= x && x <= d.hi) return x;  // inside: no name needed
     const char* names[] = {"x", "y", "z"};
     const std::string name = a < 3 ? std::string(names[a]) : detail::cat("x[", a, "]");
     return detail::resolve_parameter(x, domain(a), periodic_[a] ? boundary::periodic : b, name);
