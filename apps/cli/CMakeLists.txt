@@ -11,6 +11,7 @@ target_include_directories(splinekit_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(splinekit_cli_io PUBLIC splinekit::splinekit nlohmann_json::nlohmann_json
                                               fmt::fmt)
 splinekit_warnings(splinekit_cli_io)
+target_sources(splinekit_cli_io PRIVATE io/grid_input.cpp)  # surface interpolate/fit's GRID
 
 # The gallery's example inputs (examples/data) are compiled in, so the installed tool needs
 # no data files.
@@ -55,6 +56,7 @@ list(APPEND splinekit_cli_sources cmd_integrate.cpp cmd_antiderivative.cpp cmd_s
      cmd_extrema.cpp)
 # surfaces: the `surface` group (cmd_surface.cpp) and one file per surface subcommand.
 list(APPEND splinekit_cli_sources cmd_surface.cpp cmd_surface_eval.cpp)
+list(APPEND splinekit_cli_sources cmd_surface_interpolate.cpp cmd_surface_fit.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

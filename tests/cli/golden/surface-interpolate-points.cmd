@@ -1,0 +1,1 @@
+splinekit surface interpolate --degree 2,3 --parameterization uniform tests/cli/data/grid_points.json
