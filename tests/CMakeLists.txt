@@ -34,21 +34,17 @@ set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
 # Surfaces and gridded data (issue 16)
 set(unit_surface surface)
-# issue 17's rotation splines and glTF samplers
-set(unit_animation rotation gltf)
-set(unit_exchange exchange)  # CAD exchange (issue 17): STEP, IGES, DXF, SVG
-set(splinekit_test_areas unit_surface unit_animation unit_exchange unit_forms unit_interp
-                         unit_geometry unit_batch unit_archetype
-# The CAD curve toolkit (issue 17): edits, conics, offsets
-set(unit_cad curve_edit conics offset)
-set(splinekit_test_areas unit_cad unit_forms unit_interp unit_geometry unit_batch unit_archetype
-                         unit_analysis property_analysis reference_analysis property_threads
-                         unit_keys unit_smoothing_periodic)
-set(unit_grid surface_fit grid_spline)  # interpolation and fitting on grids (task grid)
+set(unit_grid surface_fit grid_spline)  # interpolation and fitting on grids
 set(reference_grid grid_reference)
-set(splinekit_test_areas unit_surface unit_forms unit_interp unit_geometry unit_batch unit_archetype
+# issue 17: rotation splines and glTF samplers; CAD exchange (STEP, IGES, DXF, SVG); the CAD
+# curve toolkit (edits, conics, offsets)
+set(unit_animation rotation gltf)
+set(unit_exchange exchange)
+set(unit_cad curve_edit conics offset)
+set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
-                         unit_keys unit_grid reference_grid)
+                         unit_keys unit_smoothing_periodic unit_surface unit_grid reference_grid
+                         unit_animation unit_exchange unit_cad)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)
