@@ -14,29 +14,15 @@
 #include <splinekit/splinekit.hpp>
 #include <vector>
 
+#include "surface_test_knots.hpp"
+
 namespace {
 
 namespace sk = splinekit;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-// Random non-decreasing clamped knots of degree p for n control points on [a, b], with some
-// interior knots repeated (up to multiplicity p).
-std::vector<double> random_knots(std::mt19937& g, std::size_t n, int p, double a, double b) {
-  std::uniform_real_distribution<double> U(a, b);
-  std::vector<double> inner;
-  while (inner.size() < n - static_cast<std::size_t>(p) - 1) {
-    const double t = U(g);
-    const std::size_t rep = std::min<std::size_t>(
-        1 + g() % static_cast<unsigned>(p), n - static_cast<std::size_t>(p) - 1 - inner.size());
-    for (std::size_t r = 0; r < rep; ++r) inner.push_back(t);
-  }
-  std::sort(inner.begin(), inner.end());
-  std::vector<double> t(static_cast<std::size_t>(p) + 1, a);
-  t.insert(t.end(), inner.begin(), inner.end());
-  t.insert(t.end(), static_cast<std::size_t>(p) + 1, b);
-  return t;
-}
+using splinekit_test::random_knots;
 
 // The surface as a curve of curves: each row i of the net is a curve in v; its points
 // (or derivatives) at v are the control points of a curve in u.
