@@ -32,7 +32,7 @@ set(property_analysis periodic_eval smoothing)
 set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
 # Surfaces and gridded data (issue 16)
-set(unit_surface surface surface_ops)
+set(unit_surface surface surface_ops surface_batch)
 set(splinekit_test_areas unit_surface unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
                          unit_keys)
@@ -119,3 +119,4 @@ if(SPLINEKIT_BUILD_CLI)
   add_subdirectory(cli_corpus)
   add_subdirectory(docs)
 endif()
+
