@@ -67,3 +67,13 @@ if(SPLINEKIT_BUILD_TESTS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
   set_tests_properties(bench_workloads_smoke PROPERTIES LABELS bench TIMEOUT 60)
 endif()
+
+# Surfaces against OpenCASCADE (issue 16; Debian's libocct-modeling-data-dev) — with
+# bench/surface_scipy.py for the SciPy side (docs/benchmarks.md, "Surfaces").
+include(${PROJECT_SOURCE_DIR}/cmake/find_occt.cmake)
+if(SPLINEKIT_OCCT_FOUND)
+  add_executable(splinekit_surface_compare surface_compare.cpp)
+  splinekit_bench_target(splinekit_surface_compare)
+  target_include_directories(splinekit_surface_compare SYSTEM PRIVATE ${SPLINEKIT_OCCT_INCLUDE})
+  target_link_libraries(splinekit_surface_compare PRIVATE ${SPLINEKIT_OCCT_LIBS} Threads::Threads)
+endif()

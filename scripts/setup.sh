@@ -9,6 +9,7 @@ packages=(
   clang-14 libclang-rt-14-dev ccache
   librsvg2-bin
   python3-numpy python3-scipy
+  libocct-modeling-data-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -120,3 +120,12 @@ if(SPLINEKIT_BUILD_CLI)
   add_subdirectory(docs)
 endif()
 
+# OpenCASCADE as an independent implementation of the surface forms (issue 16): built only
+# when it is found (Debian's libocct-modeling-data-dev, installed by scripts/setup.sh).
+include(${PROJECT_SOURCE_DIR}/cmake/find_occt.cmake)
+if(SPLINEKIT_OCCT_FOUND)
+  add_executable(surface_occt_test occt/surface_occt_test.cpp)
+  target_include_directories(surface_occt_test SYSTEM PRIVATE ${SPLINEKIT_OCCT_INCLUDE})
+  target_link_libraries(surface_occt_test PRIVATE splinekit::splinekit ${SPLINEKIT_OCCT_LIBS})
+  add_test(NAME surface_occt COMMAND surface_occt_test)
+endif()

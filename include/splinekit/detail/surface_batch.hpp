@@ -141,14 +141,55 @@ void surface_grid(const knot_vector<Real>& U, const knot_vector<Real>& V, surfac
   });
 }
 
+/// basis_functions (A2.2) for a degree known at compile time: the same operations in the same
+/// order (so the same bits), with the loops unrolled.
+template <std::size_t P, class Real>
+void basis_fixed(const Real* t, std::size_t span, const Real& u, Real* out) {
+  Real left[P + 1], right[P + 1];
+  out[0] = Real(1);
+  for (std::size_t j = 1; j <= P; ++j) {
+    left[j] = u - t[span + 1 - j];
+    right[j] = t[span + j] - u;
+    Real saved(0);
+    for (std::size_t r = 0; r < j; ++r) {
+      const Real temp = out[r] / (right[r + 1] + left[j - r]);
+      out[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    out[j] = saved;
+  }
+}
+
+/// surface_point for degrees and dimension known at compile time (the bicubic 3-D surface):
+/// the same sums in the same order as surface_point, unrolled.
+template <std::size_t P, std::size_t Q, std::size_t D, class Real>
+void surface_point_fixed(const knot_vector<Real>& U, const knot_vector<Real>& V,
+                         surface_net<Real> net, const Real& u, const Real& v, Real* out) {
+  const std::size_t su = U.find_span(u), sv = V.find_span(v);
+  Real nu[P + 1], nv[Q + 1];
+  basis_fixed<P>(U.values().data(), su, u, nu);
+  basis_fixed<Q>(V.values().data(), sv, v, nv);
+  Real acc[D] = {};
+  for (std::size_t k = 0; k <= P; ++k) {
+    Real row[D] = {};
+    const Real* pt = net.at(su - P + k, sv - Q);
+    for (std::size_t l = 0; l <= Q; ++l)
+      for (std::size_t c = 0; c < D; ++c) row[c] += nv[l] * pt[l * D + c];
+    for (std::size_t c = 0; c < D; ++c) acc[c] += nu[k] * row[c];
+  }
+  for (std::size_t c = 0; c < D; ++c) out[c] = acc[c];
+}
+
 /// The points at scattered pairs uv[2i], uv[2i + 1] into out[i * dim + c]: surface_point per
-/// pair with its scratch reused; threads share the pairs in contiguous chunks.
+/// pair with its scratch reused (the bicubic 3-D surface by surface_point_fixed); threads
+/// share the pairs in contiguous chunks.
 template <class Real>
 void surface_scattered(const knot_vector<Real>& U, const knot_vector<Real>& V,
                        surface_net<Real> net, std::span<const Real> uv, std::span<Real> out,
                        batch_options o) {
   const std::size_t n = uv.size() / 2, d = net.dim;
   const interval<Real> du = U.domain(), dv = V.domain();
+  const bool bicubic3 = U.degree() == 3 && V.degree() == 3 && d == 3;
   parallel_chunks(n, o.threads, [&](std::size_t lo, std::size_t hi) {
     std::vector<Real> work;
     for (std::size_t i = lo; i < hi; ++i) {
@@ -157,7 +198,10 @@ void surface_scattered(const knot_vector<Real>& U, const knot_vector<Real>& V,
         u = resolve_parameter(u, du, o.policy, cat("uv[", i, "].u"));
       if (!(dv.lo <= v && v <= dv.hi) || o.policy == boundary::periodic)
         v = resolve_parameter(v, dv, o.policy, cat("uv[", i, "].v"));
-      surface_point(U, V, net, u, v, out.subspan(i * d, d), work);
+      if (bicubic3)
+        surface_point_fixed<3, 3, 3>(U, V, net, u, v, out.data() + i * d);
+      else
+        surface_point(U, V, net, u, v, out.subspan(i * d, d), work);
     }
   });
 }
