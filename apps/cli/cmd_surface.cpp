@@ -71,10 +71,29 @@ std::array<interval<double>, 2> surface_domain(const surface& s) {
       s);
 }
 
+void add_direction_option(CLI::App* sub, char& direction) {
+  sub->add_option_function<std::string>(
+         "--direction,-d",
+         [&direction](const std::string& d) {
+           if (d != "u" && d != "v")
+             throw usage_error(fmt::format("--direction '{}': expected u or v", d));
+           direction = d[0];
+         },
+         "the parameter direction the operation acts along")
+      ->required()
+      ->type_name("u|v");
+}
+
 void register_surface_command(CLI::App& app) {
   auto* sub = app.add_subcommand("surface", "B-spline and NURBS surfaces (docs/surfaces.md)");
   sub->require_subcommand(1);
   register_surface_eval_command(*sub);
+  register_surface_normal_command(*sub);
+  register_surface_curvature_command(*sub);
+  register_surface_insert_knot_command(*sub);
+  register_surface_elevate_command(*sub);
+  register_surface_iso_command(*sub);
+  register_surface_split_command(*sub);
 }
 
 }  // namespace splinekit::cli

@@ -6,14 +6,23 @@
 
 #include <CLI/CLI.hpp>
 #include <array>
+#include <splinekit/error.hpp>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "io/errors.hpp"
 #include "io/surface_document.hpp"
 
 namespace splinekit::cli {
 
 void register_surface_eval_command(CLI::App& group);
+void register_surface_normal_command(CLI::App& group);
+void register_surface_curvature_command(CLI::App& group);
+void register_surface_insert_knot_command(CLI::App& group);
+void register_surface_elevate_command(CLI::App& group);
+void register_surface_iso_command(CLI::App& group);
+void register_surface_split_command(CLI::App& group);
 
 /// Reads a surface document from a path ("-" for stdin).
 [[nodiscard]] surface_document load_surface_document(const std::string& path);
@@ -22,6 +31,24 @@ void register_surface_eval_command(CLI::App& group);
 /// "u,v"); names the option and the bad item.
 [[nodiscard]] std::vector<std::array<double, 2>> parse_parameter_pairs(const std::string& text,
                                                                        const std::string& option);
+
+/// Adds the required `--direction u|v` of the operations that act along one direction.
+void add_direction_option(CLI::App* sub, char& direction);
+
+/// f(form, u, v) for every pair, the form visited out of the variant; a library error at
+/// pair i becomes a data_error "--at item i: ...".
+template <class F>
+void for_each_pair(const surface& s, const std::vector<std::array<double, 2>>& uv, F&& f) {
+  for (std::size_t i = 0; i < uv.size(); ++i) {
+    try {
+      std::visit([&](const auto& form) { f(form, uv[i][0], uv[i][1]); }, s);
+    } catch (const out_of_domain& e) {
+      throw data_error(std::string("--at item ") + std::to_string(i) + ": " + e.what());
+    } catch (const numerical_error& e) {
+      throw data_error(std::string("--at item ") + std::to_string(i) + ": " + e.what());
+    }
+  }
+}
 
 /// The domain of a surface along u and v.
 [[nodiscard]] std::array<interval<double>, 2> surface_domain(const surface& s);

@@ -1,0 +1,1 @@
+splinekit surface elevate tests/cli/data/surface_patch.json --direction u

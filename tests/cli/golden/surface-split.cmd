@@ -1,0 +1,1 @@
+splinekit surface split tests/cli/data/surface_patch.json --direction v --at 0.5
