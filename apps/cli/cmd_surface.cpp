@@ -71,6 +71,35 @@ std::array<interval<double>, 2> surface_domain(const surface& s) {
       s);
 }
 
+CLI::App* add_pairs_command(CLI::App& group, const std::string& name,
+                            const std::string& description, pairs_command_options& o) {
+  auto* sub = group.add_subcommand(name, description);
+  sub->add_option("surface", o.document, "surface document (JSON; - for stdin)")
+      ->required()
+      ->type_name("SURFACE.json");
+  sub->add_option("--at", o.at, "parameter pairs \"u,v;u,v;...\" or @FILE")
+      ->required()
+      ->type_name("U,V;...|@FILE");
+  add_boundary_option(sub, o.policy);
+  add_format_option(sub, o.format);
+  add_output_option(sub, o.output);
+  return sub;
+}
+
+std::string pairs_table(const std::vector<std::array<double, 2>>& uv,
+                        const std::vector<std::vector<double>>& rows, output_format f,
+                        const std::string& csv_header) {
+  std::string out;
+  const char* sep = f == output_format::csv ? "," : " ";
+  if (f == output_format::csv) out += csv_header + "\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    out += format_number(uv[i][0]) + sep + format_number(uv[i][1]);
+    for (const double x : rows[i]) out += sep + format_number(x);
+    out += "\n";
+  }
+  return out;
+}
+
 void add_direction_option(CLI::App* sub, char& direction) {
   sub->add_option_function<std::string>(
          "--direction,-d",

@@ -11,19 +11,11 @@ namespace splinekit::cli {
 
 namespace {
 
-struct surface_curvature_options {
-  std::string document;
-  std::string at;
-  boundary policy = boundary::error;
-  output_format format = output_format::text;
-  std::string output;
-};
-
 json_t vec_json(const std::array<double, 3>& a) {
   return json_numbers(std::vector<double>(a.begin(), a.end()));
 }
 
-void run(const surface_curvature_options& o) {
+void run(const pairs_command_options& o) {
   const auto uv = parse_parameter_pairs(o.at, "--at");
   const surface_document doc = load_surface_document(o.document);
   std::vector<surface_curvature<double>> cs;
@@ -48,14 +40,9 @@ void run(const surface_curvature_options& o) {
     j["curvatures"] = std::move(a);
     out = dump_json(j);
   } else {
-    const char* sep = o.format == output_format::csv ? "," : " ";
-    if (o.format == output_format::csv) out += "u,v,gaussian,mean,k1,k2\n";
-    for (std::size_t i = 0; i < cs.size(); ++i) {
-      out += format_number(uv[i][0]) + sep + format_number(uv[i][1]);
-      for (const double x : {cs[i].gaussian, cs[i].mean, cs[i].k1, cs[i].k2})
-        out += sep + format_number(x);
-      out += "\n";
-    }
+    std::vector<std::vector<double>> rows;
+    for (const auto& c : cs) rows.push_back({c.gaussian, c.mean, c.k1, c.k2});
+    out = pairs_table(uv, rows, o.format, "u,v,gaussian,mean,k1,k2");
   }
   write_output(o.output, out);
 }
@@ -63,18 +50,10 @@ void run(const surface_curvature_options& o) {
 }  // namespace
 
 void register_surface_curvature_command(CLI::App& group) {
-  auto o = std::make_shared<surface_curvature_options>();
-  auto* sub = group.add_subcommand(
-      "curvature", "Gaussian, mean and principal curvatures of a 3-D surface at (u, v) pairs");
-  sub->add_option("surface", o->document, "surface document (JSON; - for stdin)")
-      ->required()
-      ->type_name("SURFACE.json");
-  sub->add_option("--at", o->at, "parameter pairs \"u,v;u,v;...\" or @FILE")
-      ->required()
-      ->type_name("U,V;...|@FILE");
-  add_boundary_option(sub, o->policy);
-  add_format_option(sub, o->format);
-  add_output_option(sub, o->output);
+  auto o = std::make_shared<pairs_command_options>();
+  auto* sub = add_pairs_command(
+      group, "curvature",
+      "Gaussian, mean and principal curvatures of a 3-D surface at (u, v) pairs", *o);
   sub->callback([o] { run(*o); });
 }
 

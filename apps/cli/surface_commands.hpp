@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "common.hpp"
 #include "io/errors.hpp"
 #include "io/surface_document.hpp"
 
@@ -31,6 +32,24 @@ void register_surface_split_command(CLI::App& group);
 /// "u,v"); names the option and the bad item.
 [[nodiscard]] std::vector<std::array<double, 2>> parse_parameter_pairs(const std::string& text,
                                                                        const std::string& option);
+
+/// The options of a command that computes something at (u, v) pairs.
+struct pairs_command_options {
+  std::string document;
+  std::string at;
+  boundary policy = boundary::error;
+  output_format format = output_format::text;
+  std::string output;
+};
+
+/// Adds the subcommand `name` with the surface document, --at, --boundary, --format, -o.
+CLI::App* add_pairs_command(CLI::App& group, const std::string& name,
+                            const std::string& description, pairs_command_options& o);
+
+/// Text or csv rows "u v x1 x2 ..." (csv: comma-separated under `csv_header`).
+[[nodiscard]] std::string pairs_table(const std::vector<std::array<double, 2>>& uv,
+                                      const std::vector<std::vector<double>>& rows, output_format f,
+                                      const std::string& csv_header);
 
 /// Adds the required `--direction u|v` of the operations that act along one direction.
 void add_direction_option(CLI::App* sub, char& direction);
