@@ -11,6 +11,7 @@ packages=(
   python3-numpy python3-scipy
   nodejs  # tests/gltf: the Khronos glTF validator (npm gltf-validator)
   libocct-data-exchange-dev python3-ezdxf  # exchange: independent STEP/IGES/DXF readers
+  libocct-modeling-data-dev  # surfaces: OpenCASCADE as an independent implementation
 )
 # npm: bundled with nodesource's nodejs; Debian's nodejs needs Debian's npm (which conflicts
 # with nodesource's, so it is added only when no npm is on PATH)

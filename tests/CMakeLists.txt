@@ -33,7 +33,7 @@ set(unit_smoothing_periodic smoothing_periodic calculus_periodic)  # issue 15 re
 set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
 # Surfaces and gridded data (issue 16)
-set(unit_surface surface)
+set(unit_surface surface surface_ops surface_batch)
 set(unit_grid surface_fit grid_spline)  # interpolation and fitting on grids
 set(reference_grid grid_reference)
 # issue 17: rotation splines and glTF samplers; CAD exchange (STEP, IGES, DXF, SVG); the CAD
@@ -128,4 +128,14 @@ if(SPLINEKIT_BUILD_CLI)
   add_subdirectory(cli)
   add_subdirectory(cli_corpus)
   add_subdirectory(docs)
+endif()
+
+# OpenCASCADE as an independent implementation of the surface forms (issue 16): built only
+# when it is found (Debian's libocct-modeling-data-dev, installed by scripts/setup.sh).
+include(${PROJECT_SOURCE_DIR}/cmake/find_occt.cmake)
+if(SPLINEKIT_OCCT_FOUND)
+  add_executable(surface_occt_test occt/surface_occt_test.cpp)
+  target_include_directories(surface_occt_test SYSTEM PRIVATE ${SPLINEKIT_OCCT_INCLUDE})
+  target_link_libraries(surface_occt_test PRIVATE splinekit::splinekit ${SPLINEKIT_OCCT_LIBS})
+  add_test(NAME surface_occt COMMAND surface_occt_test)
 endif()

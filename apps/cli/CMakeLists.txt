@@ -65,6 +65,9 @@ list(APPEND splinekit_cli_sources cmd_reverse.cpp cmd_subcurve.cpp cmd_join.cpp 
      cmd_offset.cpp cmd_extend.cpp cmd_continuity.cpp cmd_reduce_degree.cpp cmd_arc.cpp
      cmd_ellipse.cpp)
 list(APPEND splinekit_cli_sources cmd_surface_interpolate.cpp cmd_surface_fit.cpp)
+# surface normals, curvatures and operations (issue 16)
+list(APPEND splinekit_cli_sources cmd_surface_normal.cpp cmd_surface_curvature.cpp
+     cmd_surface_insert_knot.cpp cmd_surface_elevate.cpp cmd_surface_iso.cpp cmd_surface_split.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

@@ -71,12 +71,60 @@ std::array<interval<double>, 2> surface_domain(const surface& s) {
       s);
 }
 
+CLI::App* add_pairs_command(CLI::App& group, const std::string& name,
+                            const std::string& description, pairs_command_options& o) {
+  auto* sub = group.add_subcommand(name, description);
+  sub->add_option("surface", o.document, "surface document (JSON; - for stdin)")
+      ->required()
+      ->type_name("SURFACE.json");
+  sub->add_option("--at", o.at, "parameter pairs \"u,v;u,v;...\" or @FILE")
+      ->required()
+      ->type_name("U,V;...|@FILE");
+  add_boundary_option(sub, o.policy);
+  add_format_option(sub, o.format);
+  add_output_option(sub, o.output);
+  return sub;
+}
+
+std::string pairs_table(const std::vector<std::array<double, 2>>& uv,
+                        const std::vector<std::vector<double>>& rows, output_format f,
+                        const std::string& csv_header) {
+  std::string out;
+  const char* sep = f == output_format::csv ? "," : " ";
+  if (f == output_format::csv) out += csv_header + "\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    out += format_number(uv[i][0]) + sep + format_number(uv[i][1]);
+    for (const double x : rows[i]) out += sep + format_number(x);
+    out += "\n";
+  }
+  return out;
+}
+
+void add_direction_option(CLI::App* sub, char& direction) {
+  sub->add_option_function<std::string>(
+         "--direction,-d",
+         [&direction](const std::string& d) {
+           if (d != "u" && d != "v")
+             throw usage_error(fmt::format("--direction '{}': expected u or v", d));
+           direction = d[0];
+         },
+         "the parameter direction the operation acts along")
+      ->required()
+      ->type_name("u|v");
+}
+
 void register_surface_command(CLI::App& app) {
   auto* sub = app.add_subcommand("surface", "B-spline and NURBS surfaces (docs/surfaces.md)");
   sub->require_subcommand(1);
   register_surface_eval_command(*sub);
   register_surface_interpolate_command(*sub);
   register_surface_fit_command(*sub);
+  register_surface_normal_command(*sub);
+  register_surface_curvature_command(*sub);
+  register_surface_insert_knot_command(*sub);
+  register_surface_elevate_command(*sub);
+  register_surface_iso_command(*sub);
+  register_surface_split_command(*sub);
 }
 
 }  // namespace splinekit::cli

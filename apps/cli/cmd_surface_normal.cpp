@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// splinekit surface normal: unit normals of a 3-D surface document at (u, v) pairs (the limit
+// normal at a pole or collapsed edge; docs/surfaces.md).
+
+#include <memory>
+
+#include "common.hpp"
+#include "surface_commands.hpp"
+
+namespace splinekit::cli {
+
+namespace {
+
+void run(const pairs_command_options& o) {
+  const auto uv = parse_parameter_pairs(o.at, "--at");
+  const surface_document doc = load_surface_document(o.document);
+  std::vector<std::vector<double>> normals;
+  for_each_pair(doc.shape, uv, [&](const auto& s, double u, double v) {
+    const auto n = s.normal(u, v, o.policy);
+    normals.emplace_back(n.begin(), n.end());
+  });
+  std::string out;
+  if (o.format == output_format::json) {
+    json_t a = json_t::array();
+    for (const auto& n : normals) a.push_back(json_numbers(n));
+    json_t j;
+    j["normals"] = std::move(a);
+    out = dump_json(j);
+  } else {
+    out = pairs_table(uv, normals, o.format, "u,v,nx,ny,nz");
+  }
+  write_output(o.output, out);
+}
+
+}  // namespace
+
+void register_surface_normal_command(CLI::App& group) {
+  auto o = std::make_shared<pairs_command_options>();
+  auto* sub =
+      add_pairs_command(group, "normal", "unit normals of a 3-D surface at (u, v) pairs", *o);
+  sub->callback([o] { run(*o); });
+}
+
+}  // namespace splinekit::cli
