@@ -88,9 +88,10 @@ std::vector<curve> gltf_import(const std::string& text, const std::string& name)
       out.push_back(*c);
       continue;
     }
-    throw data_error(fmt::format("{}: channel {} (node '{}') animates a rotation, which a curve "
-                                 "document cannot hold; use `splinekit gltf import {}`",
-                                 name, i, channels[i].node, name));
+    throw data_error(
+        fmt::format("{}: channel {} (node '{}') animates a rotation, which a curve "
+                    "document cannot hold; use `splinekit gltf import {}`",
+                    name, i, channels[i].node, name));
   }
   if (out.empty()) throw data_error(name + ": no animation channels");
   return out;
