@@ -33,7 +33,9 @@ set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
 # Surfaces and gridded data (issue 16)
 set(unit_surface surface)
-set(splinekit_test_areas unit_surface unit_forms unit_interp unit_geometry unit_batch unit_archetype
+# Surface primitives, constructions, tessellation and geometry (issue 16, task surfgeo)
+set(unit_surfgeo surface_primitives surface_mesh surface_geometry)
+set(splinekit_test_areas unit_surface unit_surfgeo unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
                          unit_keys)
 
