@@ -9,6 +9,7 @@ packages=(
   clang-14 libclang-rt-14-dev ccache
   librsvg2-bin
   python3-numpy python3-scipy
+  python3-meshio  # tests/cli/test_mesh_readback.py (surface tessellate)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -75,6 +75,8 @@ void register_surface_command(CLI::App& app) {
   auto* sub = app.add_subcommand("surface", "B-spline and NURBS surfaces (docs/surfaces.md)");
   sub->require_subcommand(1);
   register_surface_eval_command(*sub);
+  register_surface_primitive_command(*sub);
+  register_surface_tessellate_command(*sub);
 }
 
 }  // namespace splinekit::cli

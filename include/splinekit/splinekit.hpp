@@ -20,6 +20,7 @@
 #include <splinekit/nurbs.hpp>
 #include <splinekit/ppoly.hpp>
 #include <splinekit/surface.hpp>
+#include <splinekit/surface_geometry.hpp>
 #include <splinekit/surface_mesh.hpp>
 #include <splinekit/surface_primitives.hpp>
 #include <splinekit/uniform_cubic_spline.hpp>

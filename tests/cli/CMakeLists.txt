@@ -34,3 +34,9 @@ foreach(f IN LISTS errors)
                                           $<TARGET_FILE:splinekit_cli> ${repo} error ${name})
   set_tests_properties(cli.error.${name} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# Meshes of `surface tessellate` read back by Debian's python3-meshio (scripts/setup.sh).
+add_test(NAME cli.mesh_readback COMMAND ${SPLINEKIT_PYTHON3}
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/test_mesh_readback.py
+                                        $<TARGET_FILE:splinekit_cli>)
+set_tests_properties(cli.mesh_readback PROPERTIES LABELS cli TIMEOUT 120)

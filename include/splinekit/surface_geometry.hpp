@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Geometry on bspline_surface / nurbs_surface: the global closest point, surface-line
+// intersection points and surface-plane intersection curves (polylines on the surface).
+// Algorithms in detail/surface_geometry.hpp.
+
+#include <array>
+#include <span>
+#include <splinekit/surface_mesh.hpp>
+#include <vector>
+
+
+namespace splinekit {
+
+/// A point of a surface found by closest_point or intersect_line.
+template <std::floating_point Real>
+struct surface_hit {
+  Real u = 0, v = 0;
+  std::vector<Real> point;  ///< S(u, v)
+  Real distance = 0;        ///< closest_point: |S(u, v) - p|
+  Real t = 0;               ///< intersect_line: the line parameter, S(u, v) = origin + t d
+};
+
+/// An intersection curve as a polyline on the surface: the (u, v) and the points of its
+/// vertices; `closed` when it returns to its start (the last vertex then repeats the first).
+template <std::floating_point Real>
+struct surface_polyline {
+  std::vector<std::array<Real, 2>> parameters;
+  std::vector<std::array<Real, 3>> points;
+  bool closed = false;
+};
+
+/// The point of s nearest to p (p: s.dim() values), over the whole domain: seeds from a grid
+/// of (samples + 1)^2 points on every Bézier patch, the best few refined by Newton's method
+/// on Su.(S - p) = Sv.(S - p) = 0 (The NURBS Book sec. 6.1) with the iterate clamped to the
+/// domain; the nearest result wins. A minimum on the boundary is found by the clamping.
+/// Global within the seed grid's resolution: a dip narrower than a grid cell can be missed.
+/// @throws invalid_input  p of the wrong size or not finite, samples < 1.
+template <class Surface, std::floating_point Real>
+[[nodiscard]] surface_hit<Real> closest_point(const Surface& s, std::span<const Real> p,
+                                              int samples = 8);
+
+/// Every point where the line origin + t * direction (t any real) meets the 3-D surface s:
+/// seeds where the line crosses a tessellation of s (at 1e-3 of its size), each refined by
+/// Newton's method on S(u, v) - origin - t d = 0; duplicates (seams, shared triangle edges)
+/// merged. Sorted by t. Points converge to rounding (|S - L| <= 1e-12 of the size); a tangent
+/// touch may be missed or reported once.
+/// @throws invalid_input  s.dim() != 3, a zero or non-finite direction.
+template <class Surface, std::floating_point Real>
+[[nodiscard]] std::vector<surface_hit<Real>> intersect_line(const Surface& s,
+                                                            const std::array<Real, 3>& origin,
+                                                            const std::array<Real, 3>& direction);
+
+/// The curves where the plane n.(x - q) = 0 cuts the 3-D surface s, as polylines: the sign
+/// changes of f = n.(S(u, v) - q) on a tessellation grid of s within `tolerance` give the
+/// crossing of each grid edge, found on the surface by a 1-D root finder along that edge
+/// (every vertex lies on the surface and within 1e-12 of the plane's size of it); segments
+/// are chained through the shared edges, and pieces that meet at a seam joined. Between
+/// vertices the polyline is within about `tolerance` of the true curve.
+/// @throws invalid_input  s.dim() != 3, a zero normal, tolerance <= 0.
+template <class Surface, std::floating_point Real>
+[[nodiscard]] std::vector<surface_polyline<Real>> intersect_plane(
+    const Surface& s, const std::array<Real, 3>& point, const std::array<Real, 3>& normal,
+    Real tolerance);
+
+}  // namespace splinekit
+
+#include <splinekit/detail/surface_geometry.hpp>
+
+namespace splinekit {
+template <class Surface, std::floating_point Real>
+surface_hit<Real> closest_point(const Surface& s, std::span<const Real> p, int samples) {
+  return detail::closest_point(s, p, samples);
+}
+template <class Surface, std::floating_point Real>
+std::vector<surface_hit<Real>> intersect_line(const Surface& s, const std::array<Real, 3>& origin,
+                                              const std::array<Real, 3>& direction) {
+  return detail::intersect_line(s, origin, direction);
+}
+template <class Surface, std::floating_point Real>
+std::vector<surface_polyline<Real>> intersect_plane(const Surface& s,
+                                                    const std::array<Real, 3>& point,
+                                                    const std::array<Real, 3>& normal,
+                                                    Real tolerance) {
+  return detail::intersect_plane(s, point, normal, tolerance);
+}
+}  // namespace splinekit

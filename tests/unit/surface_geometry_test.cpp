@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: MIT
+// surface_geometry.hpp: the closest point against the sphere's closed form and against
+// brute-force dense sampling of random surfaces; line intersections against the sphere's
+// quadratic and against brute-force sign changes; plane intersections against the circles
+// a plane cuts from a sphere and a cylinder.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <splinekit/splinekit.hpp>
+#include <vector>
+
+namespace {
+
+namespace sk = splinekit;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+using v3 = std::array<double, 3>;
+
+double dist(const std::vector<double>& a, const v3& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+TEST(SurfaceGeometry, ClosestPointOnTheSphereIsRadial) {
+  std::mt19937 g(5);
+  std::uniform_real_distribution<double> P(-5, 5);
+  for (const v3 c : {v3{0, 0, 0}, v3{1e6, -1e6, 5e5}}) {
+    const double R = 1.5;
+    const auto s = sk::sphere_surface<double>(R, {c, {0.3, -0.2, 1}});
+    for (int trial = 0; trial < 50; ++trial) {
+      const v3 p{c[0] + P(g), c[1] + P(g), c[2] + P(g)};
+      const double r = std::hypot(p[0] - c[0], p[1] - c[1], p[2] - c[2]);
+      const auto h = sk::closest_point(s, std::span<const double>(p));
+      // |p - c| - R exactly in the closed form; 1e-9 at the 1e6 offset (the coordinates'
+      // rounding 1e-10 and the flat minimum: an error e in (u, v) changes the distance by e^2).
+      EXPECT_NEAR(h.distance, std::abs(r - R), c[0] == 0 ? 1e-12 : 1e-9);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(h.point[k], c[k] + R * (p[k] - c[k]) / r, c[0] == 0 ? 1e-6 : 1e-4);
+    }
+  }
+}
+
+TEST(SurfaceGeometry, ClosestPointBeatsBruteForceOnRandomSurfaces) {
+  std::mt19937 g(99);
+  std::uniform_real_distribution<double> P(-1, 1), W(0.5, 2);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int p = 2 + trial % 2, q = 1 + trial % 3;
+    const std::size_t nu = 5, nv = 4 + trial % 3;
+    std::vector<double> cp, w;
+    for (std::size_t i = 0; i < nu; ++i)
+      for (std::size_t j = 0; j < nv; ++j) {
+        cp.insert(cp.end(), {double(i) + 0.3 * P(g), double(j) + 0.3 * P(g), P(g)});
+        w.push_back(W(g));
+      }
+    const sk::nurbs_surface<double> s(sk::knot_vector<double>::clamped(nu, p),
+                                      sk::knot_vector<double>::clamped(nv, q), cp, w, 3);
+    for (int k = 0; k < 5; ++k) {
+      const v3 x{2 + 3 * P(g), 2 + 3 * P(g), 2 * P(g)};
+      const auto h = sk::closest_point(s, std::span<const double>(x));
+      double brute = 1e300;
+      for (int a = 0; a <= 400; ++a)
+        for (int b = 0; b <= 400; ++b) brute = std::min(brute, dist(s(a / 400.0, b / 400.0), x));
+      // Never worse than the sampled minimum (the sampling is an upper bound of the true one)
+      // and not far below it: the grid step 1/400 bounds how far the samples can miss.
+      EXPECT_LE(h.distance, brute + 1e-12) << trial;
+      EXPECT_GE(h.distance, brute - 0.05) << trial;
+    }
+  }
+}
+
+TEST(SurfaceGeometry, LineMeetsTheSphereAtTheRootsOfItsQuadratic) {
+  std::mt19937 g(3);
+  std::uniform_real_distribution<double> P(-1, 1);
+  const v3 c{1e6, 2, 3};
+  const double R = 2;
+  const auto s = sk::sphere_surface<double>(R, {c});
+  int found2 = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const v3 o{c[0] + 4 * P(g), c[1] + 4 * P(g), c[2] + 4 * P(g)};
+    v3 d{P(g), P(g), P(g)};
+    const double dn = std::hypot(d[0], d[1], d[2]);
+    for (auto& x : d) x /= dn;
+    // |o + t d - c|^2 = R^2: t^2 + 2 b t + (|o - c|^2 - R^2) = 0
+    const v3 oc{o[0] - c[0], o[1] - c[1], o[2] - c[2]};
+    const double b = oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2];
+    const double disc = b * b - (oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - R * R);
+    const auto hits = sk::intersect_line(s, o, d);
+    if (disc < 1e-6) {  // missing (or too nearly tangent to call)
+      if (disc < -1e-6) EXPECT_TRUE(hits.empty());
+      continue;
+    }
+    ASSERT_EQ(hits.size(), 2u) << trial;
+    ++found2;
+    EXPECT_NEAR(hits[0].t, -b - std::sqrt(disc), 1e-8);  // 1e-14 of the 1e6 coordinates
+    EXPECT_NEAR(hits[1].t, -b + std::sqrt(disc), 1e-8);
+    for (const auto& h : hits)
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(h.point[k], o[k] + h.t * d[k], 1e-8);
+  }
+  EXPECT_GT(found2, 10);
+}
+
+TEST(SurfaceGeometry, PlaneCutsCirclesFromTheSphere) {
+  const v3 c{-3, 1e6, 2};
+  const double R = 2;
+  const auto s = sk::sphere_surface<double>(R, {c});
+  for (const double h : {-1.5, 0.0, 0.7, 1.9}) {
+    const v3 n{0.2, -0.5, 1};
+    const double nn = std::hypot(n[0], n[1], n[2]);
+    const v3 q{c[0] + h * n[0] / nn, c[1] + h * n[1] / nn, c[2] + h * n[2] / nn};
+    const auto curves = sk::intersect_plane(s, q, n, 1e-4);
+    ASSERT_EQ(curves.size(), 1u) << h;
+    EXPECT_TRUE(curves[0].closed);
+    const double r = std::sqrt(R * R - h * h);
+    for (const auto& p : curves[0].points) {
+      // On the sphere and in the plane: the circle of radius sqrt(R^2 - h^2) (1e-9: the
+      // coordinates at 1e6).
+      const double along = ((p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1] + (p[2] - q[2]) * n[2]) / nn;
+      EXPECT_NEAR(along, 0.0, 1e-9);
+      EXPECT_NEAR(std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]), r, 1e-9);
+    }
+    EXPECT_GT(curves[0].points.size(), 20u);
+  }
+  // A plane that misses.
+  EXPECT_TRUE(sk::intersect_plane(s, v3{c[0], c[1], c[2] + 3}, v3{0, 0, 1}, 1e-3).empty());
+}
+
+TEST(SurfaceGeometry, PlaneThroughTheCylinderAxisCutsTwoLines) {
+  const auto s = sk::cylinder_surface<double>(1.0, 3.0);
+  const auto curves = sk::intersect_plane(s, v3{0, 0, 0}, v3{0, 1, 0}, 1e-4);
+  ASSERT_EQ(curves.size(), 2u);
+  for (const auto& c : curves) {
+    EXPECT_FALSE(c.closed);
+    for (const auto& p : c.points) {
+      EXPECT_NEAR(p[1], 0.0, 1e-14);
+      EXPECT_NEAR(std::abs(p[0]), 1.0, 1e-14);
+    }
+  }
+}
+
+TEST(SurfaceGeometry, BadInputNamesTheValue) {
+  const auto s = sk::sphere_surface<double>(1.0);
+  using E = sk::invalid_input;
+  const std::vector<double> two{1, 2};
+  EXPECT_THAT([&] { (void)sk::closest_point(s, std::span<const double>(two)); },
+              ThrowsMessage<E>(HasSubstr("has 2 values")));
+  EXPECT_THAT([&] { (void)sk::intersect_line(s, v3{0, 0, 0}, v3{0, 0, 0}); },
+              ThrowsMessage<E>(HasSubstr("direction = (0, 0, 0) is zero")));
+  EXPECT_THAT([&] { (void)sk::intersect_plane(s, v3{0, 0, 0}, v3{0, 0, 1}, 0.0); },
+              ThrowsMessage<E>(HasSubstr("tolerance = 0")));
+}
+
+}  // namespace
