@@ -88,7 +88,9 @@ TEST(SurfaceGeometry, LineMeetsTheSphereAtTheRootsOfItsQuadratic) {
     const double disc = b * b - (oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - R * R);
     const auto hits = sk::intersect_line(s, o, d);
     if (disc < 1e-6) {  // missing (or too nearly tangent to call)
-      if (disc < -1e-6) EXPECT_TRUE(hits.empty());
+      if (disc < -1e-6) {
+        EXPECT_TRUE(hits.empty());
+      }
       continue;
     }
     ASSERT_EQ(hits.size(), 2u) << trial;

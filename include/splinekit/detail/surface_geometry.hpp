@@ -69,30 +69,54 @@ void newton_closest(const Surface& s, std::span<const Real> p, Real& u, Real& v,
       b += at(1, 0, k) * at(0, 1, k) + r * at(1, 1, k);
       c += at(0, 1, k) * at(0, 1, k) + r * at(0, 2, k);
     }
+    // An active set on the domain's edges: where the descent direction -gradient leaves the
+    // domain in u (or v), that parameter stays and a 1-D Newton step moves the other.
+    const bool fix_u = (u <= du.lo && f > 0) || (u >= du.hi && f < 0);
+    const bool fix_v = (v <= dv.lo && g > 0) || (v >= dv.hi && g < 0);
+    if (fix_u && fix_v) return;  // a corner minimum
     const Real det = a * c - b * b;
-    Real su, sv;
-    if (a > 0 && det > Real(1e-14) * a * c) {
+    Real su = 0, sv = 0;
+    if (fix_u) {
+      sv = c > 0 ? -g / c : (vv > 0 ? -g / vv : 0);
+    } else if (fix_v) {
+      su = a > 0 ? -f / a : (uu > 0 ? -f / uu : 0);
+    } else if (a > 0 && det > Real(1e-14) * a * c) {
       su = -(c * f - b * g) / det;
       sv = -(a * g - b * f) / det;
     } else {  // not convex here: a gradient step scaled by the metric
       su = uu > 0 ? -f / uu : 0;
       sv = vv > 0 ? -g / vv : 0;
     }
-    // Backtracking: the distance may not grow (it then converges to a critical point).
+    // Backtracking: the distance may not grow (it then converges to a critical point); if
+    // the Newton direction gives no decrease, the scaled gradient gets a try, then 1-D
+    // steps in u alone and in v alone (at a knot of low continuity the one-sided derivatives
+    // can mislead the joint step).
     bool moved = false;
     Real nu = u, nv = v;
-    for (int h = 0; h < 30; ++h) {
-      nu = std::clamp(u + su, du.lo, du.hi);
-      nv = std::clamp(v + sv, dv.lo, dv.hi);
-      s.eval(nu, nv, std::span<Real>(q), 0, 0, boundary::clamp);
-      const Real e = dist2<Real>(q, p);
-      if (e <= best) {
-        best = e;
-        moved = true;
-        break;
+    for (int attempt = 0; attempt < 4 && !moved; ++attempt) {
+      if (attempt == 1) {
+        su = fix_u ? 0 : (uu > 0 ? -f / uu : 0);
+        sv = fix_v ? 0 : (vv > 0 ? -g / vv : 0);
+      } else if (attempt == 2) {
+        su = fix_u ? 0 : (a > 0 ? -f / a : (uu > 0 ? -f / uu : 0));
+        sv = 0;
+      } else if (attempt == 3) {
+        su = 0;
+        sv = fix_v ? 0 : (c > 0 ? -g / c : (vv > 0 ? -g / vv : 0));
       }
-      su /= 2;
-      sv /= 2;
+      for (int h = 0; h < 40; ++h) {
+        nu = std::clamp(u + su, du.lo, du.hi);
+        nv = std::clamp(v + sv, dv.lo, dv.hi);
+        s.eval(nu, nv, std::span<Real>(q), 0, 0, boundary::clamp);
+        const Real e = dist2<Real>(q, p);
+        if (e < best || (e == best && h == 0)) {
+          best = e;
+          moved = true;
+          break;
+        }
+        su /= 2;
+        sv /= 2;
+      }
     }
     if (!moved) return;
     const Real step = std::abs(nu - u) / (du.hi - du.lo) + std::abs(nv - v) / (dv.hi - dv.lo);
@@ -126,13 +150,27 @@ template <class Surface, std::floating_point Real>
           s.eval(u, v, std::span<Real>(q), 0, 0, boundary::clamp);
           seeds.push_back({dist2<Real>(q, p), u, v});
         }
-  const std::size_t keep = std::min<std::size_t>(8, seeds.size());
-  std::partial_sort(seeds.begin(), seeds.begin() + static_cast<std::ptrdiff_t>(keep), seeds.end(),
-                    [](const seed& x, const seed& y) { return x.e < y.e; });
+  std::sort(seeds.begin(), seeds.end(), [](const seed& x, const seed& y) { return x.e < y.e; });
+  // The eight nearest seeds at distinct points: a pole or a collapsed edge repeats one point
+  // for many (u, v), and Newton cannot leave it (the parameterization is singular there).
+  std::vector<seed> chosen;
+  std::vector<std::vector<Real>> chosen_points;
+  for (const auto& sd : seeds) {
+    if (chosen.size() == 8) break;
+    s.eval(sd.u, sd.v, std::span<Real>(q), 0, 0, boundary::clamp);
+    bool same = false;
+    Real mag = 0;
+    for (const Real x : q) mag = std::max(mag, std::abs(x));
+    const Real eps = Real(1e-9) * (mag + std::sqrt(sd.e));  // rounding at a pole is ~1e-16
+    for (const auto& c : chosen_points) same = same || dist2<Real>(c, q) <= eps * eps;
+    if (same) continue;
+    chosen.push_back(sd);
+    chosen_points.push_back(q);
+  }
   surface_hit<Real> out;
   Real best = std::numeric_limits<Real>::infinity();
-  for (std::size_t k = 0; k < keep; ++k) {
-    Real u = seeds[k].u, v = seeds[k].v, e = seeds[k].e;
+  for (const auto& sd : chosen) {
+    Real u = sd.u, v = sd.v, e = sd.e;
     newton_closest(s, p, u, v, e);
     if (e < best) {
       best = e;
@@ -171,7 +209,7 @@ template <class Surface, std::floating_point Real>
   const auto dn = unit_or_throw(dir, "direction");
   const auto [size, mag] = surface_size<Surface, Real>(s);
   const Real scale = size + mag + std::hypot(o[0], o[1], o[2]);
-  const auto m = tessellate(s, std::max(size, Real(1e-300)) * Real(1e-3),
+  const auto m = splinekit::tessellate(s, std::max(size, Real(1e-300)) * Real(1e-3),
                             {.normals = false, .weld = false, .max_vertices = 2'000'000});
   const auto du = s.domain_u(), dv = s.domain_v();
   std::vector<surface_hit<Real>> hits;
@@ -241,7 +279,7 @@ template <class Surface, std::floating_point Real>
   const auto n = unit_or_throw(normal, "normal");
   if (!(tolerance > 0) || !std::isfinite(tolerance))
     throw invalid_input(cat("tolerance = ", tolerance, " must be positive and finite"));
-  const auto m = tessellate(s, tolerance, {.normals = false, .weld = false});
+  const auto m = splinekit::tessellate(s, tolerance, {.normals = false, .weld = false});
   const auto [size, mag] = surface_size<Surface, Real>(s);
   const Real scale = size + mag + std::hypot(q[0], q[1], q[2]);
   std::size_t nv = 0;
