@@ -63,7 +63,8 @@ std::string picture(const surface& shape, const surface_plot_options& o) {
   std::visit(
       [&](const auto& s) {
         if (s.dim() != 3)
-          throw data_error(fmt::format("surface plot needs a 3-D surface, this one has dim {}", s.dim()));
+          throw data_error(
+              fmt::format("surface plot needs a 3-D surface, this one has dim {}", s.dim()));
         // Size from the control net: the tessellation tolerance is 1/200 of it.
         vec lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
         const auto cp = s.control_points();
@@ -72,22 +73,26 @@ std::string picture(const surface& shape, const surface_plot_options& o) {
             lo[k] = std::min(lo[k], cp[i + k]);
             hi[k] = std::max(hi[k], cp[i + k]);
           }
-        const double size = std::max(std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]), 1e-300);
+        const double size =
+            std::max(std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]), 1e-300);
         if (!o.no_shade) {
-          const auto m = tessellate(s, o.tolerance.value_or(size / 200), {.normals = false, .weld = false, .max_vertices = 200'000});
+          const auto m = tessellate(s, o.tolerance.value_or(size / 200),
+                                    {.normals = false, .weld = false, .max_vertices = 200'000});
           const vec light{0.3, -0.5, 0.81};
           for (const auto& t : m.triangles) {
             const auto &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-            const vec e{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, f{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+            const vec e{b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                f{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
             vec n{e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
             const double len = std::hypot(n[0], n[1], n[2]);
             if (!(len > 0)) continue;
             for (auto& x : n) x /= len;
             if (dot(n, V.towards) < 0)
               for (auto& x : n) x = -x;  // two-sided
-            const vec mid{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
-            items.push_back({dot(mid, V.towards), false, {a, b, c},
-                             0.3 + 0.7 * std::max(0.0, dot(n, light))});
+            const vec mid{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3,
+                          (a[2] + b[2] + c[2]) / 3};
+            items.push_back(
+                {dot(mid, V.towards), false, {a, b, c}, 0.3 + 0.7 * std::max(0.0, dot(n, light))});
           }
         }
         // Iso-curves: o.iso + 1 lines in u and in v, 120 segments each.
@@ -128,16 +133,19 @@ std::string picture(const surface& shape, const surface_plot_options& o) {
   const double top = o.title.empty() ? 20 : 50, margin = 20;
   const double sc = std::min((o.width - 2 * margin) / std::max(x1 - x0, 1e-300),
                              (o.height - top - margin) / std::max(y1 - y0, 1e-300));
-  const double ox = (o.width - sc * (x1 - x0)) / 2, oy = top + (o.height - top - margin - sc * (y1 - y0)) / 2;
+  const double ox = (o.width - sc * (x1 - x0)) / 2,
+               oy = top + (o.height - top - margin - sc * (y1 - y0)) / 2;
   auto X = [&](const vec& p) { return ox + sc * (dot(p, V.right) - x0); };
   auto Y = [&](const vec& p) { return oy + sc * (y1 - dot(p, V.up)); };
   std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\">\n"
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} "
+      "{1}\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
       o.width, o.height);
   if (!o.title.empty())
     svg += fmt::format(
-        "<text x=\"{}\" y=\"32\" font-family=\"sans-serif\" font-size=\"18\" text-anchor=\"middle\">{}</text>\n",
+        "<text x=\"{}\" y=\"32\" font-family=\"sans-serif\" font-size=\"18\" "
+        "text-anchor=\"middle\">{}</text>\n",
         o.width / 2, o.title);
   for (const auto& it : items) {
     if (it.line) {
@@ -165,7 +173,8 @@ std::string picture(const surface& shape, const surface_plot_options& o) {
 void run(const surface_plot_options& o) {
   if (o.width < 100 || o.height < 100 || o.width > 10000 || o.height > 10000)
     throw usage_error("--width and --height must lie in 100..10000");
-  if (o.iso < 0 || o.iso > 200) throw usage_error(fmt::format("--iso {}: must lie in 0..200", o.iso));
+  if (o.iso < 0 || o.iso > 200)
+    throw usage_error(fmt::format("--iso {}: must lie in 0..200", o.iso));
   if (o.tolerance && !(*o.tolerance > 0))
     throw usage_error(fmt::format("--tolerance {}: must be positive", *o.tolerance));
   const bool png = o.output.size() > 4 && o.output.compare(o.output.size() - 4, 4, ".png") == 0;
@@ -183,7 +192,8 @@ void run(const surface_plot_options& o) {
   const std::string tmp_svg = fmt::format("{}.tmp-{}.svg", o.output, static_cast<long>(getpid()));
   const std::string tmp_png = fmt::format("{}.tmp-{}.png", o.output, static_cast<long>(getpid()));
   write_output(tmp_svg, svg);
-  const int rc = std::system(fmt::format("rsvg-convert -o '{}' '{}' 2>/dev/null", tmp_png, tmp_svg).c_str());
+  const int rc =
+      std::system(fmt::format("rsvg-convert -o '{}' '{}' 2>/dev/null", tmp_png, tmp_svg).c_str());
   std::remove(tmp_svg.c_str());
   if (rc != 0 || std::rename(tmp_png.c_str(), o.output.c_str()) != 0) {
     std::remove(tmp_png.c_str());

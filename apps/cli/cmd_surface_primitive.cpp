@@ -84,8 +84,10 @@ void register_surface_primitive_command(CLI::App& group) {
                     "radius (torus: of the tube's centre circle); default 1");
   add_number_option(sub, "--height", o->height, "cylinder, cone: height along the axis; default 1");
   add_number_option(sub, "--minor-radius", o->minor_radius, "torus: tube radius; default 0.25");
-  add_number_option(sub, "--top-radius", o->top_radius, "cone: radius at the top (frustum); default 0");
-  add_number_option(sub, "--angle", o->angle, "sweep about the axis in degrees, (0, 360]; default 360");
+  add_number_option(sub, "--top-radius", o->top_radius,
+                    "cone: radius at the top (frustum); default 0");
+  add_number_option(sub, "--angle", o->angle,
+                    "sweep about the axis in degrees, (0, 360]; default 360");
   sub->add_option("--center", o->center,
                   "base centre (sphere, torus: centre; plane: corner); default 0,0,0")
       ->type_name("X,Y,Z");
@@ -94,8 +96,10 @@ void register_surface_primitive_command(CLI::App& group) {
                   "direction of angle 0 (made perpendicular to the axis); default: x, or the "
                   "coordinate axis least aligned with the axis")
       ->type_name("X,Y,Z");
-  sub->add_option("--u-edge", o->u_edge, "plane: the edge along u; default 1,0,0")->type_name("X,Y,Z");
-  sub->add_option("--v-edge", o->v_edge, "plane: the edge along v; default 0,1,0")->type_name("X,Y,Z");
+  sub->add_option("--u-edge", o->u_edge, "plane: the edge along u; default 1,0,0")
+      ->type_name("X,Y,Z");
+  sub->add_option("--v-edge", o->v_edge, "plane: the edge along v; default 0,1,0")
+      ->type_name("X,Y,Z");
   add_document_format_option(sub);
   add_output_option(sub, o->output);
   sub->callback([o] { run(*o); });

@@ -9,7 +9,6 @@
 #include <splinekit/surface_mesh.hpp>
 #include <vector>
 
-
 namespace splinekit {
 
 /// A point of a surface found by closest_point or intersect_line.
@@ -43,8 +42,9 @@ template <class Surface, std::floating_point Real>
 /// Every point where the line origin + t * direction (t any real) meets the 3-D surface s:
 /// seeds where the line crosses a tessellation of s (at 1e-3 of its size), each refined by
 /// Newton's method on S(u, v) - origin - t d = 0; duplicates (seams, shared triangle edges)
-/// merged. Sorted by t. Points converge to rounding (|S - L| <= 1e-12 of the size); a tangent
-/// touch may be missed or reported once.
+/// merged. Sorted by t. Points converge to rounding (|S - L| <= 1e-11 of the size). A line
+/// that enters the surface by less than the seeding tessellation's tolerance (nearly
+/// tangent) may be missed; a tangent touch may be missed or reported once.
 /// @throws invalid_input  s.dim() != 3, a zero or non-finite direction.
 template <class Surface, std::floating_point Real>
 [[nodiscard]] std::vector<surface_hit<Real>> intersect_line(const Surface& s,
@@ -59,9 +59,10 @@ template <class Surface, std::floating_point Real>
 /// vertices the polyline is within about `tolerance` of the true curve.
 /// @throws invalid_input  s.dim() != 3, a zero normal, tolerance <= 0.
 template <class Surface, std::floating_point Real>
-[[nodiscard]] std::vector<surface_polyline<Real>> intersect_plane(
-    const Surface& s, const std::array<Real, 3>& point, const std::array<Real, 3>& normal,
-    Real tolerance);
+[[nodiscard]] std::vector<surface_polyline<Real>> intersect_plane(const Surface& s,
+                                                                  const std::array<Real, 3>& point,
+                                                                  const std::array<Real, 3>& normal,
+                                                                  Real tolerance);
 
 }  // namespace splinekit
 
@@ -70,18 +71,18 @@ template <class Surface, std::floating_point Real>
 namespace splinekit {
 template <class Surface, std::floating_point Real>
 surface_hit<Real> closest_point(const Surface& s, std::span<const Real> p, int samples) {
-  return detail::closest_point(s, p, samples);
+  return detail::closest_point_impl(s, p, samples);
 }
 template <class Surface, std::floating_point Real>
 std::vector<surface_hit<Real>> intersect_line(const Surface& s, const std::array<Real, 3>& origin,
                                               const std::array<Real, 3>& direction) {
-  return detail::intersect_line(s, origin, direction);
+  return detail::intersect_line_impl(s, origin, direction);
 }
 template <class Surface, std::floating_point Real>
 std::vector<surface_polyline<Real>> intersect_plane(const Surface& s,
                                                     const std::array<Real, 3>& point,
                                                     const std::array<Real, 3>& normal,
                                                     Real tolerance) {
-  return detail::intersect_plane(s, point, normal, tolerance);
+  return detail::intersect_plane_impl(s, point, normal, tolerance);
 }
 }  // namespace splinekit

@@ -63,26 +63,26 @@ namespace splinekit {
 template <class Surface, std::floating_point Real>
 [[nodiscard]] triangle_mesh<Real> tessellate(const Surface& s, Real chord_tolerance,
                                              const tessellation_options& options = {}) {
-  return detail::tessellate(s, chord_tolerance, options);
+  return detail::tessellate_grid(s, chord_tolerance, options);
 }
 
 /// Writes the mesh as Wavefront OBJ: "v x y z" (shortest round-trip decimals), "vn" when it
 /// has normals, "f a//a b//b c//c" (1-based).
 template <std::floating_point Real>
 void write_obj(std::ostream& os, const triangle_mesh<Real>& m) {
-  detail::write_obj(os, m);
+  detail::write_obj_impl(os, m);
 }
 /// Writes the mesh as binary STL (80-byte header, facet normals from the triangles,
 /// little-endian float32 coordinates: STL holds single precision only).
 template <std::floating_point Real>
 void write_stl(std::ostream& os, const triangle_mesh<Real>& m) {
-  detail::write_stl(os, m);
+  detail::write_stl_impl(os, m);
 }
 /// Writes the mesh as ASCII PLY 1.0: double x y z (and nx ny nz with normals), faces as
 /// "3 a b c".
 template <std::floating_point Real>
 void write_ply(std::ostream& os, const triangle_mesh<Real>& m) {
-  detail::write_ply(os, m);
+  detail::write_ply_impl(os, m);
 }
 
 }  // namespace splinekit

@@ -87,13 +87,16 @@ TEST(SurfaceGeometry, LineMeetsTheSphereAtTheRootsOfItsQuadratic) {
     const double b = oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2];
     const double disc = b * b - (oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - R * R);
     const auto hits = sk::intersect_line(s, o, d);
-    if (disc < 1e-6) {  // missing (or too nearly tangent to call)
+    // A line entering the sphere by less than the seeding tessellation's tolerance (1e-3 of
+    // the size, ~7e-3 here; the depth is about disc / 2R) may be missed: only lines entering
+    // by more than 0.0125 must give two points.
+    if (disc < 0.05) {
       if (disc < -1e-6) {
         EXPECT_TRUE(hits.empty());
       }
       continue;
     }
-    ASSERT_EQ(hits.size(), 2u) << trial;
+    ASSERT_EQ(hits.size(), 2u) << trial << " disc " << disc;
     ++found2;
     EXPECT_NEAR(hits[0].t, -b - std::sqrt(disc), 1e-8);  // 1e-14 of the 1e6 coordinates
     EXPECT_NEAR(hits[1].t, -b + std::sqrt(disc), 1e-8);
@@ -116,11 +119,13 @@ TEST(SurfaceGeometry, PlaneCutsCirclesFromTheSphere) {
     EXPECT_TRUE(curves[0].closed);
     const double r = std::sqrt(R * R - h * h);
     for (const auto& p : curves[0].points) {
-      // On the sphere and in the plane: the circle of radius sqrt(R^2 - h^2) (1e-9: the
-      // coordinates at 1e6).
-      const double along = ((p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1] + (p[2] - q[2]) * n[2]) / nn;
-      EXPECT_NEAR(along, 0.0, 1e-9);
-      EXPECT_NEAR(std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]), r, 1e-9);
+      // On the sphere and in the plane: the circle of radius sqrt(R^2 - h^2) (2e-9: a few
+      // ulps of the coordinates at 1e6, 1.2e-10 each, through the differences).
+      const double along =
+          ((p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1] + (p[2] - q[2]) * n[2]) / nn;
+      EXPECT_NEAR(along, 0.0, 2e-9);
+      // The radius in the plane amplifies an error on the sphere by R / r (3.2 at h = 1.9).
+      EXPECT_NEAR(std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]), r, 2e-9 * R / r);
     }
     EXPECT_GT(curves[0].points.size(), 20u);
   }
@@ -147,10 +152,16 @@ TEST(SurfaceGeometry, BadInputNamesTheValue) {
   const std::vector<double> two{1, 2};
   EXPECT_THAT([&] { (void)sk::closest_point(s, std::span<const double>(two)); },
               ThrowsMessage<E>(HasSubstr("has 2 values")));
-  EXPECT_THAT([&] { (void)sk::intersect_line(s, v3{0, 0, 0}, v3{0, 0, 0}); },
-              ThrowsMessage<E>(HasSubstr("direction = (0, 0, 0) is zero")));
-  EXPECT_THAT([&] { (void)sk::intersect_plane(s, v3{0, 0, 0}, v3{0, 0, 1}, 0.0); },
-              ThrowsMessage<E>(HasSubstr("tolerance = 0")));
+  EXPECT_THAT(
+      [&] {
+        (void)sk::intersect_line(s, v3{0, 0, 0}, v3{0, 0, 0});
+      },
+      ThrowsMessage<E>(HasSubstr("direction = (0, 0, 0) is zero")));
+  EXPECT_THAT(
+      [&] {
+        (void)sk::intersect_plane(s, v3{0, 0, 0}, v3{0, 0, 1}, 0.0);
+      },
+      ThrowsMessage<E>(HasSubstr("tolerance = 0")));
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ template <class Surface, class Real>
 [[nodiscard]] std::pair<Real, Real> surface_size(const Surface& s) {
   const auto du = s.domain_u(), dv = s.domain_v();
   const std::size_t d = s.dim();
-  std::vector<Real> lo(d, std::numeric_limits<Real>::max()), hi(d, -std::numeric_limits<Real>::max()), p(d);
+  std::vector<Real> lo(d, std::numeric_limits<Real>::max()),
+      hi(d, -std::numeric_limits<Real>::max()), p(d);
   Real mag = 0;
   for (int i = 0; i <= 8; ++i)
     for (int j = 0; j <= 8; ++j) {
@@ -127,8 +128,8 @@ void newton_closest(const Surface& s, std::span<const Real> p, Real& u, Real& v,
 }
 
 template <class Surface, std::floating_point Real>
-[[nodiscard]] surface_hit<Real> closest_point(const Surface& s, std::span<const Real> p,
-                                              int samples) {
+[[nodiscard]] surface_hit<Real> closest_point_impl(const Surface& s, std::span<const Real> p,
+                                                   int samples) {
   const std::size_t d = s.dim();
   if (p.size() != d)
     throw invalid_input(cat("the point has ", p.size(), " values; the surface has dim = ", d));
@@ -196,20 +197,23 @@ template <std::floating_point Real>
 
 template <class Surface>
 void require_3d(const Surface& s, const char* what) {
-  if (s.dim() != 3) throw invalid_input(cat(what, " needs a 3-D surface, this one has dim = ", s.dim()));
+  if (s.dim() != 3)
+    throw invalid_input(cat(what, " needs a 3-D surface, this one has dim = ", s.dim()));
 }
 
 template <class Surface, std::floating_point Real>
-[[nodiscard]] std::vector<surface_hit<Real>> intersect_line(const Surface& s,
-                                                            const std::array<Real, 3>& o,
-                                                            const std::array<Real, 3>& dir) {
+[[nodiscard]] std::vector<surface_hit<Real>> intersect_line_impl(const Surface& s,
+                                                                 const std::array<Real, 3>& o,
+                                                                 const std::array<Real, 3>& dir) {
   require_3d(s, "intersect_line");
   for (const Real x : o)
-    if (!std::isfinite(x)) throw invalid_input(cat("origin = (", o[0], ", ", o[1], ", ", o[2], ") is not finite"));
+    if (!std::isfinite(x))
+      throw invalid_input(cat("origin = (", o[0], ", ", o[1], ", ", o[2], ") is not finite"));
   const auto dn = unit_or_throw(dir, "direction");
   const auto [size, mag] = surface_size<Surface, Real>(s);
   const Real scale = size + mag + std::hypot(o[0], o[1], o[2]);
-  const auto m = splinekit::tessellate(s, std::max(size, Real(1e-300)) * Real(1e-3),
+  const auto m =
+      splinekit::tessellate(s, std::max(size, Real(1e-300)) * Real(1e-3),
                             {.normals = false, .weld = false, .max_vertices = 2'000'000});
   const auto du = s.domain_u(), dv = s.domain_v();
   std::vector<surface_hit<Real>> hits;
@@ -218,7 +222,8 @@ template <class Surface, std::floating_point Real>
   for (const auto& tri : m.triangles) {
     // Möller-Trumbore against the whole line, with a little slack on the edges.
     const auto &A = m.vertices[tri[0]], &B = m.vertices[tri[1]], &C = m.vertices[tri[2]];
-    const std::array<Real, 3> e1{B[0] - A[0], B[1] - A[1], B[2] - A[2]}, e2{C[0] - A[0], C[1] - A[1], C[2] - A[2]};
+    const std::array<Real, 3> e1{B[0] - A[0], B[1] - A[1], B[2] - A[2]},
+        e2{C[0] - A[0], C[1] - A[1], C[2] - A[2]};
     const std::array<Real, 3> pv{dn[1] * e2[2] - dn[2] * e2[1], dn[2] * e2[0] - dn[0] * e2[2],
                                  dn[0] * e2[1] - dn[1] * e2[0]};
     const Real det = e1[0] * pv[0] + e1[1] * pv[1] + e1[2] * pv[2];
@@ -241,13 +246,21 @@ template <class Surface, std::floating_point Real>
       for (std::size_t k = 0; k < 3; ++k) S[k] = D[k] - o[k] - t * dn[k];
       res = std::hypot(S[0], S[1], S[2]);
       if (res <= Real(1e-14) * scale) break;
-      const std::array<Real, 3> su{D[6], D[7], D[8]}, sv{D[3], D[4], D[5]}, md{-dn[0], -dn[1], -dn[2]};
-      auto det3 = [](const std::array<Real, 3>& a, const std::array<Real, 3>& b, const std::array<Real, 3>& c) {
+      const std::array<Real, 3> su{D[6], D[7], D[8]}, sv{D[3], D[4], D[5]},
+          md{-dn[0], -dn[1], -dn[2]};
+      auto det3 = [](const std::array<Real, 3>& a, const std::array<Real, 3>& b,
+                     const std::array<Real, 3>& c) {
         return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
                a[2] * (b[0] * c[1] - b[1] * c[0]);
       };
       const Real J = det3(su, sv, md);
-      if (J == 0) break;
+      const Real nsu = std::hypot(su[0], su[1], su[2]), nsv = std::hypot(sv[0], sv[1], sv[2]);
+      if (!(std::abs(J) > Real(1e-10) * nsu * nsv) || !(nsu > 0) || !(nsv > 0)) {
+        // Singular parameterization (a pole, a collapsed edge): step inside and retry.
+        u += (du.lo + du.hi > 2 * u ? 1 : -1) * Real(1e-4) * (du.hi - du.lo);
+        v += (dv.lo + dv.hi > 2 * v ? 1 : -1) * Real(1e-4) * (dv.hi - dv.lo);
+        continue;
+      }
       u = std::clamp(u - det3(S, sv, md) / J, du.lo, du.hi);
       v = std::clamp(v - det3(su, S, md) / J, dv.lo, dv.hi);
       t -= det3(su, sv, S) / J;
@@ -269,13 +282,13 @@ template <class Surface, std::floating_point Real>
 }
 
 template <class Surface, std::floating_point Real>
-[[nodiscard]] std::vector<surface_polyline<Real>> intersect_plane(const Surface& s,
-                                                                  const std::array<Real, 3>& q,
-                                                                  const std::array<Real, 3>& normal,
-                                                                  Real tolerance) {
+[[nodiscard]] std::vector<surface_polyline<Real>> intersect_plane_impl(
+    const Surface& s, const std::array<Real, 3>& q, const std::array<Real, 3>& normal,
+    Real tolerance) {
   require_3d(s, "intersect_plane");
   for (const Real x : q)
-    if (!std::isfinite(x)) throw invalid_input(cat("point = (", q[0], ", ", q[1], ", ", q[2], ") is not finite"));
+    if (!std::isfinite(x))
+      throw invalid_input(cat("point = (", q[0], ", ", q[1], ", ", q[2], ") is not finite"));
   const auto n = unit_or_throw(normal, "normal");
   if (!(tolerance > 0) || !std::isfinite(tolerance))
     throw invalid_input(cat("tolerance = ", tolerance, " must be positive and finite"));
@@ -296,12 +309,14 @@ template <class Surface, std::floating_point Real>
   auto key = [](std::uint32_t a, std::uint32_t b) { return a < b ? edge{a, b} : edge{b, a}; };
   for (std::size_t i = 0; i + 1 < nu; ++i)
     for (std::size_t j = 0; j + 1 < nv; ++j) {
-      const auto a = static_cast<std::uint32_t>(i * nv + j), b = static_cast<std::uint32_t>((i + 1) * nv + j);
+      const auto a = static_cast<std::uint32_t>(i * nv + j),
+                 b = static_cast<std::uint32_t>((i + 1) * nv + j);
       for (const std::array<std::uint32_t, 3> t : {std::array<std::uint32_t, 3>{a, b, b + 1},
                                                    std::array<std::uint32_t, 3>{a, b + 1, a + 1}}) {
         std::vector<edge> cross;
         for (int k = 0; k < 3; ++k)
-          if (positive(t[k]) != positive(t[(k + 1) % 3])) cross.push_back(key(t[k], t[(k + 1) % 3]));
+          if (positive(t[k]) != positive(t[(k + 1) % 3]))
+            cross.push_back(key(t[k], t[(k + 1) % 3]));
         if (cross.size() == 2) {
           links[cross[0]].push_back(cross[1]);
           links[cross[1]].push_back(cross[0]);
@@ -320,7 +335,9 @@ template <class Surface, std::floating_point Real>
       uv = {pa[0] + (pb[0] - pa[0]) * t, pa[1] + (pb[1] - pa[1]) * t};
       s.eval(uv[0], uv[1], std::span<Real>(p), 0, 0, boundary::clamp);
       const Real ft = plane(p);
-      if (std::abs(ft) <= Real(1e-15) * scale || tb - ta < Real(1e-16)) break;
+      if (std::abs(ft) <= Real(2) * std::numeric_limits<Real>::epsilon() * scale ||
+          tb - ta < Real(1e-16))
+        break;
       if ((ft >= 0) == (fa >= 0)) {
         ta = t;
         fa = ft;

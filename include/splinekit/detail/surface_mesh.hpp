@@ -182,8 +182,8 @@ void put_le(std::ostream& os, T x) {
 }
 
 template <class Surface, std::floating_point Real>
-[[nodiscard]] triangle_mesh<Real> tessellate(const Surface& s, Real chord_tolerance,
-                                             const tessellation_options& options) {
+[[nodiscard]] triangle_mesh<Real> tessellate_grid(const Surface& s, Real chord_tolerance,
+                                                  const tessellation_options& options) {
   if (!(chord_tolerance > Real(0)) || !std::isfinite(chord_tolerance))
     throw invalid_input(cat("chord_tolerance = ", chord_tolerance, " must be positive and finite"));
   if (s.dim() != 3)
@@ -283,7 +283,7 @@ template <class Surface, std::floating_point Real>
 }
 
 template <std::floating_point Real>
-void write_obj(std::ostream& os, const triangle_mesh<Real>& m) {
+void write_obj_impl(std::ostream& os, const triangle_mesh<Real>& m) {
   os << "# splinekit triangle mesh: " << m.vertices.size() << " vertices, " << m.triangles.size()
      << " triangles\n";
   for (const auto& p : m.vertices)
@@ -303,7 +303,7 @@ void write_obj(std::ostream& os, const triangle_mesh<Real>& m) {
 }
 
 template <std::floating_point Real>
-void write_stl(std::ostream& os, const triangle_mesh<Real>& m) {
+void write_stl_impl(std::ostream& os, const triangle_mesh<Real>& m) {
   std::string header = "splinekit binary STL";
   header.resize(80, ' ');
   os.write(header.data(), 80);
@@ -317,7 +317,7 @@ void write_stl(std::ostream& os, const triangle_mesh<Real>& m) {
 }
 
 template <std::floating_point Real>
-void write_ply(std::ostream& os, const triangle_mesh<Real>& m) {
+void write_ply_impl(std::ostream& os, const triangle_mesh<Real>& m) {
   const bool with_n = !m.normals.empty();
   os << "ply\nformat ascii 1.0\ncomment splinekit triangle mesh\nelement vertex "
      << m.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\n";
