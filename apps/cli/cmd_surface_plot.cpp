@@ -97,7 +97,7 @@ std::string picture(const surface& shape, const surface_plot_options& o) {
         }
         // Iso-curves: o.iso + 1 lines in u and in v, 120 segments each.
         const auto du = s.domain_u(), dv = s.domain_v();
-        const double nudge = size * 2e-3;
+        const double nudge = size * 1e-2;
         auto curve = [&](bool along_u, double c) {
           vec prev{};
           for (int k = 0; k <= 120; ++k) {
