@@ -56,7 +56,7 @@ list(APPEND splinekit_cli_sources cmd_integrate.cpp cmd_antiderivative.cpp cmd_s
 # surfaces: the `surface` group (cmd_surface.cpp) and one file per surface subcommand.
 list(APPEND splinekit_cli_sources cmd_surface.cpp cmd_surface_eval.cpp)
 list(APPEND splinekit_cli_sources cmd_surface_primitive.cpp cmd_surface_tessellate.cpp
-     cmd_surface_plot.cpp)
+     cmd_surface_plot.cpp cmd_surface_closest.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

@@ -78,6 +78,7 @@ void register_surface_command(CLI::App& app) {
   register_surface_primitive_command(*sub);
   register_surface_tessellate_command(*sub);
   register_surface_plot_command(*sub);
+  register_surface_closest_command(*sub);
 }
 
 }  // namespace splinekit::cli

@@ -17,6 +17,7 @@ void register_surface_eval_command(CLI::App& group);
 void register_surface_primitive_command(CLI::App& group);
 void register_surface_tessellate_command(CLI::App& group);
 void register_surface_plot_command(CLI::App& group);
+void register_surface_closest_command(CLI::App& group);
 
 /// Reads a surface document from a path ("-" for stdin).
 [[nodiscard]] surface_document load_surface_document(const std::string& path);

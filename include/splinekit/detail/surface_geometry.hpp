@@ -110,8 +110,14 @@ void newton_closest(const Surface& s, std::span<const Real> p, Real& u, Real& v,
         nv = std::clamp(v + sv, dv.lo, dv.hi);
         s.eval(nu, nv, std::span<Real>(q), 0, 0, boundary::clamp);
         const Real e = dist2<Real>(q, p);
-        if (e < best || (e == best && h == 0)) {
-          best = e;
+        // Near the minimum the squared distance is flat to rounding (an error d in (u, v)
+        // changes it by d^2): a full Newton step that keeps it within rounding of the best is
+        // taken, so the iterate converges in (u, v), not only in distance.
+        const Real slack = attempt == 0 && h == 0
+                               ? Real(8) * std::numeric_limits<Real>::epsilon() * best
+                               : Real(0);
+        if (e < best || e <= best + slack) {
+          best = std::min(best, e);
           moved = true;
           break;
         }
