@@ -12,6 +12,7 @@ packages=(
   nodejs  # tests/gltf: the Khronos glTF validator (npm gltf-validator)
   libocct-data-exchange-dev python3-ezdxf  # exchange: independent STEP/IGES/DXF readers
   libocct-modeling-data-dev  # surfaces: OpenCASCADE as an independent implementation
+  python3-meshio  # tests/cli/test_mesh_readback.py (surface tessellate)
 )
 # npm: bundled with nodesource's nodejs; Debian's nodejs needs Debian's npm (which conflicts
 # with nodesource's, so it is added only when no npm is on PATH)

@@ -34,6 +34,7 @@ set(reference_analysis calculus_reference fit_auto_reference periodic_reference
                        smoothing_reference)
 # Surfaces and gridded data (issue 16)
 set(unit_surface surface surface_ops surface_batch)
+set(unit_surfgeo surface_primitives surface_mesh surface_geometry)  # primitives, meshes, geometry
 set(unit_grid surface_fit grid_spline)  # interpolation and fitting on grids
 set(reference_grid grid_reference)
 # issue 17: rotation splines and glTF samplers; CAD exchange (STEP, IGES, DXF, SVG); the CAD
@@ -43,7 +44,7 @@ set(unit_exchange exchange)
 set(unit_cad curve_edit conics offset)
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
-                         unit_keys unit_smoothing_periodic unit_surface unit_grid reference_grid
+                         unit_keys unit_smoothing_periodic unit_surface unit_surfgeo unit_grid reference_grid
                          unit_animation unit_exchange unit_cad)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp

@@ -68,6 +68,8 @@ list(APPEND splinekit_cli_sources cmd_surface_interpolate.cpp cmd_surface_fit.cp
 # surface normals, curvatures and operations (issue 16)
 list(APPEND splinekit_cli_sources cmd_surface_normal.cpp cmd_surface_curvature.cpp
      cmd_surface_insert_knot.cpp cmd_surface_elevate.cpp cmd_surface_iso.cpp cmd_surface_split.cpp)
+list(APPEND splinekit_cli_sources cmd_surface_primitive.cpp cmd_surface_tessellate.cpp
+     cmd_surface_plot.cpp cmd_surface_closest.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

@@ -26,6 +26,10 @@ void register_surface_insert_knot_command(CLI::App& group);
 void register_surface_elevate_command(CLI::App& group);
 void register_surface_iso_command(CLI::App& group);
 void register_surface_split_command(CLI::App& group);
+void register_surface_primitive_command(CLI::App& group);
+void register_surface_tessellate_command(CLI::App& group);
+void register_surface_plot_command(CLI::App& group);
+void register_surface_closest_command(CLI::App& group);
 
 /// Reads a surface document from a path ("-" for stdin).
 [[nodiscard]] surface_document load_surface_document(const std::string& path);

@@ -21,6 +21,9 @@
 #include <splinekit/ppoly.hpp>
 #include <splinekit/surface.hpp>
 #include <splinekit/surface_batch.hpp>
+#include <splinekit/surface_geometry.hpp>
+#include <splinekit/surface_mesh.hpp>
+#include <splinekit/surface_primitives.hpp>
 #include <splinekit/uniform_cubic_spline.hpp>
 
 // constructors and conversions

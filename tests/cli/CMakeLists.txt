@@ -43,3 +43,8 @@ if(SPLINEKIT_NODE)
                                            $<TARGET_FILE:splinekit_cli> ${repo})
   set_tests_properties(cli.gltf.validator PROPERTIES LABELS "cli;gltf" TIMEOUT 300)
 endif()
+# Meshes of `surface tessellate` read back by Debian's python3-meshio (scripts/setup.sh).
+add_test(NAME cli.mesh_readback COMMAND ${SPLINEKIT_PYTHON3}
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/test_mesh_readback.py
+                                        $<TARGET_FILE:splinekit_cli>)
+set_tests_properties(cli.mesh_readback PROPERTIES LABELS cli TIMEOUT 120)
