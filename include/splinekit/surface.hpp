@@ -47,6 +47,17 @@ struct surface_curvature {
   std::array<Real, 3> d1, d2, normal;
 };
 
+/// A surface form: bspline_surface or nurbs_surface (what the surface tools — tessellation,
+/// closest points, intersections — accept), told apart from the curve forms by its two
+/// degrees and domains.
+template <class S>
+concept surface_form = requires(const S& s) {
+  s.degree_u();
+  s.degree_v();
+  s.domain_u();
+  s.domain_v();
+};
+
 namespace detail {
 
 /// The verbs both surface forms share, on top of their own eval(u, v, out, ku, kv, b) and

@@ -35,7 +35,7 @@ struct surface_polyline {
 /// domain; the nearest result wins. A minimum on the boundary is found by the clamping.
 /// Global within the seed grid's resolution: a dip narrower than a grid cell can be missed.
 /// @throws invalid_input  p of the wrong size or not finite, samples < 1.
-template <class Surface, std::floating_point Real>
+template <surface_form Surface, std::floating_point Real>
 [[nodiscard]] surface_hit<Real> closest_point(const Surface& s, std::span<const Real> p,
                                               int samples = 8);
 
@@ -46,7 +46,7 @@ template <class Surface, std::floating_point Real>
 /// that enters the surface by less than the seeding tessellation's tolerance (nearly
 /// tangent) may be missed; a tangent touch may be missed or reported once.
 /// @throws invalid_input  s.dim() != 3, a zero or non-finite direction.
-template <class Surface, std::floating_point Real>
+template <surface_form Surface, std::floating_point Real>
 [[nodiscard]] std::vector<surface_hit<Real>> intersect_line(const Surface& s,
                                                             const std::array<Real, 3>& origin,
                                                             const std::array<Real, 3>& direction);
@@ -58,7 +58,7 @@ template <class Surface, std::floating_point Real>
 /// are chained through the shared edges, and pieces that meet at a seam joined. Between
 /// vertices the polyline is within about `tolerance` of the true curve.
 /// @throws invalid_input  s.dim() != 3, a zero normal, tolerance <= 0.
-template <class Surface, std::floating_point Real>
+template <surface_form Surface, std::floating_point Real>
 [[nodiscard]] std::vector<surface_polyline<Real>> intersect_plane(const Surface& s,
                                                                   const std::array<Real, 3>& point,
                                                                   const std::array<Real, 3>& normal,
@@ -69,16 +69,16 @@ template <class Surface, std::floating_point Real>
 #include <splinekit/detail/surface_geometry.hpp>
 
 namespace splinekit {
-template <class Surface, std::floating_point Real>
+template <surface_form Surface, std::floating_point Real>
 surface_hit<Real> closest_point(const Surface& s, std::span<const Real> p, int samples) {
   return detail::closest_point_impl(s, p, samples);
 }
-template <class Surface, std::floating_point Real>
+template <surface_form Surface, std::floating_point Real>
 std::vector<surface_hit<Real>> intersect_line(const Surface& s, const std::array<Real, 3>& origin,
                                               const std::array<Real, 3>& direction) {
   return detail::intersect_line_impl(s, origin, direction);
 }
-template <class Surface, std::floating_point Real>
+template <surface_form Surface, std::floating_point Real>
 std::vector<surface_polyline<Real>> intersect_plane(const Surface& s,
                                                     const std::array<Real, 3>& point,
                                                     const std::array<Real, 3>& normal,

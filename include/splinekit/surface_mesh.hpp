@@ -10,6 +10,7 @@
 #include <limits>
 #include <ostream>
 #include <splinekit/error.hpp>
+#include <splinekit/surface.hpp>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,7 @@ namespace splinekit {
 /// Complexity: O(cells) evaluations, ~ area * curvature / tolerance cells.
 /// @throws invalid_input  chord_tolerance <= 0 or not finite, s.dim() != 3.
 /// @throws numerical_error  the grid would exceed options.max_vertices.
-template <class Surface, std::floating_point Real>
+template <surface_form Surface, std::floating_point Real>
 [[nodiscard]] triangle_mesh<Real> tessellate(const Surface& s, Real chord_tolerance,
                                              const tessellation_options& options = {}) {
   return detail::tessellate_grid(s, chord_tolerance, options);
