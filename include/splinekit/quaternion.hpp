@@ -41,7 +41,7 @@ struct quaternion {
   [[nodiscard]] friend constexpr quaternion operator*(const Real& s, const quaternion& a) {
     return {s * a.w, s * a.x, s * a.y, s * a.z};
   }
-  friend constexpr bool operator==(const quaternion&, const quaternion&) = default;
+  friend bool operator==(const quaternion&, const quaternion&) = default;
 };
 
 /// The conjugate w - x i - y j - z k (the inverse of a unit quaternion).
