@@ -45,8 +45,9 @@ void run(const surface_interpolate_options& o) {
       throw usage_error(
           "--parameterization sets grid parameters; with --function they are x and y");
     std::vector<std::string> names;
-    for (const auto item : split(o.bc.empty() ? std::string("not-a-knot") : o.bc, ','))
-      names.emplace_back(item);
+    const std::string bc =
+        o.bc.empty() ? std::string("not-a-knot") : o.bc;  // outlives split's views
+    for (const auto item : split(bc, ',')) names.emplace_back(item);
     if (names.size() == 1) names.push_back(names[0]);
     if (names.size() != 2)
       throw usage_error(fmt::format("--bc '{}': expected one condition or two (X,Y)", o.bc));

@@ -114,7 +114,10 @@ template <std::floating_point Real>
 void weld(triangle_mesh<Real>& m, Real eps) {
   struct key_hash {
     std::size_t operator()(const std::array<std::int64_t, 3>& k) const noexcept {
-      return static_cast<std::size_t>(k[0] * 73856093 ^ k[1] * 19349663 ^ k[2] * 83492791);
+      // unsigned arithmetic: the products wrap (a signed overflow would be undefined)
+      const auto u = [](std::int64_t x) { return static_cast<std::uint64_t>(x); };
+      return static_cast<std::size_t>((u(k[0]) * 73856093u) ^ (u(k[1]) * 19349663u) ^
+                                      (u(k[2]) * 83492791u));
     }
   };
   std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::uint32_t>, key_hash> cells;
