@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "test_build.hpp"
+
 namespace sk = splinekit;
 using vec = std::vector<double>;
 
@@ -551,17 +553,7 @@ TEST(robust_fit, exactly_singular_fit_is_an_error) {
 
 // ---- 64-bit sizes: 10^7 points ------------------------------------------------------------------
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool sanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
-#else
-constexpr bool sanitized = false;
-#endif
+using splinekit::test::sanitized;
 
 #ifdef NDEBUG
 constexpr bool optimized = true;
