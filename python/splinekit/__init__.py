@@ -39,3 +39,13 @@ __all__ = [
 __all__ += ["splrep", "splprep", "fit_tolerance", "fit_tolerance_curve", "reduce"]
 __all__ += ["read_step", "write_step", "read_iges", "write_iges", "read_dxf", "write_dxf",
             "read_svg", "read_svg_path"]
+from ._rotation import (CameraRig, RotationSpline, camera_rig, quat_from_axis_angle,
+                        quat_from_matrix, quat_from_scipy, quat_to_matrix, quat_to_scipy,
+                        rotation_spline, slerp)
+from ._gltf import GltfChannel, gltf_bytes, read_gltf, write_gltf
+from ._cad import arc, circular_arc, ellipse, ellipse_arc, elliptic_arc, join
+
+__all__ += ["RotationSpline", "rotation_spline", "CameraRig", "camera_rig", "slerp",
+            "quat_from_scipy", "quat_to_scipy", "quat_from_axis_angle", "quat_to_matrix",
+            "quat_from_matrix", "GltfChannel", "read_gltf", "write_gltf", "gltf_bytes", "join",
+            "circular_arc", "arc", "ellipse", "ellipse_arc", "elliptic_arc"]

@@ -29,6 +29,11 @@ def from_scipy(obj):
                 cls = _classes()[klass.__name__]
                 break
         return _rebuild_ppoly(cls, obj.c, obj.x, obj.extrapolate, obj.axis)
+    from ._rotation import _from_scipy_rotation  # Rotation -> (w, x, y, z), Slerp -> slerp
+
+    rot = _from_scipy_rotation(obj)
+    if rot is not None:
+        return rot
     raise TypeError(f"from_scipy: cannot convert {type(obj).__name__} (expected BSpline, PPoly, "
                     "CubicSpline, PchipInterpolator or Akima1DInterpolator)")
 

@@ -139,5 +139,7 @@ void bind_fitting(py::module_& m);
 void bind_smoothing(py::module_& m);
 void bind_calculus(py::module_& m);
 void bind_exchange(py::module_& m);
+void bind_rotation(py::module_& m);  // rotations, glTF samplers
+void bind_cad(py::module_& m);       // the CAD curve toolkit
 
 }  // namespace splinekit_py

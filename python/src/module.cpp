@@ -20,4 +20,6 @@ PYBIND11_MODULE(_core, m) {
   splinekit_py::bind_smoothing(m);
   splinekit_py::bind_calculus(m);
   splinekit_py::bind_exchange(m);
+  splinekit_py::bind_rotation(m);
+  splinekit_py::bind_cad(m);
 }
