@@ -25,6 +25,8 @@ enum class gltf_path { translation, rotation, scale, weights };
 /// One glTF animation sampler with its target path: the input accessor (key times, seconds,
 /// >= 0, strictly increasing) and the output accessor (components values per key; three
 /// groups per key for CUBICSPLINE: in-tangent, value, out-tangent), as float32 as stored.
+/// Rotations are stored in glTF's order (x, y, z, w), scalar last; the conversions reorder
+/// them to and from splinekit's quaternion (w, x, y, z).
 struct gltf_sampler {
   std::vector<float> input;
   std::vector<float> output;

@@ -185,7 +185,7 @@ TEST(gltf, rotation_linear_is_slerp_and_cubicspline_the_normalized_cubic) {
         d += double(a[i]) * b[i], na += double(a[i]) * a[i], nb += double(b[i]) * b[i];
       const double th = std::acos(std::min(1.0, d / std::sqrt(na * nb)));
       const auto q = r(t);
-      const double qc[4] = {q.w, q.x, q.y, q.z};
+      const double qc[4] = {q.x, q.y, q.z, q.w};  // the file's order: (x, y, z, w)
       for (int i = 0; i < 4; ++i) {
         const double ref = th < 1e-9 ? a[i] / std::sqrt(na)
                                      : (std::sin((1 - u) * th) * a[i] / std::sqrt(na) +
@@ -200,8 +200,9 @@ TEST(gltf, rotation_linear_is_slerp_and_cubicspline_the_normalized_cubic) {
       auto v = spec_value(cub, t);
       const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
       const auto q = rc(t);
-      EXPECT_NEAR(q.w, v[0] / n, 1e-13 / std::min(1.0, n)) << seed;
-      EXPECT_NEAR(q.z, v[3] / n, 1e-13 / std::min(1.0, n)) << seed;
+      // the file's order: (x, y, z, w)
+      EXPECT_NEAR(q.x, v[0] / n, 1e-13 / std::min(1.0, n)) << seed;
+      EXPECT_NEAR(q.w, v[3] / n, 1e-13 / std::min(1.0, n)) << seed;
     }
   }
 }

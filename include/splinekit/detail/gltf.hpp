@@ -79,9 +79,11 @@ inline std::vector<double> gltf_group(const gltf_sampler& s, std::size_t g) {
   const std::size_t groups = s.interpolation == gltf_interpolation::cubicspline ? 3 : 1;
   std::vector<double> v;
   v.reserve(s.input.size() * s.components);
+  // glTF stores rotations (x, y, z, w), scalar last; splinekit's quaternions are (w, x, y, z)
+  const bool rotation = s.path == gltf_path::rotation && s.components == 4;
   for (std::size_t k = 0; k < s.input.size(); ++k)
     for (std::size_t c = 0; c < s.components; ++c)
-      v.push_back(s.output[(k * groups + g) * s.components + c]);
+      v.push_back(s.output[(k * groups + g) * s.components + (rotation ? (c + 3) % 4 : c)]);
   return v;
 }
 
@@ -325,8 +327,9 @@ inline gltf_written to_gltf_sampler(const rotation_spline<double>& r, double tol
   s.path = gltf_path::rotation;
   s.components = 4;
   const auto push = [&s](const quaternion<double>& q) {
-    s.output.insert(s.output.end(), {static_cast<float>(q.w), static_cast<float>(q.x),
-                                     static_cast<float>(q.y), static_cast<float>(q.z)});
+    // glTF's order: (x, y, z, w), scalar last
+    s.output.insert(s.output.end(), {static_cast<float>(q.x), static_cast<float>(q.y),
+                                     static_cast<float>(q.z), static_cast<float>(q.w)});
   };
   const auto times = r.times();
   const rotation_method m = r.method();
