@@ -155,9 +155,10 @@ def test_transform_affine_and_projective(rng):
     u = np.linspace(0, 4, 61)
     A, tr = np.array(m)[:, :2], np.array(m)[:, 2]
     assert np.max(np.abs(b.transform(m)(u) - (b(u) @ A.T + tr))) <= 1e-13 * 50
-    # to 3-D: r rows of d + 1 entries
-    b3 = b.transform([[1, 0, 0], [0, 1, 0], [1, 1, 7]])
-    assert b3.dim == 3 and np.array_equal(b3(u)[:, :2], b(u))
+    # another dimension: r rows of d + 1 entries (3-D to its plane z = 0)
+    c3 = random_bspline(rng, 8, 3, 3)
+    c2 = c3.transform([[1, 0, 0, 0], [0, 1, 0, 0]])
+    assert c2.dim == 2 and np.array_equal(c2(u), c3(u)[:, :2])
     p = b.to_ppoly().transform(m)
     assert isinstance(p, sk.PPoly) and np.max(np.abs(p(u) - (b(u) @ A.T + tr))) <= 1e-12
     # projective for a NURBS: the evaluation of the mapped curve is the mapped points

@@ -99,7 +99,8 @@ def test_scipy_rotation_conversions(rng):
     assert np.array_equal(q[:, 0], rot.as_quat()[:, 3])  # scalar first: w = SciPy's last
     assert np.array_equal(q[:, 1:], rot.as_quat()[:, :3])
     assert np.array_equal(sk.from_scipy(rot), q)
-    assert np.array_equal(sk.quat_to_scipy(q).as_quat(), rot.as_quat())
+    # SciPy normalizes what it is given (one rounding of a unit quaternion: 2 ulps)
+    assert np.max(np.abs(sk.quat_to_scipy(q).as_quat() - rot.as_quat())) <= 4.5e-16
     # the matrices: SciPy's as_matrix is the independent reference (1e-15: a few ulps of 1)
     assert np.max(np.abs(sk.quat_to_matrix(q) - rot.as_matrix())) <= 1e-15
     assert same_rotation(sk.quat_from_matrix(rot.as_matrix()), q) <= 1e-15
@@ -109,7 +110,7 @@ def test_scipy_rotation_conversions(rng):
     assert same_rotation(sk.quat_from_axis_angle(rv / ang[:, None], ang), q) <= 1e-15
     # a Rotation stack is accepted wherever quaternions are
     r = sk.RotationSpline(np.arange(50.0), rot, "catmull-rom")
-    assert same_rotation(r.keys, q) == 0
+    assert same_rotation(r.keys, q) <= 4.5e-16  # normalized again: 2 ulps
 
 
 def test_slerp_function():
