@@ -118,6 +118,10 @@ def from_json(text):
     if "version" in doc and (isinstance(doc["version"], bool) or doc["version"] != 1):
         raise ValueError(f"field 'version': {doc['version']!r} is not the supported version 1")
     kind = r.field(doc, "type")
+    if kind == "rotation_spline":  # the CLI's rotation document: a RotationSpline
+        from ._rotation import _from_document
+
+        return _from_document(doc)
     common = {"version", "type", "meta"}
     if kind in ("bspline", "nurbs"):
         _check_fields(doc, common | {"degree", "knots", "control_points", "weights", "closed"})

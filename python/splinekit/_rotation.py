@@ -236,6 +236,27 @@ class RotationSpline:
     in_tangents = property(lambda self: self._core.in_tangents(), doc="gltf-cubic only.")
     out_tangents = property(lambda self: self._core.out_tangents(), doc="gltf-cubic only.")
 
+    def to_json(self, **meta):
+        """The CLI's rotation document (docs/format.md, "Rotation documents"): keys
+        [t, w, x, y, z] as given (negated where needed for one hemisphere), the method, and
+        the per-key tension, continuity, bias (Kochanek-Bartels) or tangents (gltf-cubic);
+        `splinekit eval` evaluates it, splinekit.from_json reads it back."""
+        import json
+
+        doc = {"version": 1, "type": "rotation_spline", "method": self.method,
+               "keys": np.c_[self.times, self.input_keys].tolist()}
+        if self.method == "kochanek-bartels":
+            n = self.times.size
+            for name in ("tension", "continuity", "bias"):
+                v = getattr(self, name)
+                doc[name] = (v if v.size else np.zeros(n)).tolist()
+        if self.method == "gltf-cubic":
+            doc["in_tangents"] = self.in_tangents.tolist()
+            doc["out_tangents"] = self.out_tangents.tolist()
+        if meta:
+            doc["meta"] = meta
+        return json.dumps(doc)
+
     def __reduce__(self):
         if self.method == "gltf-cubic":
             return (_rebuild_gltf_cubic, (self.times, self.in_tangents, self.input_keys,
@@ -308,3 +329,32 @@ def camera_rig(position, orientation=None, u=None, method="catmull-rom"):
         orientation = RotationSpline._from_core(
             _core.rotation_from_frames(position._core, uf, method))
     return CameraRig(position, orientation)
+
+
+def _from_document(doc):
+    """The RotationSpline of a parsed rotation document (splinekit.from_json)."""
+    allowed = {"version", "type", "method", "keys", "tension", "continuity", "bias",
+               "in_tangents", "out_tangents", "meta"}
+    for key in doc:
+        if key not in allowed:
+            raise ValueError(f"unknown field '{key}' in a rotation document")
+
+    def rows(name, width):
+        v = doc.get(name)
+        try:
+            a = np.array(v, dtype=np.float64)
+        except (TypeError, ValueError):
+            a = None
+        if a is None or a.ndim != 2 or a.shape[1] != width:
+            raise ValueError(f"field '{name}': expected an array of rows of {width} numbers")
+        return a
+
+    method = doc.get("method")
+    if method not in _METHODS:
+        raise ValueError(f"field 'method': expected one of {', '.join(_METHODS)}, got {method!r}")
+    keys = rows("keys", 5)
+    if method == "gltf-cubic":
+        return RotationSpline.gltf_cubic(keys[:, 0], rows("in_tangents", 4), keys[:, 1:],
+                                         rows("out_tangents", 4))
+    tcb = [np.asarray(doc.get(n, 0.0), dtype=np.float64) for n in ("tension", "continuity", "bias")]
+    return RotationSpline(keys[:, 0], keys[:, 1:], method, *tcb)

@@ -210,3 +210,49 @@ def test_errors_name_the_value():
             0.5, frame="camera")
     with pytest.raises(sk.InvalidInputError):
         sk.RotationSpline([0, 1], [[1, 0, 0, 0], [np.nan, 0, 0, 1]], "slerp")
+
+
+def test_json_rotation_document_round_trip(rng):
+    t, q = random_keys(rng, 5)
+    u = np.linspace(t[0], t[-1], 41)
+    for method in METHODS:
+        r = sk.RotationSpline(t, q, method, tension=[0.1, -0.2, 0.3, 0, 0.5], bias=0.2)
+        back = sk.from_json(r.to_json())
+        assert isinstance(back, sk.RotationSpline) and back.method == method
+        assert np.array_equal(back(u), r(u))  # the same doubles in the document (repr)
+    g = sk.RotationSpline.gltf_cubic([0, 1], np.zeros((2, 4)), [[1, 0, 0, 0], [0, 1, 0, 0]],
+                                     np.ones((2, 4)))
+    assert np.array_equal(sk.from_json(g.to_json())(u / u[-1]), g(u / u[-1]))
+    with pytest.raises(ValueError, match="method"):
+        sk.from_json('{"version": 1, "type": "rotation_spline", "method": "x", "keys": []}')
+
+
+def _cli():
+    import os
+    import pathlib
+    import shutil
+
+    root = pathlib.Path(__file__).resolve().parents[2]
+    for p in [os.environ.get("SPLINEKIT_CLI"), root / "build" / "release" / "bin" / "splinekit",
+              root / "build" / "ci" / "bin" / "splinekit", shutil.which("splinekit")]:
+        if p and pathlib.Path(p).exists():
+            return str(p)
+    return None
+
+
+@pytest.mark.skipif(_cli() is None, reason="the CLI is not built (set SPLINEKIT_CLI)")
+def test_cli_evaluates_python_rotation_documents_identically(rng, tmp_path):
+    import subprocess
+
+    t, q = random_keys(rng, 5)
+    u = np.linspace(t[0], t[-1], 23)
+    for method in ["slerp", "squad", "catmull-rom", "kochanek-bartels"]:
+        r = sk.RotationSpline(t, q, method, tension=0.25)
+        f = tmp_path / f"{method}.json"
+        f.write_text(r.to_json())
+        out = subprocess.run([_cli(), "eval", str(f), "--at=" + ",".join(repr(v) for v in u),
+                              "--format", "csv"], capture_output=True, text=True, check=True).stdout
+        rows = [ln for ln in out.strip().splitlines() if ln and not ln[0].isalpha()]
+        got = np.array([[float(v) for v in ln.split(",")] for ln in rows])
+        # the same C++ code on the same doubles, printed as shortest round-trip text
+        assert np.array_equal(got[:, -4:], r(u)), method
