@@ -9,7 +9,7 @@ import numbers
 import numpy as np
 
 from . import _core
-from ._forms import Curve, _as_float_array, _wrap
+from ._forms import Curve, PPoly, _as_float_array, _wrap
 
 __all__ = ["join", "circular_arc", "arc", "ellipse", "ellipse_arc", "elliptic_arc"]
 
@@ -98,6 +98,11 @@ for _f in (reverse, subcurve, transform, extend, continuity_at_knots, offset, re
 Curve.continuity = continuity_at_knots
 
 
+def _points(c):
+    """Control points (a PPoly's of its exact B-spline form)."""
+    return (c.to_bspline() if isinstance(c, PPoly) else c).control_points()
+
+
 def join(curves, continuity="c0", tolerance=None, *, full_output=False):
     """The curves appended one after the other as one B-spline (a NURBS when any is one;
     NURBS joins are c0 only), with `continuity` 'c0', 'g1', 'c1' or 'c2' at each joint:
@@ -113,8 +118,7 @@ def join(curves, continuity="c0", tolerance=None, *, full_output=False):
             raise TypeError(f"curves[{i}] is a {type(c).__name__}, not a splinekit curve")
     _continuity(continuity)
     if tolerance is None:
-        big = max([1.0] + [float(np.max(np.abs(c.control_points()), initial=0.0))
-                           for c in curves])
+        big = max([1.0] + [float(np.max(np.abs(_points(c)), initial=0.0)) for c in curves])
         tolerance = 1e-9 * big
     tol = _number(tolerance, "tolerance")
     core, joints = curves[0]._core, []

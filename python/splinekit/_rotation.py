@@ -81,10 +81,10 @@ def _boundary(extrapolate):
 def slerp(q0, q1, h):
     """Spherical linear interpolation from q0 to q1 at h (broadcast: q0, q1 (..., 4), h (...)).
 
-    As splinekit's slerp: the great arc between the normalized quaternions as given (no sign
-    flip to the shorter arc; negate q1 where dot(q0, q1) < 0 for that)."""
+    As splinekit's slerp, q0 (q0* q1)^h for unit quaternions: the great arc from q0 to q1 as
+    given (no sign flip to the shorter arc; negate q1 where dot(q0, q1) < 0 for that)."""
     a, b = _quats(q0, "q0"), _quats(q1, "q1")
-    h = _as_float_array(h, "h")
+    h = _as_float_array(h, "h").reshape(np.shape(h))  # a scalar stays 0-d
     shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], h.shape)
     a = np.broadcast_to(a, shape + (4,)).reshape(-1, 4)
     b = np.broadcast_to(b, shape + (4,)).reshape(-1, 4)
@@ -96,7 +96,7 @@ def slerp(q0, q1, h):
 def quat_from_axis_angle(axis, angle):
     """Unit quaternions (..., 4) of the rotations by `angle` (radians) about `axis` (..., 3)."""
     ax = _as_float_array(axis, "axis")
-    an = _as_float_array(angle, "angle")
+    an = _as_float_array(angle, "angle").reshape(np.shape(angle))
     shape = np.broadcast_shapes(ax.shape[:-1], an.shape)
     ax = np.ascontiguousarray(np.broadcast_to(ax, shape + (3,)).reshape(-1, 3))
     an = np.ascontiguousarray(np.broadcast_to(an, shape).reshape(-1))

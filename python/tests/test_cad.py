@@ -244,3 +244,20 @@ def test_agrees_with_the_cli(rng, tmp_path):
     assert [(k["u"], k["c"], k["g"]) for k in cont["knots"]] == b.continuity_at_knots()
     tr = sk.from_json(run("transform", str(f), "--matrix", "2,-1,5;0.5,3,-1"))
     assert np.array_equal(tr.c, b.transform([[2, -1, 5], [0.5, 3, -1]]).c)
+
+
+def test_polynomial_forms_of_every_kind():
+    # PPoly in (a CubicSpline), B-spline out where knots are needed; a NURBS where it must be
+    p = sk.CubicSpline([0, 1, 2, 3], [[0, 0], [1, 1], [2, 0], [3, 1]])
+    q = sk.CubicSpline([3, 4, 5], [[3, 1], [4, 0], [5, 2]])
+    j = sk.join([p, q], "c1")
+    assert isinstance(j, sk.BSpline) and j.domain == (0.0, 5.0)
+    assert isinstance(p.reverse(), sk.PPoly) and isinstance(p.extend([5, 5]), sk.BSpline)
+    n = sk.ellipse((0, 0), 2, 1)
+    assert isinstance(sk.join([n, p.transform([[1, 0, 2], [0, 1, 0]])]), sk.NURBS)
+    with pytest.raises(sk.InvalidInputError, match="a NURBS curve is not supported"):
+        n.extend([1, 1])
+    with pytest.raises(sk.InvalidInputError, match="a NURBS curve is not supported"):
+        n.reduce_degree()
+    with pytest.raises(sk.InvalidInputError, match="radius = -1"):
+        sk.circular_arc((0, 0), -1, 0, 1)

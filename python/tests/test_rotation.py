@@ -120,6 +120,9 @@ def test_slerp_function():
     got = sk.slerp(a, b, h)
     assert got.shape == (11, 4)
     assert same_rotation(got, sk.quat_from_axis_angle([0, 0, 1], 1.2 * h)) <= 1e-15
+    # scalars in, one quaternion out; arrays broadcast
+    assert sk.slerp(a, b, 0.5).shape == (4,) and sk.quat_from_axis_angle([1, 0, 0], 0.1).shape == (4,)
+    assert sk.slerp(np.stack([a, b]), b, [[0.5], [0.25]]).shape == (2, 2, 4)
 
 
 @pytest.mark.parametrize("method", ["squad", "catmull-rom", "kochanek-bartels"])
