@@ -205,6 +205,11 @@ class _Reader:
             self.fail(where, f"expected an index below {size}, got {json.dumps(v)}")
         return v
 
+    def size(self, v, where):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            self.fail(where, f"expected a non-negative integer, got {json.dumps(v)}")
+        return v
+
     def buffer(self, i):
         if i in self.buffers:
             return self.buffers[i]
@@ -248,10 +253,10 @@ class _Reader:
         vwhere = f"bufferViews[{vi}]"
         buf = self.buffer(self.index(self.member(view, "buffer", vwhere), vwhere + ".buffer",
                                      len(self.member(self.j, "buffers", ""))))
-        voff = view.get("byteOffset", 0)
-        vlen = self.member(view, "byteLength", vwhere)
-        aoff = a.get("byteOffset", 0)
-        stride = view.get("byteStride", 0)
+        voff = self.size(view.get("byteOffset", 0), vwhere + ".byteOffset")
+        vlen = self.size(self.member(view, "byteLength", vwhere), vwhere + ".byteLength")
+        aoff = self.size(a.get("byteOffset", 0), where + ".byteOffset")
+        stride = self.size(view.get("byteStride", 0), vwhere + ".byteStride")
         elem = 4 * comps
         step = stride or elem
         if stride and stride < elem:
@@ -295,7 +300,9 @@ class _Reader:
                     self.fail(cw + ".target.path", f"unsupported path {json.dumps(path)}")
                 sw = f"{aw}.samplers[{si}]"
                 s = samplers[si]
-                interp = s.get("interpolation", "LINEAR") if isinstance(s, dict) else None
+                if not isinstance(s, dict):
+                    self.fail(sw, "expected an object")
+                interp = s.get("interpolation", "LINEAR")
                 if interp not in ("STEP", "LINEAR", "CUBICSPLINE"):
                     self.fail(sw, f"unknown interpolation '{interp}'")
                 naccs = len(self.member(self.j, "accessors", ""))
@@ -328,9 +335,11 @@ def read_gltf(source):
         name = os.fspath(source)
         with open(name, "rb") as f:
             data = f.read()
-    r = _Reader(data, name)
     try:
-        return r.channels()
-    except (TypeError, AttributeError, KeyError, IndexError) as e:
+        return _Reader(data, name).channels()
+    except InvalidInputError:
+        raise
+    except (TypeError, ValueError, AttributeError, KeyError, IndexError, struct.error,
+            RecursionError) as e:
         # a member of the wrong JSON type deep inside
         raise InvalidInputError(f"{name}: malformed glTF: {e!r}") from None

@@ -112,7 +112,7 @@ def _gltf_file(times, output, interpolation, path, comps):
                            {"buffer": 0, "byteOffset": 4 * n, "byteLength": len(blob) - 4 * n}],
            "accessors": [{"bufferView": 0, "componentType": 5126, "count": n, "type": "SCALAR"},
                          {"bufferView": 1, "componentType": 5126, "count": len(output) // comps,
-                          "type": {3: "VEC3", 4: "VEC4"}[comps]}],
+                          "type": {1: "SCALAR", 3: "VEC3", 4: "VEC4"}[comps]}],
            "animations": [{"samplers": [{"input": 0, "output": 1, "interpolation": interpolation}],
                            "channels": [{"sampler": 0, "target": {"node": 0, "path": path}}]}]}
     return json.dumps(doc).encode()
@@ -216,3 +216,29 @@ def test_errors_name_the_member(tmp_path):
     with pytest.raises(sk.InvalidInputError):
         sk.write_gltf(f, [("n", "translation", neg)])
     assert not f.exists()
+
+
+def test_weights_channel_reads_one_column_per_target():
+    # 2 morph targets, LINEAR: a curve of dim 2 (one column per target)
+    (c,) = sk.read_gltf(_gltf_file([0, 1, 3], [0, 1, 0.5, 0.5, 1, 0], "LINEAR", "weights", 1))
+    assert c.path == "weights" and c.value.dim == 2
+    assert np.array_equal(c.value([0.5, 2.0]), [[0.25, 0.75], [0.75, 0.25]])
+
+
+def test_damaged_files_raise_invalid_input_only(rng, tmp_path):
+    # bytes changed at random in valid files (fixed seed): every read either succeeds or raises
+    # InvalidInputError naming the file; nothing else escapes
+    r = sk.RotationSpline([0, 1, 2], [[1, 0, 0, 0], [0, 0, 0, 1], [0, 1, 0, 0]], "squad")
+    h = hermite_path(rng, 3)
+    for glb in (False, True):
+        data, _ = sk.gltf_bytes([("a", "rotation", r), ("a", "translation", h)], glb=glb)
+        for case in range(150):
+            b = bytearray(data)
+            for _ in range(1 + case % 4):
+                b[int(rng.integers(len(b)))] = int(rng.integers(256))
+            if case % 10 == 0:
+                b = b[:int(rng.integers(len(b)))]  # truncated
+            try:
+                sk.read_gltf(bytes(b))
+            except sk.InvalidInputError as e:
+                assert str(e).startswith("<bytes>")
