@@ -35,6 +35,7 @@ py.extension_module('_core',
   'src/module.cpp', 'src/forms.cpp', 'src/constructors.cpp', 'src/geometry.cpp',
   'src/exact.cpp', 'src/fitting.cpp', 'src/smoothing.cpp', 'src/calculus.cpp',
   'src/exchange.cpp',
+  'src/surfaces.cpp', 'src/grids.cpp',
   dependencies : [pybind11_dep, splinekit_inc],
   cpp_args : cpp_args,
   override_options : ['unity=off'],
@@ -49,3 +50,5 @@ py.install_sources(
   subdir : 'splinekit')
 py.install_sources('splinekit/_fitting.py', subdir : 'splinekit')  # fitting with automatic knots
 py.install_sources('splinekit/_exchange.py', subdir : 'splinekit')  # CAD exchange (docs/exchange.md)
+py.install_sources('splinekit/_surfaces.py', 'splinekit/surfaces.py', 'splinekit/_grids.py',
+                   subdir : 'splinekit')  # surfaces and gridded data (docs/python.md)

@@ -39,3 +39,10 @@ __all__ = [
 __all__ += ["splrep", "splprep", "fit_tolerance", "fit_tolerance_curve", "reduce"]
 __all__ += ["read_step", "write_step", "read_iges", "write_iges", "read_dxf", "write_dxf",
             "read_svg", "read_svg_path"]
+from . import surfaces  # primitives, constructions, grids of points (splinekit.surfaces.*)
+from ._grids import GridSpline, RectBivariateSpline, RegularGridInterpolator, interpolate_grid
+from ._surfaces import BSplineSurface, write_mesh
+from .surfaces import fit_surface, interpolate_surface
+
+__all__ += ["BSplineSurface", "surfaces", "write_mesh", "interpolate_surface", "fit_surface",
+            "RectBivariateSpline", "RegularGridInterpolator", "GridSpline", "interpolate_grid"]

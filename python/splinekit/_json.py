@@ -118,6 +118,9 @@ def from_json(text):
     if "version" in doc and (isinstance(doc["version"], bool) or doc["version"] != 1):
         raise ValueError(f"field 'version': {doc['version']!r} is not the supported version 1")
     kind = r.field(doc, "type")
+    if kind in ("bspline_surface", "nurbs_surface"):  # the surface document (docs/surfaces.md)
+        from ._surfaces import from_surface_json
+        return from_surface_json(doc)
     common = {"version", "type", "meta"}
     if kind in ("bspline", "nurbs"):
         _check_fields(doc, common | {"degree", "knots", "control_points", "weights", "closed"})

@@ -4,6 +4,7 @@
 // OutOfDomainError(ValueError), NumericalError(ArithmeticError)) with the C++ message.
 
 #include "curve.hpp"
+#include "surface.hpp"
 
 PYBIND11_MODULE(_core, m) {
   namespace py = pybind11;
@@ -20,4 +21,6 @@ PYBIND11_MODULE(_core, m) {
   splinekit_py::bind_smoothing(m);
   splinekit_py::bind_calculus(m);
   splinekit_py::bind_exchange(m);
+  splinekit_py::bind_surfaces(m);
+  splinekit_py::bind_grids(m);
 }
