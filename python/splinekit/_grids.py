@@ -120,7 +120,7 @@ class GridSpline:
     def __call__(self, xi, nu=None, extrapolate=None):
         """Values (or the partial derivative of orders nu, one per axis) at the points xi,
         shape (..., ndim) → (...)."""
-        x = _as_float_array(xi, "xi")
+        x = _as_float_array(xi, "xi").reshape(np.shape(xi))
         n = self.ndim
         if x.ndim == 0 or x.shape[-1] != n:
             if n == 1:
@@ -233,8 +233,8 @@ class RectBivariateSpline:
     def __call__(self, x, y, dx=0, dy=0, grid=True):
         """Values or partial derivatives: on the grid x × y (sorted 1-D arrays; shape
         (x.size, y.size)) or, with grid=False, at the broadcast points (x[i], y[i])."""
-        x = _as_float_array(x, "x")
-        y = _as_float_array(y, "y")
+        x = _as_float_array(x, "x").reshape(np.shape(x))  # keep 0-d as 0-d
+        y = _as_float_array(y, "y").reshape(np.shape(y))
         nu = [_order(dx, "dx"), _order(dy, "dy")]
         if grid:
             x, y = x.reshape(-1), y.reshape(-1)

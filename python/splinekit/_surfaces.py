@@ -29,8 +29,8 @@ def _policy(extrapolate):
 
 def _pairs(u, v):
     """(uv (n, 2), broadcast shape) of two arrays of parameters."""
-    ua = _as_float_array(u, "u")
-    va = _as_float_array(v, "v")
+    ua = _as_float_array(u, "u").reshape(np.shape(u))  # ascontiguousarray makes 0-d 1-d
+    va = _as_float_array(v, "v").reshape(np.shape(v))
     ub, vb = np.broadcast_arrays(ua, va)
     uv = np.empty(ub.shape + (2,))
     uv[..., 0] = ub
@@ -237,8 +237,9 @@ class BSplineSurface:
         return uv[:, 0], uv[:, 1], pts, dist
 
     def intersect_line(self, origin, direction):
-        """Where the line origin + t direction meets the (3-D) surface: (uv (n, 2),
-        points (n, 3), t (n,)), sorted by t."""
+        """Where the line through origin along direction meets the (3-D) surface: (uv (n, 2),
+        points (n, 3), t (n,)) sorted by t, the signed distance from origin along the unit
+        direction (points = origin + t direction / |direction|)."""
         return self._core.intersect_line(_vec3(origin, "origin"), _vec3(direction, "direction"))
 
     def intersect_plane(self, point, normal, tolerance=1e-3):
