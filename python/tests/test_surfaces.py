@@ -395,3 +395,49 @@ def test_bad_input_raises_splinekit_errors_with_the_cpp_message():
     ragged["weights"] = [[1, 1], [1]]
     with pytest.raises(ValueError, match=r"weights\[1\]"):
         splinekit.from_json(json.dumps(ragged))
+
+
+def _cli():
+    import os
+    import pathlib
+    import shutil
+    root = pathlib.Path(__file__).resolve().parents[2]
+    for p in [os.environ.get("SPLINEKIT_CLI"), root / "build" / "release" / "bin" / "splinekit",
+              root / "build" / "ci" / "bin" / "splinekit", shutil.which("splinekit")]:
+        if p and pathlib.Path(p).exists():
+            return str(p)
+    return None
+
+
+@pytest.mark.skipif(_cli() is None, reason="the CLI is not built (set SPLINEKIT_CLI)")
+def test_surface_documents_are_shared_with_the_cli(tmp_path):
+    import subprocess
+    rng = np.random.default_rng(10)
+    tu, tv, c = _random_surface(rng, 3, 2, 6, 5, offset=1e3)
+    s = splinekit.BSplineSurface(tu, tv, c, 3, 2, rng.uniform(0.5, 2, (6, 5)))
+    f = tmp_path / "s.json"
+    f.write_text(s.to_json())
+    u, v = rng.uniform(0, 1, 9), rng.uniform(0, 2, 9)
+    at = ";".join(f"{a!r},{b!r}" for a, b in zip(u, v))
+    for k in ((0, 0), (1, 1)):
+        out = subprocess.run([_cli(), "surface", "eval", str(f), "--at", at, "--derivative",
+                              f"{k[0]},{k[1]}", "--format", "json"], capture_output=True,
+                             text=True, check=True).stdout
+        # the same C++ code on the same doubles (shortest round-trip decimals both ways)
+        assert np.array_equal(np.array(json.loads(out)["points"]), s(u, v, *k))
+    g = tmp_path / "g.json"
+    subprocess.run([_cli(), "surface", "primitive", "torus", "--radius", "3", "--minor-radius",
+                    "0.5", "--center", "1,2,3", "-o", str(g)], check=True)
+    t = splinekit.from_json(g.read_text())
+    ref = surfaces.torus(3.0, 0.5, center=(1, 2, 3))
+    assert np.array_equal(t(u, v / 2), ref(u, v / 2))
+
+
+def test_module_doctests():
+    import doctest
+
+    import splinekit._grids
+    import splinekit._surfaces
+    for mod in (splinekit._surfaces, splinekit.surfaces):
+        r = doctest.testmod(mod, raise_on_error=False)
+        assert r.failed == 0 and r.attempted > 0, mod
