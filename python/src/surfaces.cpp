@@ -22,9 +22,8 @@ auto visit(const surface& s, F&& f) {
 
 std::size_t rank3(const farray& c, const char* name) {
   if (c.ndim() != 3)
-    throw py::value_error(std::string(name) +
-                          " must be a 3-D array (nu, nv, dim), got " + std::to_string(c.ndim()) +
-                          " dimensions");
+    throw py::value_error(std::string(name) + " must be a 3-D array (nu, nv, dim), got " +
+                          std::to_string(c.ndim()) + " dimensions");
   return static_cast<std::size_t>(c.shape(2));
 }
 
@@ -48,11 +47,11 @@ surface make_surface(const farray& tu, const farray& tv, const farray& c, int ku
   py::gil_scoped_release unlock;
   sk::knot_vector<real> ku_(std::move(U), ku), kv_(std::move(V), kv);
   if (ku_.count() != nu || kv_.count() != nv)
-    throw sk::invalid_input(
-        std::to_string(ku_.size()) + " knots of degree " + std::to_string(ku) + " along u and " +
-        std::to_string(kv_.size()) + " of degree " + std::to_string(kv) + " along v fit a " +
-        std::to_string(ku_.count()) + " x " + std::to_string(kv_.count()) +
-        " net, but c is " + std::to_string(nu) + " x " + std::to_string(nv));
+    throw sk::invalid_input(std::to_string(ku_.size()) + " knots of degree " + std::to_string(ku) +
+                            " along u and " + std::to_string(kv_.size()) + " of degree " +
+                            std::to_string(kv) + " along v fit a " + std::to_string(ku_.count()) +
+                            " x " + std::to_string(kv_.count()) + " net, but c is " +
+                            std::to_string(nu) + " x " + std::to_string(nv));
   if (wv)
     return surface{nsurface_t(std::move(ku_), std::move(kv_), std::move(cp), std::move(*wv), dim)};
   return surface{bsurface_t(std::move(ku_), std::move(kv_), std::move(cp), dim)};
@@ -69,7 +68,7 @@ py::array_t<real> eval_scattered(const surface& s, const farray& uv, int ku, int
                                  const std::string& policy, unsigned threads) {
   const auto p = pairs_of(uv);
   if (threads == 0) throw py::value_error("threads must be >= 1");
-  const std::size_t n = p.size() / 2, d = visit(s, [](const auto& f) { return f.dim(); });
+  const std::size_t n = p.size() / 2, d = visit(s, [](const auto&f) { return f.dim(); });
   py::array_t<real> out({n, d});
   const std::span<real> dst(out.mutable_data(), n * d);
   const sk::batch_options o{.policy = boundary_named(policy), .threads = threads};
@@ -78,8 +77,8 @@ py::array_t<real> eval_scattered(const surface& s, const farray& uv, int ku, int
   return out;
 }
 
-py::array_t<real> eval_on_grid(const surface& s, const farray& us, const farray& vs, int ku,
-                               int kv, const std::string& policy, unsigned threads) {
+py::array_t<real> eval_on_grid(const surface& s, const farray& us, const farray& vs, int ku, int kv,
+                               const std::string& policy, unsigned threads) {
   if (us.ndim() != 1 || vs.ndim() != 1) throw py::value_error("u and v must be 1-D arrays");
   if (threads == 0) throw py::value_error("threads must be >= 1");
   const auto nu = static_cast<std::size_t>(us.size()), nv = static_cast<std::size_t>(vs.size());
@@ -222,7 +221,8 @@ py::list plane_cuts(const surface& s, const std::array<real, 3>& point,
 template <class T, std::size_t N>
 py::array_t<T> rows_of(const std::vector<std::array<T, N>>& v) {
   py::array_t<T> a({v.size(), N});
-  for (std::size_t i = 0; i < v.size(); ++i) std::copy(v[i].begin(), v[i].end(), a.mutable_data() + i * N);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    std::copy(v[i].begin(), v[i].end(), a.mutable_data() + i * N);
   return a;
 }
 
@@ -232,7 +232,8 @@ py::tuple tessellate(const surface& s, real tolerance, bool normals, bool weld,
   sk::triangle_mesh<real> mesh;
   {
     py::gil_scoped_release unlock;
-    const sk::tessellation_options o{.normals = normals, .weld = weld, .max_vertices = max_vertices};
+    const sk::tessellation_options o{
+        .normals = normals, .weld = weld, .max_vertices = max_vertices};
     mesh = visit(s, [&](const auto& f) { return sk::tessellate(f, tolerance, o); });
   }
   return py::make_tuple(rows_of(mesh.vertices), rows_of(mesh.triangles), rows_of(mesh.normals),
@@ -249,15 +250,15 @@ py::bytes mesh_file(const std::string& format, const farray& vertices,
   sk::triangle_mesh<real> mesh;
   const auto nv = static_cast<std::size_t>(vertices.shape(0));
   for (std::size_t i = 0; i < nv; ++i)
-    mesh.vertices.push_back({vertices.data()[3 * i], vertices.data()[3 * i + 1],
-                             vertices.data()[3 * i + 2]});
+    mesh.vertices.push_back(
+        {vertices.data()[3 * i], vertices.data()[3 * i + 1], vertices.data()[3 * i + 2]});
   if (normals && normals->size() > 0) {
     if (normals->ndim() != 2 || static_cast<std::size_t>(normals->shape(0)) != nv ||
         normals->shape(1) != 3)
       throw py::value_error("normals must be (n, 3), one per vertex");
     for (std::size_t i = 0; i < nv; ++i)
-      mesh.normals.push_back({normals->data()[3 * i], normals->data()[3 * i + 1],
-                              normals->data()[3 * i + 2]});
+      mesh.normals.push_back(
+          {normals->data()[3 * i], normals->data()[3 * i + 1], normals->data()[3 * i + 2]});
   }
   for (py::ssize_t i = 0; i < tri.shape(0); ++i) {
     std::array<std::uint32_t, 3> t{};
@@ -337,8 +338,8 @@ surface fit(const farray& points, std::size_t count_u, std::size_t count_v, int 
 
 py::tuple parameters(const farray& points, const std::string& kind) {
   const auto g = grid_of(points);
-  const auto uv = sk::surface_parameters<real>(g.flat, g.rows, g.cols, g.dim,
-                                               parameterization_named(kind));
+  const auto uv =
+      sk::surface_parameters<real>(g.flat, g.rows, g.cols, g.dim, parameterization_named(kind));
   return py::make_tuple(to_array(uv.u), to_array(uv.v));
 }
 
@@ -349,13 +350,17 @@ void bind_surfaces(py::module_& m) {
   py::class_<surface>(m, "Surface", "A B-spline or NURBS surface (internal; use BSplineSurface).")
       .def_static("from_net", &make_surface, py::arg("tu"), py::arg("tv"), py::arg("c"),
                   py::arg("ku"), py::arg("kv"), py::arg("weights") = py::none())
-      .def_property_readonly("kind",
-                             [](const surface& s) {
-                               return std::string(s.form.index() == 0 ? "bspline" : "nurbs");
-                             })
-      .def_property_readonly("dim", [](const surface& s) { return visit(s, [](const auto& f) { return f.dim(); }); })
-      .def_property_readonly("degree_u", [](const surface& s) { return visit(s, [](const auto& f) { return f.degree_u(); }); })
-      .def_property_readonly("degree_v", [](const surface& s) { return visit(s, [](const auto& f) { return f.degree_v(); }); })
+      .def_property_readonly(
+          "kind",
+          [](const surface& s) { return std::string(s.form.index() == 0 ? "bspline" : "nurbs"); })
+      .def_property_readonly(
+          "dim", [](const surface& s) { return visit(s, [](const auto& f) { return f.dim(); }); })
+      .def_property_readonly(
+          "degree_u",
+          [](const surface& s) { return visit(s, [](const auto& f) { return f.degree_u(); }); })
+      .def_property_readonly(
+          "degree_v",
+          [](const surface& s) { return visit(s, [](const auto& f) { return f.degree_v(); }); })
       .def_property_readonly("domain_u",
                              [](const surface& s) {
                                const auto d = visit(s, [](const auto& f) { return f.domain_u(); });
@@ -366,14 +371,20 @@ void bind_surfaces(py::module_& m) {
                                const auto d = visit(s, [](const auto& f) { return f.domain_v(); });
                                return py::make_tuple(d.lo, d.hi);
                              })
-      .def("knots_u", [](const surface& s) { return visit(s, [](const auto& f) { return to_array(f.knots_u().values()); }); })
-      .def("knots_v", [](const surface& s) { return visit(s, [](const auto& f) { return to_array(f.knots_v().values()); }); })
+      .def("knots_u",
+           [](const surface& s) {
+             return visit(s, [](const auto& f) { return to_array(f.knots_u().values()); });
+           })
+      .def("knots_v",
+           [](const surface& s) {
+             return visit(s, [](const auto& f) { return to_array(f.knots_v().values()); });
+           })
       .def("control_points",
            [](const surface& s) {
              return visit(s, [](const auto& f) {
-               return shaped(f.control_points(),
-                             {static_cast<py::ssize_t>(f.size_u()), static_cast<py::ssize_t>(f.size_v()),
-                              static_cast<py::ssize_t>(f.dim())});
+               return shaped(f.control_points(), {static_cast<py::ssize_t>(f.size_u()),
+                                                  static_cast<py::ssize_t>(f.size_v()),
+                                                  static_cast<py::ssize_t>(f.dim())});
              });
            })
       .def("weights",
@@ -474,9 +485,8 @@ void bind_surfaces(py::module_& m) {
     py::gil_scoped_release unlock;
     return surface{sk::revolve<real>(n, p, a, angle)};
   });
-  m.def("extrude", [](const curve& c, const V3& d) {
-    return surface{sk::extrude<real>(nurbs_of(c), d)};
-  });
+  m.def("extrude",
+        [](const curve& c, const V3& d) { return surface{sk::extrude<real>(nurbs_of(c), d)}; });
   m.def("ruled_surface", [](const curve& a, const curve& b) {
     return surface{sk::ruled_surface<real>(nurbs_of(a), nurbs_of(b))};
   });
