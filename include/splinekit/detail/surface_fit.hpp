@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <span>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/surface_ops.hpp>  // transpose_net
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/parameterization.hpp>
@@ -33,18 +34,6 @@ void require_grid(std::span<const Real> points, std::size_t rows, std::size_t co
     if (!is_finite(points[k]))
       throw invalid_input(cat("points[", k / dim / cols, "][", k / dim % cols, "][", k % dim,
                               "] = ", points[k], " is not finite"));
-}
-
-/// The net transposed: element (i, j) of a rows x cols net of `dim` values goes to (j, i).
-template <scalar Real>
-[[nodiscard]] std::vector<Real> transpose_net(std::span<const Real> net, std::size_t rows,
-                                              std::size_t cols, std::size_t dim) {
-  std::vector<Real> out(net.size());
-  for (std::size_t i = 0; i < rows; ++i)
-    for (std::size_t j = 0; j < cols; ++j)
-      for (std::size_t c = 0; c < dim; ++c)
-        out[(j * rows + i) * dim + c] = net[(i * cols + j) * dim + c];
-  return out;
 }
 
 /// Parameters along the first index of the grid (across the rows, "u"): for each column j
