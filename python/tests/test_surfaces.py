@@ -441,3 +441,34 @@ def test_module_doctests():
     for mod in (splinekit._surfaces, splinekit.surfaces):
         r = doctest.testmod(mod, raise_on_error=False)
         assert r.failed == 0 and r.attempted > 0, mod
+
+
+def test_random_bad_input_gives_a_value_or_a_splinekit_error():
+    # 300 random constructions (NaN, inf, negative weights, knot counts that do not fit the
+    # net, degrees 0..4, empty nets) and evaluations: each gives a finite value or one of the
+    # package's exceptions; none crashes the interpreter or returns NaN
+    rng = np.random.default_rng(11)
+    errors = (splinekit.InvalidInputError, splinekit.OutOfDomainError, splinekit.NumericalError,
+              ValueError)
+    for _ in range(300):
+        ku, kv = rng.integers(0, 5, 2)
+        nu, nv = rng.integers(0, 6, 2)
+        tu = np.sort(rng.uniform(0, 1, nu + ku + 1 + rng.integers(-1, 2)))
+        tv = np.sort(rng.uniform(0, 1, nv + kv + 1 + rng.integers(-1, 2)))
+        c = rng.uniform(-1, 1, (nu, nv, rng.integers(1, 4)))
+        w = rng.uniform(-0.2, 2, (nu, nv)) if rng.random() < 0.5 else None
+        if c.size and rng.random() < 0.2:
+            c.flat[rng.integers(c.size)] = rng.choice([np.nan, np.inf])
+        try:
+            s = splinekit.BSplineSurface(tu, tv, c, int(ku), int(kv), w)
+        except errors:
+            continue
+        u, v = rng.uniform(-0.5, 1.5, (2, 8))
+        for call in (lambda: s(u, v), lambda: s(u, v, 1, 1), lambda: s.grid(np.sort(u), v),
+                     lambda: s.normal(u, v), lambda: s.curvature(u, v)):
+            try:
+                r = call()
+            except errors:
+                continue
+            vals = r.values() if isinstance(r, dict) else [r]
+            assert all(np.all(np.isfinite(x)) for x in vals)
