@@ -10,6 +10,7 @@ import numbers
 import numpy as np
 
 from . import _core
+from ._core import InvalidInputError  # a ValueError: SciPy-style handlers still catch it
 from ._forms import _as_float_array, _order
 from ._surfaces import BSplineSurface
 
@@ -21,7 +22,7 @@ def _policy(extrapolate):
         return "extrapolate"
     if extrapolate in ("raise", "clamp"):
         return extrapolate
-    raise ValueError(f"extrapolate = {extrapolate!r}: expected True, 'raise' or 'clamp'")
+    raise InvalidInputError(f"extrapolate = {extrapolate!r}: expected True, 'raise' or 'clamp'")
 
 
 def _orders(nu, n):
@@ -31,7 +32,7 @@ def _orders(nu, n):
         nu = [nu] * n
     nu = [_order(d, "nu") for d in nu]
     if len(nu) != n:
-        raise ValueError(f"nu has {len(nu)} orders for a spline of {n} variables")
+        raise InvalidInputError(f"nu has {len(nu)} orders for a spline of {n} variables")
     return nu
 
 
@@ -46,8 +47,9 @@ def _end(cond, where):
     try:
         (d0, v0), (d1, v1) = cond
     except (TypeError, ValueError):
-        raise ValueError(f"bc_type{where} = {cond!r}: expected None, 'not-a-knot', 'natural', "
-                         "'clamped', 'periodic' or ((order, value), (order, value))") from None
+        raise InvalidInputError(
+            f"bc_type{where} = {cond!r}: expected None, 'not-a-knot', 'natural', "
+            "'clamped', 'periodic' or ((order, value), (order, value))") from None
     ends = []
     for d, v in ((d0, v0), (d1, v1)):
         if d == 1:
@@ -55,8 +57,9 @@ def _end(cond, where):
         elif d == 2 and float(v) == 0.0:
             ends.append(("natural", 0.0))
         else:
-            raise ValueError(f"bc_type{where} = {cond!r}: an end is (1, slope) or (2, 0) — a "
-                             "grid takes one number per face")
+            raise InvalidInputError(
+                f"bc_type{where} = {cond!r}: an end is (1, slope) or (2, 0) — a "
+                "grid takes one number per face")
     return ends[0][0], ends[1][0], ends[0][1], ends[1][1]
 
 
@@ -126,7 +129,7 @@ class GridSpline:
             if n == 1:
                 x = x[..., None]
             else:
-                raise ValueError(f"xi must have shape (..., {n}), got {x.shape}")
+                raise InvalidInputError(f"xi must have shape (..., {n}), got {x.shape}")
         shape = x.shape[:-1]
         pol = _policy(self.extrapolate if extrapolate is None else extrapolate)
         return self._core.eval(x.reshape(-1, n), _orders(nu, n), pol).reshape(shape)
@@ -138,7 +141,7 @@ class GridSpline:
             axes = tuple(axes[0])
         ax = [_as_float_array(a, f"axes[{i}]").reshape(-1) for i, a in enumerate(axes)]
         if len(ax) != self.ndim:
-            raise ValueError(f"grid: {len(ax)} axes for a spline of {self.ndim} variables")
+            raise InvalidInputError(f"grid: {len(ax)} axes for a spline of {self.ndim} variables")
         pol = _policy(self.extrapolate if extrapolate is None else extrapolate)
         return self._core.grid(ax, _orders(nu, self.ndim), pol)
 
@@ -171,13 +174,13 @@ def interpolate_grid(points, values, k=3, bc_type=None, *, extrapolate=True):
     v = _as_float_array(values, "values")
     want = tuple(len(a) for a in axes)
     if v.shape != want:
-        raise ValueError(f"values has shape {v.shape}; the grid needs {want}")
+        raise InvalidInputError(f"values has shape {v.shape}; the grid needs {want}")
     ks = [k] * n if isinstance(k, numbers.Integral) else list(k)
     if len(ks) != n:
-        raise ValueError(f"k has {len(ks)} degrees for {n} axes")
+        raise InvalidInputError(f"k has {len(ks)} degrees for {n} axes")
     bcs = bc_type if isinstance(bc_type, list) else [bc_type] * n
     if len(bcs) != n:
-        raise ValueError(f"bc_type has {len(bcs)} entries for {n} axes")
+        raise InvalidInputError(f"bc_type has {len(bcs)} entries for {n} axes")
     ends = [_end(b, f"[{a}]" if isinstance(bc_type, list) else "") for a, b in enumerate(bcs)]
     core = _core.GridSpline.interpolate(axes, v.reshape(-1), [_order(d, "k") for d in ks],
                                         [e[0] for e in ends], [e[1] for e in ends],
@@ -196,34 +199,36 @@ class RectBivariateSpline:
         y = _as_float_array(y, "y").reshape(-1)
         z = _as_float_array(z, "z")
         if not np.all(np.diff(x) > 0.0):
-            raise ValueError("x must be strictly increasing")
+            raise InvalidInputError("x must be strictly increasing")
         if not np.all(np.diff(y) > 0.0):
-            raise ValueError("y must be strictly increasing")
+            raise InvalidInputError("y must be strictly increasing")
         if z.ndim != 2 or z.shape[0] != x.size:
-            raise ValueError("x dimension of z must have same number of elements as x")
+            raise InvalidInputError("x dimension of z must have same number of elements as x")
         if z.shape[1] != y.size:
-            raise ValueError("y dimension of z must have same number of elements as y")
+            raise InvalidInputError("y dimension of z must have same number of elements as y")
         bbox = list(np.ravel(np.array(bbox, dtype=object)))
         if len(bbox) != 4:
-            raise ValueError("bbox shape should be (4,)")
+            raise InvalidInputError("bbox shape should be (4,)")
         ext = [x[0], x[-1], y[0], y[-1]]
         for i, (b, e) in enumerate(zip(bbox, ext)):
             if b is not None and float(b) != float(e):
-                raise ValueError(f"bbox[{i}] = {b}: splinekit interpolates on the data's box "
-                                 f"only (bbox[{i}] must be None or {e})")
+                raise InvalidInputError(
+                    f"bbox[{i}] = {b}: splinekit interpolates on the data's box "
+                    f"only (bbox[{i}] must be None or {e})")
         if s is not None and not s >= 0.0:
-            raise ValueError("s should be s >= 0.0")
+            raise InvalidInputError("s should be s >= 0.0")
         if s not in (None, 0):
-            raise ValueError(f"s = {s}: splinekit's RectBivariateSpline interpolates (s = 0) "
-                             "only; the C++ library has no smoothing on grids")
+            raise InvalidInputError(
+                f"s = {s}: splinekit's RectBivariateSpline interpolates (s = 0) "
+                "only; the C++ library has no smoothing on grids")
         for name, kk in (("kx", kx), ("ky", ky)):
             kk = _order(kk, name)
             if not 1 <= kk <= 5:
-                raise ValueError(f"{name} = {kk} must be between 1 and 5")
+                raise InvalidInputError(f"{name} = {kk} must be between 1 and 5")
             if kk == 4:
-                raise ValueError(f"{name} = 4: FITPACK places the knots of degree 4 "
-                                 "asymmetrically; use splinekit.interpolate_grid for its "
-                                 "symmetric degree-4 spline")
+                raise InvalidInputError(f"{name} = 4: FITPACK places the knots of degree 4 "
+                                        "asymmetrically; use splinekit.interpolate_grid for its "
+                                        "symmetric degree-4 spline")
         self._spline = interpolate_grid([x, y], z, [int(kx), int(ky)])
         self.degrees = (int(kx), int(ky))
         self.fp = 0.0
@@ -241,9 +246,9 @@ class RectBivariateSpline:
             if x.size == 0 or y.size == 0:
                 return np.zeros((x.size, y.size))
             if x.size >= 2 and not np.all(np.diff(x) >= 0.0):
-                raise ValueError("x must be strictly increasing when `grid` is True")
+                raise InvalidInputError("x must be strictly increasing when `grid` is True")
             if y.size >= 2 and not np.all(np.diff(y) >= 0.0):
-                raise ValueError("y must be strictly increasing when `grid` is True")
+                raise InvalidInputError("y must be strictly increasing when `grid` is True")
             return self._spline.grid(x, y, nu=nu, extrapolate="clamp")
         x, y = np.broadcast_arrays(x, y)
         return self._spline(np.stack([x, y], axis=-1), nu=nu, extrapolate="clamp")
@@ -288,18 +293,20 @@ class RegularGridInterpolator:
                 p = p[::-1]
                 flip.append(i)
             elif not np.all(np.diff(p) > 0.0):
-                raise ValueError(f"The points in dimension {i} must be strictly ascending or "
-                                 "descending")
+                raise InvalidInputError(
+                    f"The points in dimension {i} must be strictly ascending or "
+                    "descending")
             grid.append(p)
         self.grid = tuple(grid)
         v = _as_float_array(values, "values")
         n = len(grid)
         if v.ndim < n:
-            raise ValueError(f"There are {n} point arrays, but values has {v.ndim} dimensions")
+            raise InvalidInputError(
+                f"There are {n} point arrays, but values has {v.ndim} dimensions")
         for i, p in enumerate(grid):
             if v.shape[i] != p.size:
-                raise ValueError(f"There are {p.size} points and {v.shape[i]} values in "
-                                 f"dimension {i}")
+                raise InvalidInputError(f"There are {p.size} points and {v.shape[i]} values in "
+                                        f"dimension {i}")
         if flip:
             v = np.flip(v, axis=flip)
         self.values = v
@@ -310,11 +317,11 @@ class RegularGridInterpolator:
 
     def _degree(self, method):
         if method == "nearest":
-            raise ValueError("method 'nearest' is not a spline; splinekit's "
-                             "RegularGridInterpolator has 'linear', 'slinear', 'cubic', "
-                             "'quintic'")
+            raise InvalidInputError("method 'nearest' is not a spline; splinekit's "
+                                    "RegularGridInterpolator has 'linear', 'slinear', 'cubic', "
+                                    "'quintic'")
         if method not in self._DEGREE:
-            raise ValueError(f"Method '{method}' is not defined")
+            raise InvalidInputError(f"Method '{method}' is not defined")
         return self._DEGREE[method]
 
     def _spline_list(self, method):
@@ -338,20 +345,21 @@ class RegularGridInterpolator:
         if x.ndim == 1:
             x = x.reshape(-1, n) if x.size % n == 0 else x
         if x.shape[-1] != n:
-            raise ValueError(f"The requested sample points xi have dimension {x.shape[-1]} but "
-                             f"this RegularGridInterpolator has dimension {n}")
+            raise InvalidInputError(
+                f"The requested sample points xi have dimension {x.shape[-1]} but "
+                f"this RegularGridInterpolator has dimension {n}")
         shape = x.shape[:-1]
         x = x.reshape(-1, n)
         if np.isnan(x).any():
             i = int(np.argwhere(np.isnan(x))[0][0])
-            raise ValueError(f"xi[{i}] is NaN (splinekit refuses NaN input)")
+            raise InvalidInputError(f"xi[{i}] is NaN (splinekit refuses NaN input)")
         inside = np.ones(len(x), dtype=bool)
         for i, p in enumerate(self.grid):
             inside &= (p[0] <= x[:, i]) & (x[:, i] <= p[-1])
         if self.bounds_error and not inside.all():
             i = next(i for i, p in enumerate(self.grid)
                      if not np.all((p[0] <= x[:, i]) & (x[:, i] <= p[-1])))
-            raise ValueError(f"One of the requested xi is out of bounds in dimension {i}")
+            raise InvalidInputError(f"One of the requested xi is out of bounds in dimension {i}")
         res = np.stack([s(x, extrapolate=True) for s in splines], axis=-1)
         if not self.bounds_error and self.fill_value is not None:
             res[~inside] = self.fill_value

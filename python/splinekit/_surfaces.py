@@ -12,6 +12,7 @@ import os
 import numpy as np
 
 from . import _core
+from ._core import InvalidInputError  # a ValueError: SciPy-style handlers still catch it
 from ._forms import _as_float_array, _order, _wrap
 
 __all__ = ["BSplineSurface", "write_mesh", "from_surface_json"]
@@ -23,8 +24,8 @@ def _policy(extrapolate):
     try:
         return _POLICY[extrapolate]
     except (KeyError, TypeError):
-        raise ValueError(f"extrapolate = {extrapolate!r}: expected 'raise', 'clamp' or True "
-                         "(extrapolate the end patches)") from None
+        raise InvalidInputError(f"extrapolate = {extrapolate!r}: expected 'raise', 'clamp' or True "
+                                "(extrapolate the end patches)") from None
 
 
 def _pairs(u, v):
@@ -41,7 +42,7 @@ def _pairs(u, v):
 def _vec3(x, name):
     a = _as_float_array(x, name).reshape(-1)
     if a.size != 3:
-        raise ValueError(f"{name} must have 3 coordinates, got {a.size}")
+        raise InvalidInputError(f"{name} must have 3 coordinates, got {a.size}")
     return [float(c) for c in a]
 
 
@@ -318,26 +319,26 @@ def _num(v):
 def _net(value, field):
     """A (rows, cols, d) array from nested lists; ragged rows are named."""
     if not isinstance(value, list) or not value:
-        raise ValueError(f"field '{field}': expected a non-empty array of rows")
+        raise InvalidInputError(f"field '{field}': expected a non-empty array of rows")
     for i, row in enumerate(value):
         if not isinstance(row, list) or not row:
-            raise ValueError(f"field '{field}[{i}]': expected a non-empty row (a list)")
+            raise InvalidInputError(f"field '{field}[{i}]': expected a non-empty row (a list)")
         if len(row) != len(value[0]):
-            raise ValueError(f"field '{field}[{i}]': has {len(row)} entries, but row 0 has "
-                             f"{len(value[0])}")
+            raise InvalidInputError(f"field '{field}[{i}]': has {len(row)} entries, but row 0 has "
+                                    f"{len(value[0])}")
         for j, p in enumerate(row):
             n = len(p) if isinstance(p, list) else None
             n0 = len(value[0][0]) if isinstance(value[0][0], list) else None
             if n != n0:
-                raise ValueError(f"field '{field}[{i}][{j}]': expected "
-                                 + (f"{n0} coordinates" if n0 is not None else "a number"))
+                raise InvalidInputError(f"field '{field}[{i}][{j}]': expected "
+                                        + (f"{n0} coordinates" if n0 is not None else "a number"))
     try:
         a = np.array(value, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"field '{field}': entries must be numbers") from None
+        raise InvalidInputError(f"field '{field}': entries must be numbers") from None
     if not np.all(np.isfinite(a)):
         idx = tuple(int(i) for i in np.argwhere(~np.isfinite(a))[0])
-        raise ValueError(f"field '{field}{list(idx)}': {a[idx]} is not finite")
+        raise InvalidInputError(f"field '{field}{list(idx)}': {a[idx]} is not finite")
     return a
 
 
@@ -346,27 +347,29 @@ def from_surface_json(text):
     try:
         doc = json.loads(text) if isinstance(text, (str, bytes, bytearray)) else text
     except json.JSONDecodeError as e:
-        raise ValueError(f"invalid JSON: {e}") from None
+        raise InvalidInputError(f"invalid JSON: {e}") from None
     if not isinstance(doc, dict):
-        raise ValueError("a surface document is a JSON object")
+        raise InvalidInputError("a surface document is a JSON object")
     if "version" in doc and (isinstance(doc["version"], bool) or doc["version"] != 1):
-        raise ValueError(f"field 'version': {doc['version']!r} is not the supported version 1")
+        raise InvalidInputError(
+            f"field 'version': {doc['version']!r} is not the supported version 1")
     kind = doc.get("type")
     if kind not in ("bspline_surface", "nurbs_surface"):
-        raise ValueError(f"field 'type': {kind!r} is not 'bspline_surface' or 'nurbs_surface'")
+        raise InvalidInputError(
+            f"field 'type': {kind!r} is not 'bspline_surface' or 'nurbs_surface'")
     for key in doc:
         if key not in ("version", "type", "degree", "knots", "control_points", "weights", "meta"):
-            raise ValueError(f"unknown field '{key}'")
+            raise InvalidInputError(f"unknown field '{key}'")
     for key in ("degree", "knots", "control_points"):
         if key not in doc:
-            raise ValueError(f"missing field '{key}'")
+            raise InvalidInputError(f"missing field '{key}'")
     deg = doc["degree"]
     if (not isinstance(deg, list) or len(deg) != 2
             or any(isinstance(d, bool) or not isinstance(d, int) for d in deg)):
-        raise ValueError(f"field 'degree': {deg!r} is not [p, q] (two integers)")
+        raise InvalidInputError(f"field 'degree': {deg!r} is not [p, q] (two integers)")
     kn = doc["knots"]
     if not isinstance(kn, list) or len(kn) != 2 or not all(isinstance(k, list) for k in kn):
-        raise ValueError("field 'knots': expected [U, V] (two knot vectors)")
+        raise InvalidInputError("field 'knots': expected [U, V] (two knot vectors)")
     c = _net(doc["control_points"], "control_points")
     if c.ndim == 2:
         c = c[:, :, None]
@@ -374,16 +377,18 @@ def from_surface_json(text):
     if "weights" in doc:
         w = _net(doc["weights"], "weights")
         if w.shape != c.shape[:2]:
-            raise ValueError(f"field 'weights': is {w.shape[0]} x {w.shape[1]}, but the control "
-                             f"net is {c.shape[0]} x {c.shape[1]}")
+            raise InvalidInputError(
+                f"field 'weights': is {w.shape[0]} x {w.shape[1]}, but the control "
+                f"net is {c.shape[0]} x {c.shape[1]}")
     elif kind == "nurbs_surface":
-        raise ValueError("missing field 'weights' (type \"nurbs_surface\" needs one weight per "
-                         "control point)")
+        raise InvalidInputError(
+            "missing field 'weights' (type \"nurbs_surface\" needs one weight per "
+            "control point)")
     try:
         tu = np.array(kn[0], dtype=float)
         tv = np.array(kn[1], dtype=float)
     except (TypeError, ValueError):
-        raise ValueError("field 'knots': knots must be numbers") from None
+        raise InvalidInputError("field 'knots': knots must be numbers") from None
     return BSplineSurface(tu, tv, c, deg[0], deg[1], w)
 
 
@@ -396,8 +401,9 @@ def write_mesh(path, vertices, triangles, normals=None):
     written if the mesh or the extension is refused."""
     ext = os.path.splitext(os.fspath(path))[1].lower()
     if ext not in _MESH_FORMATS:
-        raise ValueError(f"mesh file {os.fspath(path)!r}: the extension must be .obj, .stl or "
-                         ".ply")
+        raise InvalidInputError(
+            f"mesh file {os.fspath(path)!r}: the extension must be .obj, .stl or "
+            ".ply")
     data = _core.mesh_file(_MESH_FORMATS[ext], _as_float_array(vertices, "vertices"),
                            np.asarray(triangles), None if normals is None
                            else _as_float_array(normals, "normals"))

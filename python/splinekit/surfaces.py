@@ -16,6 +16,7 @@ True
 import math
 
 from . import _core
+from ._core import InvalidInputError  # a ValueError: SciPy-style handlers still catch it
 from ._forms import Curve, _as_float_array, _order
 from ._surfaces import BSplineSurface, _vec3
 
@@ -107,7 +108,7 @@ def loft(sections, degree_v=3, parameterization="chord_length", *, full_output=F
 def _grid(points):
     p = _as_float_array(points, "points")
     if p.ndim != 3:
-        raise ValueError(f"points must be an array (rows, cols, dim), got shape {p.shape}")
+        raise InvalidInputError(f"points must be an array (rows, cols, dim), got shape {p.shape}")
     return p
 
 

@@ -162,7 +162,8 @@ def test_interpolate_grid_end_conditions_agree_with_make_interp_spline_per_axis(
             n = c.shape[:ax] + c.shape[ax + 1:]
             bc = ([(1, np.full(n, bc[0][1]))], [(1, np.full(n, bc[1][1]))])
         sp = si.make_interp_spline(pts, np.moveaxis(c, ax, 0), k=k, bc_type=bc)
-        assert np.array_equal(sp.t, g.t[ax]) or np.abs(sp.t - g.t[ax]).max() <= 1e-12 * np.abs(pts).max()
+        # the knots: the same rule (not-a-knot, periodic, midpoints for k = 4) on the data
+        assert np.abs(sp.t - g.t[ax]).max() <= 1e-12 * np.abs(pts).max()
         c = np.moveaxis(sp.c, 0, ax)
     _check(g.c, c, 100 * np.abs(v).max())
     pts = np.stack([rng.uniform(x[0], x[-1], 30), rng.uniform(0, 2 * np.pi, 30),
