@@ -36,6 +36,7 @@ py.extension_module('_core',
   'src/exact.cpp', 'src/fitting.cpp', 'src/smoothing.cpp', 'src/calculus.cpp',
   'src/exchange.cpp',
   'src/rotation.cpp', 'src/cad.cpp',
+  'src/surfaces.cpp', 'src/grids.cpp',
   dependencies : [pybind11_dep, splinekit_inc],
   cpp_args : cpp_args,
   override_options : ['unity=off'],
@@ -52,3 +53,5 @@ py.install_sources('splinekit/_fitting.py', subdir : 'splinekit')  # fitting wit
 py.install_sources('splinekit/_exchange.py', subdir : 'splinekit')  # CAD exchange (docs/exchange.md)
 py.install_sources('splinekit/_rotation.py', 'splinekit/_gltf.py', 'splinekit/_cad.py',
                    subdir : 'splinekit')  # rotations, glTF, CAD tools
+py.install_sources('splinekit/_surfaces.py', 'splinekit/surfaces.py', 'splinekit/_grids.py',
+                   subdir : 'splinekit')  # surfaces and gridded data (docs/python.md)

@@ -49,3 +49,10 @@ __all__ += ["RotationSpline", "rotation_spline", "CameraRig", "camera_rig", "sle
             "quat_from_scipy", "quat_to_scipy", "quat_from_axis_angle", "quat_to_matrix",
             "quat_from_matrix", "GltfChannel", "read_gltf", "write_gltf", "gltf_bytes", "join",
             "circular_arc", "arc", "ellipse", "ellipse_arc", "elliptic_arc"]
+from . import surfaces  # primitives, constructions, grids of points (splinekit.surfaces.*)
+from ._grids import GridSpline, RectBivariateSpline, RegularGridInterpolator, interpolate_grid
+from ._surfaces import BSplineSurface, write_mesh
+from .surfaces import fit_surface, interpolate_surface
+
+__all__ += ["BSplineSurface", "surfaces", "write_mesh", "interpolate_surface", "fit_surface",
+            "RectBivariateSpline", "RegularGridInterpolator", "GridSpline", "interpolate_grid"]

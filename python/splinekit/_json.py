@@ -122,6 +122,9 @@ def from_json(text):
         from ._rotation import _from_document
 
         return _from_document(doc)
+    if kind in ("bspline_surface", "nurbs_surface"):  # the surface document (docs/surfaces.md)
+        from ._surfaces import from_surface_json
+        return from_surface_json(doc)
     common = {"version", "type", "meta"}
     if kind in ("bspline", "nurbs"):
         _check_fields(doc, common | {"degree", "knots", "control_points", "weights", "closed"})

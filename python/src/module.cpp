@@ -4,6 +4,7 @@
 // OutOfDomainError(ValueError), NumericalError(ArithmeticError)) with the C++ message.
 
 #include "curve.hpp"
+#include "surface.hpp"
 
 PYBIND11_MODULE(_core, m) {
   namespace py = pybind11;
@@ -22,4 +23,6 @@ PYBIND11_MODULE(_core, m) {
   splinekit_py::bind_exchange(m);
   splinekit_py::bind_rotation(m);
   splinekit_py::bind_cad(m);
+  splinekit_py::bind_surfaces(m);
+  splinekit_py::bind_grids(m);
 }
