@@ -10,6 +10,7 @@
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/detail/grid_spline.hpp>
+#include <splinekit/detail/surface_batch.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interpolate.hpp>
@@ -116,6 +117,24 @@ class grid_spline {
       throw invalid_input(detail::cat("x has ", x.size(), " values; ", out.size(), " points in ", n,
                                       " dimensions need ", out.size() * n));
     const auto ord = check_orders(orders);
+    if (std::is_floating_point_v<Real> && n == 2 && ord[0] == 0 && ord[1] == 0 &&
+        detail::use_span_poly(t_[0], t_[1]) && out.size() >= 64 &&
+        out.size() >= 2 * (shape_[0] + shape_[1])) {
+      // many points of a 2-D spline: the surfaces' division-free scattered kernel (dim 1)
+      std::vector<Real> copy;
+      const Real* pts =
+          detail::resolved_pairs(x, domain(0), domain(1), periodic_[0], periodic_[1], copy,
+                                 [&](const Real& xa, int a, std::size_t) {
+                                   return coordinate(xa, static_cast<std::size_t>(a), b);
+                                 });
+      if constexpr (std::is_floating_point_v<Real>) {
+        detail::span_poly_scattered(
+            t_[0], t_[1],
+            detail::surface_net<Real>{std::span<const Real>(c_), shape_[0], shape_[1], 1}, pts,
+            out.size(), out.data(), 1);
+        return;
+      }
+    }
     std::size_t stride = 0;
     for (const auto& t : t_) stride = std::max(stride, static_cast<std::size_t>(t.degree()) + 1);
     std::vector<Real> basis(n * stride), work;
@@ -145,6 +164,25 @@ class grid_spline {
       throw invalid_input(
           detail::cat("grid: ", axes.size(), " axes for a spline of ", n, " variables"));
     const auto ord = check_orders(orders);
+    if (n == 2) {  // the surfaces' grid kernel (dim 1): v first, vectorized output rows
+      detail::basis_table<Real> tab[2];
+      std::vector<Real> work;
+      for (std::size_t a = 0; a < 2; ++a) {
+        const std::size_t p = static_cast<std::size_t>(t_[a].degree()), ne = axes[a].size();
+        tab[a].width = p + 1;
+        tab[a].span.resize(ne);
+        tab[a].value.resize(ne * (p + 1));
+        for (std::size_t e = 0; e < ne; ++e)
+          tab[a].span[e] = p + detail::basis_row(
+                                   t_[a], coordinate(axes[a][e], a, b), ord[a],
+                                   std::span<Real>(tab[a].value).subspan(e * (p + 1), p + 1), work);
+      }
+      std::vector<Real> out(axes[0].size() * axes[1].size());
+      detail::grid_contract(
+          detail::surface_net<Real>{std::span<const Real>(c_), shape_[0], shape_[1], 1}, tab[0],
+          tab[1], std::span<Real>(out), 1);
+      return out;
+    }
     // The array has shape (pre, n_a, post) while axis a is contracted: out(pre, e, post) =
     // sum_k b_e[k] cur(pre, f_e + k, post). The innermost loop runs over post (contiguous, an
     // axpy) or, for the last axis (post = 1), over the p + 1 contiguous coefficients.

@@ -2,8 +2,11 @@
 #pragma once
 // Batch evaluation of the surface forms: eval_grid on a tensor grid us x vs (the basis
 // values along u and along v computed once each, then the contraction) and eval_batch at
-// scattered (u, v) pairs. Bit for bit the point evaluation's (s.eval(u, v, out, ku, kv)), on
-// one thread or several (batch_options, docs/batch.md).
+// scattered (u, v) pairs. The grid and every derivative are bit for bit the point
+// evaluation's (s.eval(u, v, out, ku, kv)); the points at scattered pairs (float and double,
+// degrees <= 5) use a division-free basis and agree with s.eval to a few ulps of the control
+// points' magnitude (docs/surfaces.md, "Batch evaluation"). One thread or several
+// (batch_options, docs/batch.md).
 
 #include <cstddef>
 #include <span>
@@ -56,15 +59,9 @@ void eval_grid(const nurbs_surface<Real>& s, std::span<const std::type_identity_
   if (ku == 0 && kv == 0) {
     std::vector<Real> hom(n * (d + 1));
     eval_grid(s.homogeneous(), us, vs, std::span<Real>(hom), 0, 0, o);
-    detail::parallel_chunks(n, o.threads, [&](std::size_t lo, std::size_t hi) {
-      for (std::size_t k = lo; k < hi; ++k) {
-        const Real w = hom[k * (d + 1) + d];
-        if (!(w > Real(0)))
-          throw numerical_error(detail::cat("the weight sum at grid point (", k / vs.size(), ", ",
-                                            k % vs.size(), ") is ", w,
-                                            " (extrapolated too far from the domain)"));
-        for (std::size_t c = 0; c < d; ++c) out[k * d + c] = hom[k * (d + 1) + c] / w;
-      }
+    detail::divide_by_weight(std::span<const Real>(hom), n, d, out, o.threads, [&](std::size_t k) {
+      return detail::cat("the weight sum at grid point (", k / vs.size(), ", ", k % vs.size(),
+                         ") is ", hom[k * (d + 1) + d], " (extrapolated too far from the domain)");
     });
     return;
   }
@@ -77,8 +74,12 @@ void eval_grid(const nurbs_surface<Real>& s, std::span<const std::type_identity_
 }
 
 /// The partial derivative (ku, kv) (0, 0: the point) at scattered pairs (uv[2i], uv[2i + 1])
-/// into out[i * dim + c] (uv holds 2n values). Per pair: two span searches, the basis
-/// values, the contraction (derivatives: s.eval per pair).
+/// into out[i * dim + c] (uv holds 2n values). The points, for float and double and degrees
+/// <= 5: per pair the span from a bucket table, the basis rows from a per-span power form
+/// (no division), the (p + 1)(q + 1) contraction: within 32 eps max |P| (over the active
+/// control points) of the exact value, as s.eval(u, v) is, but not its bits (the tests'
+/// bound; docs/surfaces.md).
+/// Exact Real, higher degrees and derivatives: s.eval's arithmetic per pair (its bits).
 /// @throws invalid_input  an odd uv.size(), out.size() < n dim
 /// @throws out_of_domain  a parameter outside the domain under boundary::error, or NaN
 ///         (named "uv[i].u = ...")
@@ -96,12 +97,26 @@ void eval_batch(const bspline_surface<Real>& s, std::span<const std::type_identi
       detail::surface_net<Real>{s.control_points(), s.size_u(), s.size_v(), s.dim()}, uv, out, o);
 }
 
-/// The partial derivatives of a NURBS surface at scattered pairs (s.eval per pair).
+/// The partial derivatives of a NURBS surface at scattered pairs. The points (ku = kv = 0)
+/// as the B-spline's above on the homogeneous surface, each divided by its weight (to
+/// rounding: 32 eps (max |P w| + |S| max w) / w(u, v)); derivatives s.eval per pair.
+/// @throws numerical_error  a weight sum <= 0 (extrapolated too far)
 template <scalar Real>
 void eval_batch(const nurbs_surface<Real>& s, std::span<const std::type_identity_t<Real>> uv,
                 std::span<std::type_identity_t<Real>> out, int ku = 0, int kv = 0,
                 batch_options o = {}) {
-  detail::pointwise_batch(s, uv, out, ku, kv, o);
+  if (ku != 0 || kv != 0 || !detail::use_span_poly(s.knots_u(), s.knots_v())) {
+    detail::pointwise_batch(s, uv, out, ku, kv, o);
+    return;
+  }
+  detail::require_pairs(uv, out, s.dim());
+  const std::size_t d = s.dim(), n = uv.size() / 2;
+  std::vector<Real> hom(n * (d + 1));
+  eval_batch(s.homogeneous(), uv, std::span<Real>(hom), 0, 0, o);
+  detail::divide_by_weight(std::span<const Real>(hom), n, d, out, o.threads, [&](std::size_t k) {
+    return detail::cat("the weight sum at uv[", k, "] is ", hom[k * (d + 1) + d],
+                       " (extrapolated too far from the domain)");
+  });
 }
 
 }  // namespace splinekit

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <random>
 #include <span>
 #include <splinekit/grid_spline.hpp>
@@ -184,6 +185,55 @@ TEST(GridSpline, GridBatchAndSurfaceAgree) {
     std::vector<double> dp(out.size());
     s.eval(pts, dp, o);
     for (std::size_t k = 0; k < out.size(); ++k) EXPECT_NEAR(dg[k], dp[k], 1e-14 * max_abs(dp));
+  }
+}
+
+// eval() of many points of a 2-D spline takes the surfaces' division-free scattered kernel
+// (span_poly, Bernstein form per span): against the one-point evaluation s(x, y) (Cox-de
+// Boor) within 64 eps max |c| — each within 32 eps max |c| of the exact value (the bound of
+// tests/unit/surface_batch_test.cpp, which checks it against long double) — for degrees 1..5,
+// a periodic axis (coordinates beyond it wrap), axes 1e6 from the origin and scaled 1e-6 /
+// 1e6, values 1e6 from zero; with clamp, points outside the domain take the clamped value.
+TEST(GridSpline, ManyPointsAgreeWithThePointEvaluation) {
+  std::mt19937 g(23);
+  std::normal_distribution<double> N(0, 1);
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (int c = 0; c < 6; ++c) {
+    const double off = c % 2 ? 1e6 : 0, sc = c == 2 ? 1e-6 : c == 3 ? 1e6 : 1;
+    const auto x = random_axis(g, 14, off, sc), y = random_axis(g, 11, -off, 1 / sc);
+    std::vector<double> z(x.size() * y.size());
+    for (auto& v : z) v = (c == 4 ? 1e6 : 0) + N(g);
+    const bool per = c == 5;
+    if (per)
+      for (std::size_t j = 0; j < y.size(); ++j) z[(x.size() - 1) * y.size() + j] = z[j];
+    const int p = 1 + c % 5, q = 5 - c % 5;
+    const sk::grid_axis<double> ax{.degree = p,
+                                   .start = per ? sk::grid_end::periodic : sk::grid_end::not_a_knot,
+                                   .end = per ? sk::grid_end::periodic : sk::grid_end::not_a_knot};
+    const auto s = sk::interpolate_grid<double>(x, y, z, {ax, {.degree = q}});
+    const double T = x.back() - x.front();
+    std::uniform_real_distribution<double> A(x.front() - (per ? 2 * T : 0),
+                                             x.back() + (per ? T : 0)),
+        B(y.front(), y.back());
+    std::vector<double> pts;
+    for (int k = 0; k < 500; ++k) pts.insert(pts.end(), {A(g), B(g)});
+    pts.insert(pts.end(), {x.front(), y.back(), x.back(), y.front(), x[3], y[4]});
+    std::vector<double> out(pts.size() / 2);
+    s.eval(pts, out);
+    const double tol = 64 * eps * max_abs(s.coefficients());
+    for (std::size_t k = 0; k < out.size(); ++k)
+      ASSERT_NEAR(out[k], s(pts[2 * k], pts[2 * k + 1]), tol) << c << " " << k;
+    if (per) continue;
+    std::vector<double> outside(2 * 100);  // beyond both ends
+    for (std::size_t k = 0; k < 100; ++k) {
+      outside[2 * k] = k % 2 ? x.back() + T : x.front() - T;
+      outside[2 * k + 1] = B(g);
+    }
+    std::vector<double> co(100);
+    s.eval(outside, co, {}, sk::boundary::clamp);
+    for (std::size_t k = 0; k < co.size(); ++k)
+      ASSERT_NEAR(co[k], s(k % 2 ? x.back() : x.front(), outside[2 * k + 1]), tol) << k;
+    EXPECT_THAT([&] { s.eval(outside, co); }, ThrowsMessage<sk::out_of_domain>(HasSubstr("x = ")));
   }
 }
 
