@@ -2,9 +2,10 @@
 // Surface evaluation against OpenCASCADE (issue 16): a bicubic 100 x 100 net (3-D, uniform
 // clamped knots on [0, 1], fixed seed) at 10^6 random (u, v) pairs and on a 1000 x 1000
 // grid, splinekit's eval_batch / eval_grid against Geom_BSplineSurface::D0 in a loop (OCCT
-// has no batch call), repetitions interleaved; the best of each is reported, with the
-// largest difference between the two libraries' points. --dump FILE writes the surface
-// (knots and the three coordinate nets) for bench/surface_scipy.py, the SciPy side.
+// has no batch call), repetitions interleaved; the best thread CPU time of each is reported
+// (two threads: wall time), with the largest difference between the two libraries' points. --dump
+// FILE writes the surface (knots and the three coordinate nets) for bench/surface_scipy.py, the
+// SciPy side.
 //   splinekit_surface_compare [--reps N] [--dump FILE]
 #include <Geom_BSplineSurface.hxx>
 #include <TColStd_Array1OfInteger.hxx>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <splinekit/splinekit.hpp>
 #include <string>
@@ -26,6 +28,14 @@ using clk = std::chrono::steady_clock;
 namespace {
 
 double seconds(clk::time_point a) { return std::chrono::duration<double>(clk::now() - a).count(); }
+
+// CPU time of the calling thread: under a loaded machine (other processes on the cores) it
+// counts only this program's work; the single-threaded cases are timed by it.
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 }  // namespace
 
@@ -71,14 +81,14 @@ int main(int argc, char** argv) {
   std::vector<double> grid(g);
   for (std::size_t i = 0; i < g; ++i) grid[i] = static_cast<double>(i) / static_cast<double>(g - 1);
 
-  std::vector<double> a(m * 3), b(m * 3), ga(g * g * 3), gb(g * g * 3);
+  std::vector<double> a(m * 3), a1(m * 3), b(m * 3), ga(g * g * 3), gb(g * g * 3);
   double best[6];
   std::fill(best, best + 6, 1e300);
   for (int r = 0; r < reps; ++r) {
-    auto t0 = clk::now();
+    double c0 = cpu_now();
     sk::eval_batch(s, uv, a);
-    best[0] = std::min(best[0], seconds(t0));
-    t0 = clk::now();
+    best[0] = std::min(best[0], cpu_now() - c0);
+    c0 = cpu_now();
     for (std::size_t i = 0; i < m; ++i) {
       gp_Pnt P;
       o->D0(uv[2 * i], uv[2 * i + 1], P);
@@ -86,15 +96,15 @@ int main(int argc, char** argv) {
       b[3 * i + 1] = P.Y();
       b[3 * i + 2] = P.Z();
     }
-    best[1] = std::min(best[1], seconds(t0));
-    t0 = clk::now();
+    best[1] = std::min(best[1], cpu_now() - c0);
+    c0 = cpu_now();
     for (std::size_t i = 0; i < m; ++i)
-      s.eval(uv[2 * i], uv[2 * i + 1], std::span<double>(a.data() + 3 * i, 3));
-    best[2] = std::min(best[2], seconds(t0));
-    t0 = clk::now();
+      s.eval(uv[2 * i], uv[2 * i + 1], std::span<double>(a1.data() + 3 * i, 3));
+    best[2] = std::min(best[2], cpu_now() - c0);
+    c0 = cpu_now();
     sk::eval_grid(s, grid, grid, ga);
-    best[3] = std::min(best[3], seconds(t0));
-    t0 = clk::now();
+    best[3] = std::min(best[3], cpu_now() - c0);
+    c0 = cpu_now();
     for (std::size_t i = 0; i < g; ++i)
       for (std::size_t j = 0; j < g; ++j) {
         gp_Pnt P;
@@ -104,19 +114,20 @@ int main(int argc, char** argv) {
         q[1] = P.Y();
         q[2] = P.Z();
       }
-    best[4] = std::min(best[4], seconds(t0));
-    t0 = clk::now();
+    best[4] = std::min(best[4], cpu_now() - c0);
+    const auto t0 = clk::now();  // two threads: wall time
     sk::eval_grid(s, grid, grid, ga, 0, 0, {sk::boundary::error, 2});
     best[5] = std::min(best[5], seconds(t0));
   }
-  double da = 0, dg = 0;
+  double da = 0, dg = 0, dp = 0;  // eval_batch and the point loop against OCCT
   for (std::size_t i = 0; i < a.size(); ++i) da = std::max(da, std::abs(a[i] - b[i]));
+  for (std::size_t i = 0; i < a.size(); ++i) dp = std::max(dp, std::abs(a1[i] - b[i]));
   for (std::size_t i = 0; i < ga.size(); ++i) dg = std::max(dg, std::abs(ga[i] - gb[i]));
   std::printf(
       "{\"case\": \"scattered 1e6\", \"splinekit_eval_batch_s\": %.4f, "
       "\"splinekit_point_loop_s\": %.4f, \"occt_D0_s\": %.4f, \"ratio\": %.2f, "
-      "\"max_diff\": %.3g}\n",
-      best[0], best[2], best[1], best[1] / best[0], da);
+      "\"max_diff\": %.3g, \"max_diff_point_loop\": %.3g, \"isa\": \"%s\"}\n",
+      best[0], best[2], best[1], best[1] / best[0], da, dp, sk::isa_name(sk::active_isa()).data());
   std::printf(
       "{\"case\": \"grid 1000x1000\", \"splinekit_eval_grid_s\": %.4f, "
       "\"splinekit_eval_grid_2_threads_s\": %.4f, \"occt_D0_s\": %.4f, \"ratio\": %.2f, "

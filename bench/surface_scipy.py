@@ -8,7 +8,8 @@ SURFACE.json: written by `splinekit_surface_compare --dump FILE` (a bicubic 100 
 its knots and three coordinate nets). SciPy's tensor splines are scalar, so each coordinate
 is one RectBivariateSpline (tck set to the coordinate's coefficients; its __call__ on the
 1000 x 1000 grid and .ev at 10^6 random pairs) and the 3-D point costs three calls: the time
-reported is the sum of the three. Prints JSON lines like the C++ side, the best of REPS.
+reported is the sum of the three (process CPU time). Prints JSON lines like the C++ side,
+the best of REPS.
 """
 import json
 import sys
@@ -40,14 +41,14 @@ def main():
     g = np.linspace(0, 1, 1000)
     best_ev, best_grid = 1e300, 1e300
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for s in coords:
             s.ev(u, v)
-        best_ev = min(best_ev, time.perf_counter() - t0)
-        t0 = time.perf_counter()
+        best_ev = min(best_ev, time.process_time() - t0)
+        t0 = time.process_time()
         for s in coords:
             s(g, g)
-        best_grid = min(best_grid, time.perf_counter() - t0)
+        best_grid = min(best_grid, time.process_time() - t0)
     print(json.dumps({"case": "scattered 1e6", "scipy_ev_3_coordinates_s": round(best_ev, 4)}))
     print(json.dumps({"case": "grid 1000x1000", "scipy_call_3_coordinates_s": round(best_grid, 4)}))
 

@@ -14,6 +14,7 @@
 #include <splinekit/batch_options.hpp>
 #include <splinekit/bspline.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/stream_store.hpp>
 #include <splinekit/detail/surface.hpp>
 #include <splinekit/detail/threads.hpp>
 #include <splinekit/detail/validate.hpp>
@@ -69,6 +70,27 @@ inline std::size_t share(std::size_t x, std::size_t units, std::size_t n) {
   return n == 0 ? 0 : static_cast<std::size_t>(static_cast<unsigned long long>(x) * units / n);
 }
 
+/// grid_contract's partial sums for the v's j0..j1 of a block: R[(r - rlo) * len + (j - j0) *
+/// dim + c] = sum_l N_l(v_j) P_{r, first_j + l, c} for the rows rlo..rhi (len = (j1 - j0) dim),
+/// in surface_point's order. Q, D: the degree along v and the dimension when known at compile
+/// time (0: the runtime values), so the bicubic's loops unroll.
+template <std::size_t Q, std::size_t D, class Real>
+void grid_partial_sums(surface_net<Real> net, const basis_table<Real>& bv, std::size_t rlo,
+                       std::size_t rhi, std::size_t j0, std::size_t j1, Real* R) {
+  const std::size_t q = Q ? Q : bv.width - 1, d = D ? D : net.dim, len = (j1 - j0) * d;
+  for (std::size_t r = rlo; r <= rhi; ++r) {
+    Real* rr = R + (r - rlo) * len;
+    for (std::size_t j = j0; j < j1; ++j) {
+      const Real* nv = bv.value.data() + j * (q + 1);
+      const Real* pt = net.at(r, bv.span[j] - q);
+      Real* x = rr + (j - j0) * d;
+      for (std::size_t c = 0; c < d; ++c) x[c] = Real(0);
+      for (std::size_t l = 0; l <= q; ++l)
+        for (std::size_t c = 0; c < d; ++c) x[c] += nv[l] * pt[l * d + c];
+    }
+  }
+}
+
 /// The points of a tensor grid from per-axis basis tables (spans and basis rows, of any
 /// derivative order: the 2-D grid_spline uses it with dim 1): out[(i * nvs + j) * dim + c] =
 /// sum_k bu_i[k] R_{first_i + k}(v_j), R_r(v_j) = sum_l bv_j[l] P_{r, first_j + l}, v first as
@@ -79,7 +101,8 @@ inline std::size_t share(std::size_t x, std::size_t units, std::size_t n) {
 /// default build, without contraction). Threads share the grid by blocks of v's.
 template <class Real>
 void grid_contract(surface_net<Real> net, const basis_table<Real>& bu, const basis_table<Real>& bv,
-                   std::span<Real> out, unsigned threads) {
+                   std::span<Real> out, unsigned threads,
+                   batch_stores stores = batch_stores::automatic) {
   const std::size_t p = bu.width - 1, q = bv.width - 1, d = net.dim;
   const std::size_t nus = bu.span.size(), nvs = bv.span.size(), n = nus * nvs;
   if (n == 0) return;
@@ -89,36 +112,44 @@ void grid_contract(surface_net<Real> net, const basis_table<Real>& bu, const bas
   // R of a block within ~256 kB (L2), at least 8 and at most 256 v's
   const std::size_t block = std::clamp<std::size_t>((std::size_t{32768}) / (rows * d), 8, 256);
   const std::size_t blocks = (nvs + block - 1) / block;
+  // large outputs: each row segment is summed in a buffer (L1) and streamed to memory (no
+  // read for ownership of the output's lines)
+  bool stream = false;
+  if constexpr (std::is_floating_point_v<Real>)
+    stream = can_stream<Real>() &&
+             (stores == batch_stores::streaming ||
+              (stores == batch_stores::automatic && n * d * sizeof(Real) >= batch_stream_bytes));
   parallel_chunks(n, threads, [&](std::size_t lo, std::size_t hi) {
     const std::size_t b0 = share(lo, blocks, n), b1 = share(hi, blocks, n);
-    std::vector<Real> R(rows * block * d);
+    std::vector<Real> R(rows * block * d), buf(stream ? block * d : 0);
     isa_invoke([&] {
       for (std::size_t bk = b0; bk < b1; ++bk) {
         const std::size_t j0 = bk * block, j1 = std::min(nvs, j0 + block);
         const std::size_t len = (j1 - j0) * d;  // values of one row of R (and of out)
-        for (std::size_t r = rlo; r <= rhi; ++r) {
-          Real* rr = R.data() + (r - rlo) * len;
-          for (std::size_t j = j0; j < j1; ++j) {
-            const Real* nv = bv.value.data() + j * (q + 1);
-            const Real* pt = net.at(r, bv.span[j] - q);
-            Real* x = rr + (j - j0) * d;
-            for (std::size_t c = 0; c < d; ++c) x[c] = Real(0);
-            for (std::size_t l = 0; l <= q; ++l)
-              for (std::size_t c = 0; c < d; ++c) x[c] += nv[l] * pt[l * d + c];
-          }
-        }
+        if (q == 3 && d == 3)
+          grid_partial_sums<3, 3>(net, bv, rlo, rhi, j0, j1, R.data());
+        else if (q == 3 && d == 1)
+          grid_partial_sums<3, 1>(net, bv, rlo, rhi, j0, j1, R.data());
+        else if (q == 3 && d == 4)
+          grid_partial_sums<3, 4>(net, bv, rlo, rhi, j0, j1, R.data());
+        else
+          grid_partial_sums<0, 0>(net, bv, rlo, rhi, j0, j1, R.data());
         for (std::size_t i = 0; i < nus; ++i) {
           const Real* nu = bu.value.data() + i * (p + 1);
           const Real* src = R.data() + (bu.span[i] - p - rlo) * len;
-          Real* o = out.data() + (i * nvs + j0) * d;
+          Real* dst = out.data() + (i * nvs + j0) * d;
+          Real* o = stream ? buf.data() : dst;
           for (std::size_t x = 0; x < len; ++x) o[x] = Real(0) + nu[0] * src[x];
           for (std::size_t k = 1; k <= p; ++k) {
             const Real* sk = src + k * len;
             for (std::size_t x = 0; x < len; ++x) o[x] += nu[k] * sk[x];
           }
+          if constexpr (std::is_floating_point_v<Real>)
+            if (stream) stream_copy(dst, o, len);
         }
       }
     });
+    if (stream) stream_fence();
   });
 }
 
@@ -134,7 +165,7 @@ void surface_grid(const knot_vector<Real>& U, const knot_vector<Real>& V, surfac
   const auto bu = tabulate_basis(U, us, ku, o.policy, "us");
   const auto bv = tabulate_basis(V, vs, kv, o.policy, "vs");
   if (ku == 0 && kv == 0) {
-    grid_contract(net, bu, bv, out, o.threads);
+    grid_contract(net, bu, bv, out, o.threads, o.stores);
     return;
   }
   const std::size_t p = bu.width - 1, q = bv.width - 1, d = net.dim;
