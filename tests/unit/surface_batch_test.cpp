@@ -7,11 +7,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <span>
 #include <splinekit/splinekit.hpp>
 #include <type_traits>
 #include <utility>
@@ -250,6 +252,35 @@ TEST(SurfaceBatch, ScatteredReproducesTheGrevilleNet) {
     // 32 eps of the coordinates' size (the bound above; the net is at most off + 1)
     const double tol = 32 * std::numeric_limits<double>::epsilon() * (off + 1);
     for (std::size_t k = 0; k < uv.size(); ++k) ASSERT_NEAR(out[k], uv[k], tol) << k;
+  }
+}
+
+// The boundary policies of the batch kernel against s.eval with the same policy: clamp and
+// periodic map the pair into the domain (then the 32 eps bound holds: 1e-14 (1 + |S|) here,
+// |P| <= 1);
+// extrapolate evaluates the end spans' polynomials up to 0.3 domain widths outside, where
+// the Bernstein terms are no longer all positive, the values grow (to ~1e3 at degree 5 on
+// random knots) and both sides' rounding with them: 1e-13 (1 + |S|).
+TEST(SurfaceBatch, ScatteredPoliciesAgreeWithThePoint) {
+  std::mt19937 g(17);
+  std::uniform_real_distribution<double> X(-1, 1), T(-0.3, 1.3);
+  for (const int p : {0, 1, 2, 3, 5}) {
+    const auto ku = random_knots(g, 9, std::max(p, 1), 0, 1);
+    const auto K = p == 0 ? sk::knot_vector<double>::clamped(6, 0) : sk::knot_vector<double>(ku, p);
+    std::vector<double> cp(K.count() * K.count() * 2);
+    for (auto& x : cp) x = X(g);
+    const sk::bspline_surface<double> s(K, K, cp, 2);
+    std::vector<double> uv(400), out(400), want(2);
+    for (auto& x : uv) x = T(g);
+    for (const auto b : {sk::boundary::clamp, sk::boundary::periodic, sk::boundary::extrapolate}) {
+      sk::eval_batch(s, uv, out, 0, 0, {b});
+      const double tol = b == sk::boundary::extrapolate ? 1e-13 : 1e-14;
+      for (std::size_t i = 0; i < 200; ++i) {
+        s.eval(uv[2 * i], uv[2 * i + 1], want, 0, 0, b);
+        ASSERT_NEAR(out[2 * i], want[0], tol * (1 + std::abs(want[0]))) << p << " " << i;
+        ASSERT_NEAR(out[2 * i + 1], want[1], tol * (1 + std::abs(want[1]))) << p << " " << i;
+      }
+    }
   }
 }
 
