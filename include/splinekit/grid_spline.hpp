@@ -118,7 +118,7 @@ class grid_spline {
                                       " dimensions need ", out.size() * n));
     const auto ord = check_orders(orders);
     if (std::is_floating_point_v<Real> && n == 2 && ord[0] == 0 && ord[1] == 0 &&
-        detail::use_span_poly(t_[0], t_[1]) && out.size() >= 64 &&
+        detail::use_span_poly(t_[0], t_[1], out.size()) && out.size() >= 64 &&
         out.size() >= 2 * (shape_[0] + shape_[1])) {
       // many points of a 2-D spline: the surfaces' division-free scattered kernel (dim 1)
       std::vector<Real> copy;

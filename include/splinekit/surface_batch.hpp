@@ -74,9 +74,10 @@ void eval_grid(const nurbs_surface<Real>& s, std::span<const std::type_identity_
 }
 
 /// The partial derivative (ku, kv) (0, 0: the point) at scattered pairs (uv[2i], uv[2i + 1])
-/// into out[i * dim + c] (uv holds 2n values). The points, for float and double and degrees
-/// <= 5: per pair the span from a bucket table, the basis rows from a per-span power form
-/// (no division), the (p + 1)(q + 1) contraction: within 32 eps max |P| (over the active
+/// into out[i * dim + c] (uv holds 2n values). The points, for float and double, degrees
+/// <= 5 and at least (nu + nv) / 4 pairs (the tables cost O(nu + nv) to build): per pair
+/// the span from a bucket table, the basis rows from a per-span Bernstein form (no
+/// division), the (p + 1)(q + 1) contraction: within 32 eps max |P| (over the active
 /// control points) of the exact value, as s.eval(u, v) is, but not its bits (the tests'
 /// bound; docs/surfaces.md).
 /// Exact Real, higher degrees and derivatives: s.eval's arithmetic per pair (its bits).
@@ -105,7 +106,7 @@ template <scalar Real>
 void eval_batch(const nurbs_surface<Real>& s, std::span<const std::type_identity_t<Real>> uv,
                 std::span<std::type_identity_t<Real>> out, int ku = 0, int kv = 0,
                 batch_options o = {}) {
-  if (ku != 0 || kv != 0 || !detail::use_span_poly(s.knots_u(), s.knots_v())) {
+  if (ku != 0 || kv != 0 || !detail::use_span_poly(s.knots_u(), s.knots_v(), uv.size() / 2)) {
     detail::pointwise_batch(s, uv, out, ku, kv, o);
     return;
   }

@@ -368,12 +368,14 @@ void span_poly_scattered(const knot_vector<Real>& U, const knot_vector<Real>& V,
   });
 }
 
-/// Whether the scattered pairs of a net with these knots take span_poly (floating point, both
-/// degrees <= span_poly_max_degree).
+/// Whether `pairs` scattered pairs of a net with these knots take span_poly: floating point,
+/// both degrees <= span_poly_max_degree, and enough pairs to pay for the tables (O(spans)
+/// to build: at least a quarter as many pairs as control points along u and v together).
 template <class Real>
-[[nodiscard]] bool use_span_poly(const knot_vector<Real>& U, const knot_vector<Real>& V) {
+[[nodiscard]] bool use_span_poly(const knot_vector<Real>& U, const knot_vector<Real>& V,
+                                 std::size_t pairs) {
   return std::is_floating_point_v<Real> && U.degree() <= span_poly_max_degree &&
-         V.degree() <= span_poly_max_degree;
+         V.degree() <= span_poly_max_degree && 4 * pairs >= U.count() + V.count();
 }
 
 /// The points at scattered pairs uv[2i], uv[2i + 1] into out[i * dim + c]: span_poly_scattered
@@ -393,7 +395,7 @@ void surface_scattered(const knot_vector<Real>& U, const knot_vector<Real>& V,
                                  cat("uv[", i, "].", axis == 0 ? "u" : "v"));
       });
   if constexpr (std::is_floating_point_v<Real>) {
-    if (use_span_poly(U, V)) {
+    if (use_span_poly(U, V, n)) {
       span_poly_scattered(U, V, net, pairs, n, out.data(), o.threads);
       return;
     }
