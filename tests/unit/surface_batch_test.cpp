@@ -284,6 +284,52 @@ TEST(SurfaceBatch, ScatteredPoliciesAgreeWithThePoint) {
   }
 }
 
+// The kernels run through isa_invoke: every instruction-set level the build and the CPU
+// have gives the bits of the first one (no contraction, the same operations in the same
+// order, docs/dispatch.md) — scattered points of a bicubic 3-D, a NURBS (dim 4 homogeneous)
+// and a degree (2, 5) surface, and the grid. A native build has one level: nothing to compare.
+TEST(SurfaceBatch, EveryIsaLevelGivesTheSameBits) {
+  std::mt19937 g(31);
+  std::uniform_real_distribution<double> T(0, 1), X(-1, 1);
+  const std::vector<double> ku = random_knots(g, 20, 3, 0, 1), kv = random_knots(g, 17, 3, 0, 1);
+  const std::vector<double> k2 = random_knots(g, 20, 2, 0, 1), k5 = random_knots(g, 17, 5, 0, 1);
+  std::vector<double> cp(20 * 17 * 3), w(20 * 17), uv(2000), us(37), vs(41);
+  for (auto& x : cp) x = 1e3 + X(g);
+  for (auto& x : w) x = 0.5 + T(g);
+  for (auto& x : uv) x = T(g);
+  for (auto& x : us) x = T(g);
+  for (auto& x : vs) x = T(g);
+  const sk::knot_vector<double> U(ku, 3), V(kv, 3);
+  const sk::bspline_surface<double> s(U, V, cp, 3);
+  const sk::nurbs_surface<double> r(U, V, cp, w, 3);
+  const sk::bspline_surface<double> t(sk::knot_vector<double>(k2, 2),
+                                      sk::knot_vector<double>(k5, 5), cp, 3);
+  const auto run = [&] {
+    std::vector<double> a(3000), b(3000), c(3000), d(us.size() * vs.size() * 3);
+    sk::eval_batch(s, uv, a);
+    sk::eval_batch(r, uv, b);
+    sk::eval_batch(t, uv, c);
+    sk::eval_grid(s, us, vs, d);
+    a.insert(a.end(), b.begin(), b.end());
+    a.insert(a.end(), c.begin(), c.end());
+    a.insert(a.end(), d.begin(), d.end());
+    return a;
+  };
+  const sk::isa before = sk::active_isa();
+  std::vector<double> first;
+  for (const auto level : {sk::isa::baseline, sk::isa::v3, sk::isa::v4}) {
+    if (!sk::isa_supported(level)) continue;
+    sk::set_isa(level);
+    const auto got = run();
+    if (first.empty())
+      first = got;
+    else
+      for (std::size_t k = 0; k < got.size(); ++k)
+        ASSERT_EQ(got[k], first[k]) << sk::isa_name(level) << " " << k;
+  }
+  sk::set_isa(before);
+}
+
 TEST(SurfaceBatch, BadParametersAreNamed) {
   const auto K = sk::knot_vector<double>::clamped(3, 2);
   const sk::bspline_surface<double> s(K, K, std::vector<double>(27, 1.0), 3);
