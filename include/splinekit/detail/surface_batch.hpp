@@ -24,6 +24,10 @@
 #include <vector>
 
 namespace splinekit::detail {
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)  // no contraction where the kernels dispatch
+#pragma float_control(push)
+#pragma clang fp contract(off)
+#endif
 
 /// The span and the k-th derivative basis row (p + 1 values) at each resolved parameter.
 template <class Real>
@@ -448,4 +452,7 @@ void pointwise_batch(const Surface& s, std::span<const Real> uv, std::span<Real>
   });
 }
 
+#if defined(SPLINEKIT_CLANG_NO_CONTRACT)
+#pragma float_control(pop)
+#endif
 }  // namespace splinekit::detail
