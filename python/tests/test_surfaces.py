@@ -101,7 +101,9 @@ def test_values_and_derivatives_agree_with_scipy(case):
 
 
 def test_grid_equals_scattered_and_threads():
-    # eval_grid and eval_batch are documented as bit for bit the point evaluation
+    # eval_grid is documented as bit for bit the point evaluation (one pair per call takes
+    # the point path); many scattered pairs take the division-free span kernel, documented
+    # within 32 eps max|P| of the exact value (surface_batch.hpp), as the point evaluation is
     rng = np.random.default_rng(2)
     tu, tv, c = _random_surface(rng, 3, 3, 9, 7)
     s = splinekit.BSplineSurface(tu, tv, c, 3, 3)
@@ -109,7 +111,9 @@ def test_grid_equals_scattered_and_threads():
     v = np.sort(rng.uniform(0, 2, 11))
     g = s.grid(u, v)
     uu, vv = np.meshgrid(u, v, indexing="ij")
-    assert np.array_equal(g, s(uu, vv))
+    pt = np.array([[s(a, b) for b in v] for a in u])
+    assert np.array_equal(g, pt)
+    assert np.abs(s(uu, vv) - pt).max() <= 64 * np.finfo(float).eps * np.abs(c).max()
     assert np.array_equal(s(uu, vv, threads=2), s(uu, vv))
     assert np.array_equal(s.grid(u, v, 1, 2), s(uu, vv, 1, 2))
 
@@ -423,8 +427,15 @@ def test_surface_documents_are_shared_with_the_cli(tmp_path):
         out = subprocess.run([_cli(), "surface", "eval", str(f), "--at", at, "--derivative",
                               f"{k[0]},{k[1]}", "--format", "json"], capture_output=True,
                              text=True, check=True).stdout
-        # the same C++ code on the same doubles (shortest round-trip decimals both ways)
-        assert np.array_equal(np.array(json.loads(out)["points"]), s(u, v, *k))
+        # the CLI evaluates point by point; derivatives from Python too, so the same bits
+        # (shortest round-trip decimals both ways); values of many pairs take the batch's
+        # span kernel: within its documented 32 eps max|P| of the point evaluation's
+        got = np.array(json.loads(out)["points"])
+        if k == (0, 0):
+            bound = 64 * np.finfo(float).eps * np.abs(s.c).max()
+            assert np.abs(got - s(u, v)).max() <= bound
+        else:
+            assert np.array_equal(got, s(u, v, *k))
     g = tmp_path / "g.json"
     subprocess.run([_cli(), "surface", "primitive", "torus", "--radius", "3", "--minor-radius",
                     "0.5", "--center", "1,2,3", "-o", str(g)], check=True)
