@@ -3,7 +3,8 @@
 // with the fields of WORKLOADS.md §3 and "system":"splinekit"; every (workload, variant) of
 // REFERENCE must appear, its checksum within 1e-12 * checksum_abs of the reference
 // (WORKLOADS: agreement to 1e-12 relative), and every line must name the machine (cpu_name,
-// cpu_family, cpu_model, and isa: the level the kernels ran at). Exit status 0 on success.
+// cpu_family, cpu_model; isa: the level the kernels ran at; dispatch: chosen at run time;
+// fma: the kernels fused multiply-adds). Exit status 0 on success.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,7 +13,8 @@
 #include <vector>
 
 namespace {
-// A value of a flat JSON object: string or number (null is kept as the string "null").
+// A value of a flat JSON object: string or number (null, true and false are kept as their
+// names).
 struct value {
   bool is_string = false;
   std::string text;
@@ -47,9 +49,12 @@ bool parse_object(const std::string& s, std::map<std::string, value>& out) {
     if (i < s.size() && s[i] == '"') {
       v.is_string = true;
       if (!str(v.text)) return false;
-    } else if (s.compare(i, 4, "null") == 0) {
-      v.text = "null";
+    } else if (s.compare(i, 4, "null") == 0 || s.compare(i, 4, "true") == 0) {
+      v.text = s.substr(i, 4);  // null, true: kept as their names
       i += 4;
+    } else if (s.compare(i, 5, "false") == 0) {
+      v.text = "false";
+      i += 5;
     } else {
       std::size_t used = 0;
       try {
@@ -108,7 +113,7 @@ int main(int argc, char** argv) {
     for (const char* k : {"workload", "system", "variant", "n", "m", "min", "max", "reps",
                           "checksum", "checksum_abs",
                           // the machine (workloads.hpp, machine_fields)
-                          "cpu_name", "cpu_family", "cpu_model", "isa"})
+                          "cpu_name", "cpu_family", "cpu_model", "isa", "dispatch", "fma"})
       if (!r.count(k)) {
         std::fprintf(stderr, "a line lacks \"%s\"\n", k);
         ok = false;

@@ -231,7 +231,7 @@ inline void use_steady_heap() {
 /// The machine in every JSON line: the CPU's model name, family and model (/proc/cpuinfo;
 /// "unknown" and -1 elsewhere) and the level the kernels ran at (isa.hpp: the dispatcher's
 /// choice, SPLINEKIT_ISA, or the build's flags), as
-/// ,"cpu_name":"...","cpu_family":N,"cpu_model":N,"isa":"v4".
+/// ,"cpu_name":"...","cpu_family":N,"cpu_model":N,"isa":"v4","dispatch":true,"fma":false.
 [[nodiscard]] inline std::string machine_fields() {
   static const std::string cpu = [] {
     std::string name = "unknown";
@@ -264,7 +264,18 @@ inline void use_steady_heap() {
     return ",\"cpu_name\":\"" + name + "\",\"cpu_family\":" + std::to_string(family) +
            ",\"cpu_model\":" + std::to_string(model);
   }();
-  return cpu + ",\"isa\":\"" + std::string(splinekit::isa_name(splinekit::active_isa())) + "\"";
+  // "dispatch": the level was chosen at run time (a default x86-64 build) rather than fixed
+  // by the flags; "fma": the kernels that ran fuse multiply-adds (a native v3/v4 build
+  // contracts, the dispatched v3/v4 kernels only with SPLINEKIT_DISPATCH_FMA)
+  const splinekit::isa level = splinekit::active_isa();
+#if defined(SPLINEKIT_DISPATCH)
+  const bool dispatch = true, fma = splinekit::dispatch_fma() && level != splinekit::isa::baseline;
+#else
+  const bool dispatch = false, fma = level != splinekit::isa::baseline;
+#endif
+  return cpu + ",\"isa\":\"" + std::string(splinekit::isa_name(level)) +
+         "\",\"dispatch\":" + (dispatch ? "true" : "false") +
+         ",\"fma\":" + (fma ? "true" : "false");
 }
 
 inline void emit(const bench_case& c, std::vector<double> secs, const checksum& cs, std::FILE* f,

@@ -49,6 +49,8 @@ set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_ar
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)
+# isa_fma_test.cpp is compiled with SPLINEKIT_DISPATCH_FMA, alone (unit_isa_fma, below)
+list(FILTER splinekit_test_sources EXCLUDE REGEX "/isa_fma_test\\.cpp$")
 set(splinekit_test_extra_areas)
 foreach(src IN LISTS splinekit_test_sources)
   get_filename_component(name ${src} NAME_WE)
@@ -101,6 +103,13 @@ if(splinekit_has_march_native)
                                     ${CMAKE_CURRENT_SOURCE_DIR}/unit/interpolant_keys_test.cpp)
   target_compile_options(unit_native PRIVATE -march=native)
 endif()
+
+# The dispatched kernels with SPLINEKIT_DISPATCH_FMA (the v3/v4 wrappers contract): within
+# the bounds of docs/dispatch.md ("FMA"). Its own executable and PCH: the macro changes inline
+# functions, so no other translation unit may be linked with it.
+splinekit_test_executable(unit_isa_fma OWN_PCH GROUP_SIZE 1 LABELS unit unit_isa_fma
+                          SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/unit/isa_fma_test.cpp)
+target_compile_definitions(unit_isa_fma PRIVATE SPLINEKIT_DISPATCH_FMA)
 
 get_property(current_groups GLOBAL PROPERTY splinekit_test_group_files)
 if(current_groups)

@@ -42,6 +42,18 @@ namespace splinekit {
 ///         level and the highest one available
 inline isa set_isa(isa level) { return detail::set_isa(level); }
 
+/// True in a build that defined SPLINEKIT_DISPATCH_FMA (for every translation unit) and
+/// dispatches: the v3 and v4 kernels then fuse multiply-adds, and their results differ from
+/// the baseline's by rounding, within the bounds of docs/dispatch.md ("FMA"). False by
+/// default: every level gives the baseline's bits.
+[[nodiscard]] constexpr bool dispatch_fma() noexcept {
+#if defined(SPLINEKIT_FMA_ACTIVE)
+  return true;
+#else
+  return false;
+#endif
+}
+
 /// "baseline", "v3" or "v4".
 [[nodiscard]] constexpr std::string_view isa_name(isa level) noexcept {
   return detail::isa_name(level);

@@ -48,7 +48,10 @@
 #define SPLINEKIT_TARGET_V3 __attribute__((target(SPLINEKIT_ISA_V3_LIST)))
 #define SPLINEKIT_TARGET_V4 __attribute__((target(SPLINEKIT_ISA_V4_LIST)))
 // On the wrappers: the level, everything inlined, no contraction.
-#if defined(__clang__)
+#if defined(__clang__) || defined(SPLINEKIT_DISPATCH_FMA)
+// Clang: contraction is decided per expression (the kernel files' pragma, below); GCC with
+// SPLINEKIT_DISPATCH_FMA: the translation unit's -ffp-contract (fast by default), so the
+// v3/v4 wrappers fuse multiply-adds as a -march=native build would.
 #define SPLINEKIT_KERNEL_V3 __attribute__((target(SPLINEKIT_ISA_V3_LIST), flatten, noinline))
 #define SPLINEKIT_KERNEL_V4 __attribute__((target(SPLINEKIT_ISA_V4_LIST), flatten, noinline))
 #else
@@ -67,8 +70,18 @@
 // the function's target has FMA), so these files are parsed with it off where the dispatch
 // is on; the baseline has no FMA, so its results do not change. GCC decides per function
 // (the wrappers' optimize attribute).
-#if defined(SPLINEKIT_DISPATCH) && defined(__clang__)
+#if defined(SPLINEKIT_DISPATCH) && defined(__clang__) && !defined(SPLINEKIT_DISPATCH_FMA)
 #define SPLINEKIT_CLANG_NO_CONTRACT 1  // the kernel files: #pragma clang fp contract(off)
+#endif
+
+// SPLINEKIT_DISPATCH_FMA (defined by the user, for the whole program: it changes inline
+// functions, so every translation unit must agree): the v3 and v4 wrappers contract
+// multiply-adds (FMA) as the build contracts the rest of its code. Then the levels no longer
+// give the same bits: a dispatched result differs from the baseline's (and a batch result from
+// the point-by-point one) by the rounding of the skipped products, bounded in
+// docs/dispatch.md ("FMA"); splinekit::dispatch_fma() reports it.
+#if defined(SPLINEKIT_DISPATCH) && defined(SPLINEKIT_DISPATCH_FMA)
+#define SPLINEKIT_FMA_ACTIVE 1
 #endif
 
 // The kernels of a level exist in this build: SPLINEKIT_HAVE_V3, SPLINEKIT_HAVE_V4.
