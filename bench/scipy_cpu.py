@@ -17,6 +17,7 @@ import types
 
 args = sys.argv[1:]
 only, reps = [], 7
+# the shared harness beside the project root (as scripts/bench.sh finds it), or --shared
 shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "bench")
 while args:
     a = args.pop(0)

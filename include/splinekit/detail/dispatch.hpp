@@ -48,12 +48,17 @@
 #define SPLINEKIT_TARGET_V3 __attribute__((target(SPLINEKIT_ISA_V3_LIST)))
 #define SPLINEKIT_TARGET_V4 __attribute__((target(SPLINEKIT_ISA_V4_LIST)))
 // On the wrappers: the level, everything inlined, no contraction.
-#if defined(__clang__) || defined(SPLINEKIT_DISPATCH_FMA)
-// Clang: contraction is decided per expression (the kernel files' pragma, below); GCC with
-// SPLINEKIT_DISPATCH_FMA: the translation unit's -ffp-contract (fast by default), so the
-// v3/v4 wrappers fuse multiply-adds as a -march=native build would.
+#if defined(__clang__)
+// (contraction is decided per expression: the kernel files' pragma, below)
 #define SPLINEKIT_KERNEL_V3 __attribute__((target(SPLINEKIT_ISA_V3_LIST), flatten, noinline))
 #define SPLINEKIT_KERNEL_V4 __attribute__((target(SPLINEKIT_ISA_V4_LIST), flatten, noinline))
+#elif defined(SPLINEKIT_DISPATCH_FMA)
+// GCC with SPLINEKIT_DISPATCH_FMA: contraction as a -march=native build does it (the same
+// attribute otherwise, so that only the contraction differs from the default)
+#define SPLINEKIT_KERNEL_V3 \
+  __attribute__((target(SPLINEKIT_ISA_V3_LIST), flatten, noinline, optimize("fp-contract=fast")))
+#define SPLINEKIT_KERNEL_V4 \
+  __attribute__((target(SPLINEKIT_ISA_V4_LIST), flatten, noinline, optimize("fp-contract=fast")))
 #else
 #define SPLINEKIT_KERNEL_V3 \
   __attribute__((target(SPLINEKIT_ISA_V3_LIST), flatten, noinline, optimize("fp-contract=off")))
