@@ -157,22 +157,22 @@ class cubic_lanes {
         break;
     }
 #endif
-    return run_at(ratio0, rn0, last_row);
+    return run_at<isa::baseline>(ratio0, rn0, last_row);
   }
 
  private:
 #if defined(SPLINEKIT_DISPATCH)
   template <class LastRow>
   SPLINEKIT_KERNEL_V3 bool run_v3(const Real& ratio0, const Real* rn0, LastRow& last_row) {
-    return run_at(ratio0, rn0, last_row);
+    return run_at<isa::v3>(ratio0, rn0, last_row);
   }
   template <class LastRow>
   SPLINEKIT_KERNEL_V4 bool run_v4(const Real& ratio0, const Real* rn0, LastRow& last_row) {
-    return run_at(ratio0, rn0, last_row);
+    return run_at<isa::v4>(ratio0, rn0, last_row);
   }
 #endif
-  /// run, compiled for the caller's level.
-  template <class LastRow>
+  /// run, compiled for the caller's level; L selects the transposes' form (transpose).
+  template <isa L, class LastRow>
   bool run_at(const Real& ratio0, const Real* rn0, LastRow& last_row) {
     if (xcopy_) xcopy_->push_back(x_[0]);
     coef_.resize(n_ * seg);  // no fill (uninit_vector): every value is written below
@@ -183,9 +183,9 @@ class cubic_lanes {
       fsR_[q] = tr_;
       for (std::size_t c = 0; c < C; ++c) fsN_[q * C + c] = tn_[c];
       natural(B0);
-      if (!forward_block(q, B0)) return false;
+      if (!forward_block<L>(q, B0)) return false;
       rows_past_block();
-      back_block(q);
+      back_block<L>(q);
       drain(PK_ * seg);  // the previous block's rest, before `pend` takes this one
       hermite(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, true, stream_);
     }
@@ -212,6 +212,8 @@ class cubic_lanes {
   static void splat(const Real& s, V& v) { v = V{s, s, s, s, s, s, s, s}; }
   /// One forward row in every lane (the serial sweep's thomas_row and right-hand sides):
   /// lower lo, upper up, right-hand sides rh; state r (ratio) and rp; failing pivots into bm.
+  /// L: the pivot test's form (pivot_test); the values are the same at every level.
+  template <isa L = isa::baseline>
   static void fwd(const V& lo, const V& up, const V* rh, V& r, V* rp, M& bm) {
     const Real tiny = Real(4) * std::numeric_limits<Real>::epsilon();
     const M absm = ~(M)(-V{});  // all bits but the sign
@@ -221,7 +223,7 @@ class cubic_lanes {
     V piv = diag;
     piv -= lo * r;
     const V scale = (V)((M)diag & absm) + (V)((M)lo & absm) + (V)((M)up & absm);
-    bm |= ~((V)((M)piv & absm) > tiny * scale);
+    pivot_test<L>((V)((M)piv & absm), tiny * scale, bm);
     r = up / piv;
     for (std::size_t c = 0; c < C; ++c) {
       V v = rh[c];
@@ -229,11 +231,37 @@ class cubic_lanes {
       rp[c] = v / piv;
     }
   }
+  /// bm |= ~(a > b), lane by lane. At v3 in double GCC 12 lowers the 8-wide comparison
+  /// element by element (vcomisd and a conditional move per lane, through the stack: the
+  /// hottest code of W3 build at v3); there it runs as two 4-wide comparisons. The same mask.
+  template <isa L>
+  static void pivot_test(const V& a, const V& b, M& bm) {
+    if constexpr (L == isa::v3 && std::is_same_v<Real, double>) {
+      typedef Real H __attribute__((vector_size(4 * sizeof(Real))));
+      const H a0 = __builtin_shufflevector(a, a, 0, 1, 2, 3);
+      const H a1 = __builtin_shufflevector(a, a, 4, 5, 6, 7);
+      const H b0 = __builtin_shufflevector(b, b, 0, 1, 2, 3);
+      const H b1 = __builtin_shufflevector(b, b, 4, 5, 6, 7);
+      const auto m0 = a0 > b0, m1 = a1 > b1;
+      bm |= ~(M)__builtin_shufflevector(m0, m1, 0, 1, 2, 3, 4, 5, 6, 7);
+    } else {
+      bm |= ~(a > b);
+    }
+  }
   /// One back-substitution row: s = nn - rr s.
   static void back(const V& rr, const V& nn, V& s) { s = nn - rr * s; }
 
-  /// 8 x 8 transpose in place: r[i][k] -> r[k][i].
+  /// 8 x 8 transpose in place: r[i][k] -> r[k][i]. Moves only, so every form gives the
+  /// same bits. At v3 in double (two AVX2 registers per vector) GCC 12 lowers the 8-wide
+  /// two-source shuffles below through the stack, element by element (a third of W3 build's
+  /// time at v3 went there): there the transpose runs on the 4-wide halves, four 4 x 4
+  /// transposes of in-register shuffles (transpose_halves).
+  template <isa L>
   static void transpose(V* r) {
+    if constexpr (L == isa::v3 && std::is_same_v<Real, double>) {
+      transpose_halves(r);
+      return;
+    }
     V t[8], u[8];
     for (std::size_t i = 0; i < 8; i += 2) {
       t[i] = __builtin_shufflevector(r[i], r[i + 1], 0, 8, 2, 10, 4, 12, 6, 14);
@@ -250,12 +278,43 @@ class cubic_lanes {
       r[k + 4] = __builtin_shufflevector(u[k], u[k + 4], 4, 5, 6, 7, 12, 13, 14, 15);
     }
   }
+  /// transpose by 4-wide halves (double): row i = (a_i, b_i); the result's row k < 4 is
+  /// (column k of a_0..a_3, of a_4..a_7), row k + 4 likewise of the b halves.
+  static void transpose_halves(V* r) {
+    typedef Real H __attribute__((vector_size(4 * sizeof(Real))));
+    H a[8], b[8];
+    for (std::size_t i = 0; i < 8; ++i) {
+      a[i] = __builtin_shufflevector(r[i], r[i], 0, 1, 2, 3);
+      b[i] = __builtin_shufflevector(r[i], r[i], 4, 5, 6, 7);
+    }
+    // x[0..4) -> y: y[k][i] = x[i][k]
+    auto t4 = [](const H* x, H* y) {
+      const H t0 = __builtin_shufflevector(x[0], x[1], 0, 4, 2, 6);
+      const H t1 = __builtin_shufflevector(x[0], x[1], 1, 5, 3, 7);
+      const H t2 = __builtin_shufflevector(x[2], x[3], 0, 4, 2, 6);
+      const H t3 = __builtin_shufflevector(x[2], x[3], 1, 5, 3, 7);
+      y[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+      y[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+      y[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+      y[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+    };
+    H ta[4], tb[4], tc[4], td[4];
+    t4(a, ta);
+    t4(a + 4, tb);
+    t4(b, tc);
+    t4(b + 4, td);
+    for (std::size_t k = 0; k < 4; ++k) {
+      r[k] = __builtin_shufflevector(ta[k], tb[k], 0, 1, 2, 3, 4, 5, 6, 7);
+      r[k + 4] = __builtin_shufflevector(tc[k], td[k], 0, 1, 2, 3, 4, 5, 6, 7);
+    }
+  }
   /// Lane layout: dst[j][p] = src[p * K + j], j < cnt (rounded up to 8; src has room).
+  template <isa L>
   void to_lanes(const Real* src, V* dst, std::size_t cnt) const {
     for (std::size_t j0 = 0; j0 < cnt; j0 += 8) {
       V r[8];
       for (std::size_t p = 0; p < P; ++p) std::memcpy(&r[p], src + p * K_ + j0, sizeof(V));
-      transpose(r);
+      transpose<L>(r);
       for (std::size_t k = 0; k < 8; ++k) dst[j0 + k] = r[k];
     }
   }
@@ -421,12 +480,13 @@ class cubic_lanes {
   }
   /// Forward steps j0 .. j1 - 1 of every lane from state (r, rp); the warmup's and the
   /// lanes' rows run this same code, so that they round (and contract multiply-adds) alike.
+  template <isa L>
   void forward_steps(std::size_t j0, std::size_t j1, V& r, V* rp, M& bm, block_prefetch& f) {
     for (std::size_t j = j0; j < j1; ++j) {
       prefetch_step(f);
       V rh[C];
       for (std::size_t c = 0; c < C; ++c) rh[c] = LB_[c * Jp_ + j];
-      fwd(LH_[j + 1], LH_[j], rh, r, rp, bm);
+      fwd<L>(LH_[j + 1], LH_[j], rh, r, rp, bm);
       LR_[j + 1] = r;
       for (std::size_t c = 0; c < C; ++c) LN_[c * (J_ + 1) + j + 1] = rp[c];
     }
@@ -435,18 +495,19 @@ class cubic_lanes {
   /// The forward chains of block q (first row B0) in the lanes, each verified against the
   /// true state (tr, tn) and recomputed when it differs; leaves the state after the block in
   /// (tr, tn). False when a pivot fails.
+  template <isa L>
   [[nodiscard]] bool forward_block(std::size_t q, std::size_t B0) {
     // Lane layout: lane p's step j is row B0 + p K - W + j (natural index p K + j + 1).
-    to_lanes(hN_, LH_, J_ + 1);
-    for (std::size_t c = 0; c < C; ++c) to_lanes(rhN_ + c * Lp_ + 1, LB_ + c * Jp_, J_);
+    to_lanes<L>(hN_, LH_, J_ + 1);
+    for (std::size_t c = 0; c < C; ++c) to_lanes<L>(rhN_ + c * Lp_ + 1, LB_ + c * Jp_, J_);
     V r{}, rp[C]{};
     M bm{};
     LR_[0] = r;
     for (std::size_t c = 0; c < C; ++c) LN_[c * (J_ + 1)] = rp[c];
     block_prefetch f = prefetch_plan(B0);
-    forward_steps(0, W_, r, rp, bm, f);
+    forward_steps<L>(0, W_, r, rp, bm, f);
     bm = M{};  // the warmup's pivots do not count
-    forward_steps(W_, J_, r, rp, bm, f);
+    forward_steps<L>(W_, J_, r, rp, bm, f);
     // Verify lane by lane against the true state; recompute a lane that differs.
     for (std::size_t p = 0; p < P; ++p) {
       bool match = !(q == 0 && p == 0 && W_ > 0) && same_bits(Real(LR_[W_][p]), tr_);
@@ -489,6 +550,7 @@ class cubic_lanes {
   /// each lane's start checked against the next lane's first value (recomputed when it
   /// differs); the block's slopes into sN (natural order), its guess at its end into gq, its
   /// first slope into vq.
+  template <isa L>
   void back_block(std::size_t q) {
     V s[C]{}, g[C]{};
     for (std::size_t t = WB_; t-- > 0;) {
@@ -536,7 +598,7 @@ class cubic_lanes {
       for (std::size_t u0 = 0; u0 < K_; u0 += 8) {
         V r[8];
         for (std::size_t k = 0; k < 8; ++k) r[k] = LS_[c * K_ + u0 + k];
-        transpose(r);
+        transpose<L>(r);
         for (std::size_t p = 0; p < P; ++p) std::memcpy(sc + p * K_ + u0, &r[p], sizeof(V));
       }
       sc[PK_] = g[c][P - 1];
