@@ -13,7 +13,8 @@ namespace splinekit {
 /// `baseline`: x86-64 (SSE2), the portable code, also every non-x86 build (ARM, MSVC);
 /// `v3`: x86-64-v3 (AVX2, FMA, BMI2); `v4`: x86-64-v4 (AVX-512 F, BW, CD, DQ, VL).
 /// Every level gives the same bits: the dispatched kernels do not contract multiply-adds
-/// (docs/dispatch.md), so a result does not depend on the CPU it was computed on.
+/// (docs/dispatch.md), so a result does not depend on the CPU it was computed on — unless the
+/// program defines SPLINEKIT_DISPATCH_FMA (dispatch_fma()).
 enum class isa { baseline = 0, v3 = 1, v4 = 2 };
 
 }  // namespace splinekit
