@@ -13,7 +13,8 @@ namespace splinekit {
 /// `baseline`: x86-64 (SSE2), the portable code, also every non-x86 build (ARM, MSVC);
 /// `v3`: x86-64-v3 (AVX2, FMA, BMI2); `v4`: x86-64-v4 (AVX-512 F, BW, CD, DQ, VL).
 /// Every level gives the same bits: the dispatched kernels do not contract multiply-adds
-/// (docs/dispatch.md), so a result does not depend on the CPU it was computed on.
+/// (docs/dispatch.md), so a result does not depend on the CPU it was computed on — unless the
+/// program defines SPLINEKIT_DISPATCH_FMA (dispatch_fma()).
 enum class isa { baseline = 0, v3 = 1, v4 = 2 };
 
 }  // namespace splinekit
@@ -41,6 +42,18 @@ namespace splinekit {
 /// @throws splinekit::invalid_input  when !isa_supported(level); the message names the
 ///         level and the highest one available
 inline isa set_isa(isa level) { return detail::set_isa(level); }
+
+/// True in a build that defined SPLINEKIT_DISPATCH_FMA (for every translation unit) and
+/// dispatches: the v3 and v4 kernels then fuse multiply-adds, and their results differ from
+/// the baseline's by rounding, within the bounds of docs/dispatch.md ("FMA"). False by
+/// default: every level gives the baseline's bits.
+[[nodiscard]] constexpr bool dispatch_fma() noexcept {
+#if defined(SPLINEKIT_FMA_ACTIVE)
+  return true;
+#else
+  return false;
+#endif
+}
 
 /// "baseline", "v3" or "v4".
 [[nodiscard]] constexpr std::string_view isa_name(isa level) noexcept {
