@@ -70,6 +70,9 @@ list(APPEND splinekit_cli_sources cmd_surface_normal.cpp cmd_surface_curvature.c
      cmd_surface_insert_knot.cpp cmd_surface_elevate.cpp cmd_surface_iso.cpp cmd_surface_split.cpp)
 list(APPEND splinekit_cli_sources cmd_surface_primitive.cpp cmd_surface_tessellate.cpp
      cmd_surface_plot.cpp cmd_surface_closest.cpp)
+# surfaces from curves and intersections (issue 16's leftovers)
+list(APPEND splinekit_cli_sources cmd_surface_intersect.cpp cmd_surface_revolve.cpp
+     cmd_surface_extrude.cpp cmd_surface_loft.cpp cmd_surface_ruled.cpp)
 add_executable(splinekit_cli ${splinekit_cli_sources})
 set_target_properties(splinekit_cli PROPERTIES OUTPUT_NAME splinekit)
 target_link_libraries(splinekit_cli PRIVATE splinekit_cli_io CLI11::CLI11)

@@ -177,4 +177,53 @@ template <class Real>
   return out;
 }
 
+/// The options solve and extrema share: the document, the range, --component, --format, -o.
+struct parameter_command_options {
+  std::string spline;
+  std::optional<double> from, to;
+  std::optional<int> component;
+  output_format format = output_format::text;
+  std::string output;
+};
+
+/// Adds the subcommand `name` with the document, --from/--to, --component (`component_help`),
+/// --format and -o.
+inline CLI::App* add_parameter_command(CLI::App& app, const std::string& name,
+                                       const std::string& description, parameter_command_options& o,
+                                       const std::string& component_help) {
+  auto* sub = app.add_subcommand(name, description);
+  sub->add_option("spline", o.spline, "spline document (JSON; - for stdin)")
+      ->required()
+      ->type_name("SPLINE.json");
+  add_range_options(sub, o.from, o.to);
+  sub->add_option("--component", o.component, component_help)->type_name("J");
+  add_format_option(sub, o.format);
+  add_output_option(sub, o.output);
+  return sub;
+}
+
+/// Writes the result of solve or extrema in the chosen --format: the JSON object, the csv
+/// table ("kind,..." rows) or the text lines (stdout or -o).
+inline void write_parameter_result(const parameter_command_options& o, const json_t& json,
+                                   const std::string& csv, const std::string& text) {
+  write_output(o.output, o.format == output_format::json  ? dump_json(json)
+                         : o.format == output_format::csv ? csv
+                                                          : text);
+}
+
+/// What solve and extrema read: the document, the range [a, b] and the coordinate.
+struct parameter_command_input {
+  document doc;
+  double a, b;
+  std::optional<std::size_t> component;
+};
+[[nodiscard]] inline parameter_command_input read_parameter_input(
+    const parameter_command_options& o, const char* command, bool periodic = false) {
+  document doc = load_document(o.spline);
+  const auto range =
+      calculus_range(doc, o.spline == "-" ? "<stdin>" : o.spline, o.from, o.to, periodic);
+  const auto c = component_of(doc, o.component, command);
+  return {std::move(doc), range.first, range.second, c};
+}
+
 }  // namespace splinekit::cli

@@ -2,10 +2,7 @@
 // splinekit plot: an SVG picture of a spline document (a PNG through rsvg-convert).
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <variant>
@@ -26,19 +23,10 @@ struct plot_cmd_options {
   int width = 720, height = 540;
 };
 
-bool ends_with(const std::string& s, const std::string& e) {
-  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
-}
-
 void run(const plot_cmd_options& o) {
   if (o.width < 100 || o.height < 100 || o.width > 10000 || o.height > 10000)
     throw usage_error("--width and --height must lie in 100..10000");
-  const bool png = ends_with(o.output, ".png");
-  if (png && std::system("command -v rsvg-convert >/dev/null 2>&1") != 0)
-    throw usage_error(
-        fmt::format("{}: PNG output needs rsvg-convert, which is not installed; "
-                    "write an .svg file instead",
-                    o.output));
+  const bool png = png_output(o.output);
   const document doc = load_document(o.spline);
   if (o.basis && std::holds_alternative<ppoly<double>>(doc.shape))
     throw usage_error(
@@ -55,21 +43,7 @@ void run(const plot_cmd_options& o) {
   po.height = o.height + (o.basis ? 200 : 0);
   po.basis = o.basis;
   plot_layer layer{doc.shape, "", !o.no_polygon, !o.no_hull, !o.no_knots};
-  const std::string svg = plot_svg({layer}, po);
-  if (!png) {
-    write_output(o.output, svg);
-    return;
-  }
-  const std::string tmp_svg = fmt::format("{}.tmp-{}.svg", o.output, static_cast<long>(getpid()));
-  const std::string tmp_png = fmt::format("{}.tmp-{}.png", o.output, static_cast<long>(getpid()));
-  write_output(tmp_svg, svg);
-  const std::string cmd = fmt::format("rsvg-convert -o '{}' '{}' 2>/dev/null", tmp_png, tmp_svg);
-  const int rc = std::system(cmd.c_str());
-  std::remove(tmp_svg.c_str());
-  if (rc != 0 || std::rename(tmp_png.c_str(), o.output.c_str()) != 0) {
-    std::remove(tmp_png.c_str());
-    throw data_error(fmt::format("{}: rsvg-convert could not write the PNG", o.output));
-  }
+  write_picture(o.output, plot_svg({layer}, po), png);
 }
 
 }  // namespace

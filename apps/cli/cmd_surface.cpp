@@ -6,6 +6,7 @@
 
 #include <string_view>
 
+#include "cad_common.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "surface_commands.hpp"
@@ -63,6 +64,37 @@ std::vector<std::array<double, 2>> parse_parameter_pairs(const std::string& text
   return out;
 }
 
+std::array<double, 3> parse_vec3(const std::string& text, const std::string& option,
+                                 std::array<double, 3> def) {
+  if (text.empty()) return def;
+  const auto v = parse_option_list<double>(text, option);
+  if (v.size() != 3)
+    throw usage_error(fmt::format("{} '{}': expected X,Y,Z (3 numbers)", option, text));
+  return {v[0], v[1], v[2]};
+}
+
+std::array<std::array<double, 3>, 2> parse_point_direction(const std::string& text,
+                                                           const std::string& option) {
+  const auto parts = split(text, ';');
+  if (parts.size() != 2)
+    throw usage_error(
+        fmt::format("{} '{}': expected \"px,py,pz;dx,dy,dz\" (a point and a "
+                    "direction)",
+                    option, text));
+  return {parse_vec3(std::string(parts[0]), option + " point"),
+          parse_vec3(std::string(parts[1]), option + " direction")};
+}
+
+nurbs<double> load_nurbs_curve(const std::string& path) {
+  return as_nurbs(load_document(path).shape);
+}
+
+void write_surface_output(const std::string& output, const surface& s, const std::string& what) {
+  json_t meta;
+  meta["construction"] = what;
+  write_output(output, dump_json(surface_document_json(s, meta)));
+}
+
 std::array<interval<double>, 2> surface_domain(const surface& s) {
   return std::visit(
       [](const auto& f) {
@@ -86,6 +118,22 @@ CLI::App* add_pairs_command(CLI::App& group, const std::string& name,
   return sub;
 }
 
+pairs_input read_pairs_input(const pairs_command_options& o) {
+  auto uv = parse_parameter_pairs(o.at, "--at");
+  return {std::move(uv), load_surface_document(o.document)};
+}
+
+std::string pairs_output(const std::vector<std::array<double, 2>>& uv,
+                         const std::vector<std::vector<double>>& rows, output_format f,
+                         const std::string& json_key, const std::string& csv_header) {
+  if (f != output_format::json) return pairs_table(uv, rows, f, csv_header);
+  json_t a = json_t::array();
+  for (const auto& r : rows) a.push_back(json_numbers(r));
+  json_t j;
+  j[json_key] = std::move(a);
+  return dump_json(j);
+}
+
 std::string pairs_table(const std::vector<std::array<double, 2>>& uv,
                         const std::vector<std::vector<double>>& rows, output_format f,
                         const std::string& csv_header) {
@@ -98,6 +146,34 @@ std::string pairs_table(const std::vector<std::array<double, 2>>& uv,
     out += "\n";
   }
   return out;
+}
+
+void add_grid_options(CLI::App* sub, grid_command_options& o,
+                      const std::string& parameterization_help) {
+  sub->add_option("grid", o.grid,
+                  "GRID.json: {\"points\": [[[x, y, z], ...], ...]} (rows along u), or with "
+                  "--function {\"x\": [...], \"y\": [...], \"z\": [[...], ...]} (default stdin)")
+      ->type_name("GRID.json");
+  sub->add_option("--degree,-p", o.degree, "degrees along u and v (default 3,3)")->type_name("P,Q");
+  sub->add_flag("--function", o.function, "the input is z[i][j] at (x[i], y[j])");
+  sub->add_option("--parameterization", o.parameterization, parameterization_help)
+      ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));
+  add_document_format_option(sub);
+  add_output_option(sub, o.output);
+}
+
+parameterization grid_parameterization(const grid_command_options& o, json_t& meta) {
+  if (o.function) {
+    if (!o.parameterization.empty())
+      throw usage_error(
+          "--parameterization sets grid parameters; with --function they are x and y");
+    return parameterization::uniform;  // unused: x and y are the parameters
+  }
+  const std::string k = o.parameterization.empty() ? "chord" : o.parameterization;
+  meta["parameterization"] = k;
+  return k == "uniform" ? parameterization::uniform
+         : k == "chord" ? parameterization::chord_length
+                        : parameterization::centripetal;
 }
 
 void add_direction_option(CLI::App* sub, char& direction) {
@@ -129,6 +205,11 @@ void register_surface_command(CLI::App& app) {
   register_surface_tessellate_command(*sub);
   register_surface_plot_command(*sub);
   register_surface_closest_command(*sub);
+  register_surface_intersect_command(*sub);
+  register_surface_revolve_command(*sub);
+  register_surface_extrude_command(*sub);
+  register_surface_loft_command(*sub);
+  register_surface_ruled_command(*sub);
 }
 
 }  // namespace splinekit::cli

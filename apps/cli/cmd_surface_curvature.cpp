@@ -16,8 +16,7 @@ json_t vec_json(const std::array<double, 3>& a) {
 }
 
 void run(const pairs_command_options& o) {
-  const auto uv = parse_parameter_pairs(o.at, "--at");
-  const surface_document doc = load_surface_document(o.document);
+  const auto [uv, doc] = read_pairs_input(o);
   std::vector<surface_curvature<double>> cs;
   for_each_pair(doc.shape, uv, [&](const auto& s, double u, double v) {
     cs.push_back(s.curvature(u, v, o.policy));

@@ -17,13 +17,8 @@ namespace splinekit::cli {
 
 namespace {
 
-struct surface_fit_options {
-  std::string grid = "-";
-  std::string degree = "3,3";
+struct surface_fit_options : grid_command_options {
   std::string control_points;
-  bool function = false;
-  std::string parameterization;
-  std::string output;
 };
 
 void require_increasing(const std::vector<double>& x, const char* name) {
@@ -44,10 +39,8 @@ void run(const surface_fit_options& o) {
   const input in = read_input(o.grid);
   point_grid g;
   std::vector<double> u, v;
+  const auto kind = grid_parameterization(o, meta);
   if (o.function) {
-    if (!o.parameterization.empty())
-      throw usage_error(
-          "--parameterization sets grid parameters; with --function they are x and y");
     const auto f = read_function_grid(in);
     require_increasing(f.x, "x");
     require_increasing(f.y, "y");
@@ -61,15 +54,10 @@ void run(const surface_fit_options& o) {
     v = f.y;
     meta["function"] = true;
   } else {
-    const std::string k = o.parameterization.empty() ? "chord" : o.parameterization;
-    const auto kind = k == "uniform" ? parameterization::uniform
-                      : k == "chord" ? parameterization::chord_length
-                                     : parameterization::centripetal;
     g = read_point_grid(in);
     auto uv = surface_parameters<double>(g.points, g.rows, g.cols, g.dim, kind);
     u = std::move(uv.u);
     v = std::move(uv.v);
-    meta["parameterization"] = k;
   }
   const std::span<const double> su(u), sv(v);
   const auto s = fit_surface<double>(g.points, g.rows, g.cols, g.dim, su, sv,
@@ -96,21 +84,10 @@ void register_surface_fit_command(CLI::App& group) {
   auto o = std::make_shared<surface_fit_options>();
   auto* sub = group.add_subcommand(
       "fit", "the least-squares B-spline surface with N x M control points near a grid");
-  sub->add_option("grid", o->grid,
-                  "GRID.json: {\"points\": [[[x, y, z], ...], ...]} (rows along u), or with "
-                  "--function {\"x\": [...], \"y\": [...], \"z\": [[...], ...]} (default stdin)")
-      ->type_name("GRID.json");
-  sub->add_option("--degree,-p", o->degree, "degrees along u and v (default 3,3)")
-      ->type_name("P,Q");
+  add_grid_options(sub, *o, "grid parameters: uniform, chord (default) or centripetal");
   sub->add_option("--control-points,-n", o->control_points, "control points along u and v")
       ->required()
       ->type_name("N,M");
-  sub->add_flag("--function", o->function, "the input is z[i][j] at (x[i], y[j])");
-  sub->add_option("--parameterization", o->parameterization,
-                  "grid parameters: uniform, chord (default) or centripetal")
-      ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));
-  add_document_format_option(sub);
-  add_output_option(sub, o->output);
   sub->callback([o] { run(*o); });
 }
 

@@ -17,13 +17,8 @@ namespace splinekit::cli {
 
 namespace {
 
-struct surface_interpolate_options {
-  std::string grid = "-";
-  std::string degree = "3,3";
-  bool function = false;
-  std::string parameterization;
+struct surface_interpolate_options : grid_command_options {
   std::string bc;
-  std::string output;
 };
 
 grid_end end_of(const std::string& name) {
@@ -40,10 +35,8 @@ void run(const surface_interpolate_options& o) {
   meta["method"] = "interpolate";
   meta["degree"] = {deg[0], deg[1]};
   const input in = read_input(o.grid);
+  const auto kind = grid_parameterization(o, meta);
   if (o.function) {
-    if (!o.parameterization.empty())
-      throw usage_error(
-          "--parameterization sets grid parameters; with --function they are x and y");
     std::vector<std::string> names;
     const std::string bc =
         o.bc.empty() ? std::string("not-a-knot") : o.bc;  // outlives split's views
@@ -62,12 +55,7 @@ void run(const surface_interpolate_options& o) {
     return;
   }
   if (!o.bc.empty()) throw usage_error("--bc applies to gridded functions (--function)");
-  const std::string k = o.parameterization.empty() ? "chord" : o.parameterization;
-  const auto kind = k == "uniform" ? parameterization::uniform
-                    : k == "chord" ? parameterization::chord_length
-                                   : parameterization::centripetal;
   const auto g = read_point_grid(in);
-  meta["parameterization"] = k;
   const auto s = interpolate_surface<double>(g.points, g.rows, g.cols, g.dim, deg[0], deg[1], kind);
   write_output(o.output, dump_json(surface_document_json(s, meta)));
 }
@@ -78,23 +66,13 @@ void register_surface_interpolate_command(CLI::App& group) {
   auto o = std::make_shared<surface_interpolate_options>();
   auto* sub = group.add_subcommand(
       "interpolate", "the B-spline surface through a grid of points (or gridded z(x, y))");
-  sub->add_option("grid", o->grid,
-                  "GRID.json: {\"points\": [[[x, y, z], ...], ...]} (rows along u), or with "
-                  "--function {\"x\": [...], \"y\": [...], \"z\": [[...], ...]} (default stdin)")
-      ->type_name("GRID.json");
-  sub->add_option("--degree,-p", o->degree, "degrees along u and v (default 3,3)")
-      ->type_name("P,Q");
-  sub->add_flag("--function", o->function, "the input is z[i][j] at (x[i], y[j])");
-  sub->add_option("--parameterization", o->parameterization,
-                  "grid parameters: uniform, chord (default) or centripetal, averaged over "
-                  "the grid's lines")
-      ->check(CLI::IsMember({"uniform", "chord", "centripetal"}));
+  add_grid_options(sub, *o,
+                   "grid parameters: uniform, chord (default) or centripetal, averaged over the "
+                   "grid's lines");
   sub->add_option("--bc", o->bc,
                   "--function: end conditions per axis, X[,Y]: not-a-knot (default), natural "
                   "(degree 3), periodic")
       ->type_name("X,Y");
-  add_document_format_option(sub);
-  add_output_option(sub, o->output);
   sub->callback([o] { run(*o); });
 }
 

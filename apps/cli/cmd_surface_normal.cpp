@@ -12,24 +12,13 @@ namespace splinekit::cli {
 namespace {
 
 void run(const pairs_command_options& o) {
-  const auto uv = parse_parameter_pairs(o.at, "--at");
-  const surface_document doc = load_surface_document(o.document);
+  const auto [uv, doc] = read_pairs_input(o);
   std::vector<std::vector<double>> normals;
   for_each_pair(doc.shape, uv, [&](const auto& s, double u, double v) {
     const auto n = s.normal(u, v, o.policy);
     normals.emplace_back(n.begin(), n.end());
   });
-  std::string out;
-  if (o.format == output_format::json) {
-    json_t a = json_t::array();
-    for (const auto& n : normals) a.push_back(json_numbers(n));
-    json_t j;
-    j["normals"] = std::move(a);
-    out = dump_json(j);
-  } else {
-    out = pairs_table(uv, normals, o.format, "u,v,nx,ny,nz");
-  }
-  write_output(o.output, out);
+  write_output(o.output, pairs_output(uv, normals, o.format, "normals", "u,v,nx,ny,nz"));
 }
 
 }  // namespace

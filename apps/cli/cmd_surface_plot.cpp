@@ -5,19 +5,17 @@
 // nudged towards the viewer so that they sit on their face). PNG through rsvg-convert.
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <splinekit/surface_mesh.hpp>
 
 #include "common.hpp"
+#include "plot.hpp"
 #include "surface_commands.hpp"
 
 namespace splinekit::cli {
@@ -177,28 +175,9 @@ void run(const surface_plot_options& o) {
     throw usage_error(fmt::format("--iso {}: must lie in 0..200", o.iso));
   if (o.tolerance && !(*o.tolerance > 0))
     throw usage_error(fmt::format("--tolerance {}: must be positive", *o.tolerance));
-  const bool png = o.output.size() > 4 && o.output.compare(o.output.size() - 4, 4, ".png") == 0;
-  if (png && std::system("command -v rsvg-convert >/dev/null 2>&1") != 0)
-    throw usage_error(fmt::format(
-        "{}: PNG output needs rsvg-convert, which is not installed; write an .svg file instead",
-        o.output));
+  const bool png = png_output(o.output);
   const surface_document doc = load_surface_document(o.document);
-  const std::string svg = picture(doc.shape, o);
-  if (!png) {
-    write_output(o.output, svg);
-    return;
-  }
-  // As `splinekit plot`: an SVG beside the target, converted, renamed into place.
-  const std::string tmp_svg = fmt::format("{}.tmp-{}.svg", o.output, static_cast<long>(getpid()));
-  const std::string tmp_png = fmt::format("{}.tmp-{}.png", o.output, static_cast<long>(getpid()));
-  write_output(tmp_svg, svg);
-  const int rc =
-      std::system(fmt::format("rsvg-convert -o '{}' '{}' 2>/dev/null", tmp_png, tmp_svg).c_str());
-  std::remove(tmp_svg.c_str());
-  if (rc != 0 || std::rename(tmp_png.c_str(), o.output.c_str()) != 0) {
-    std::remove(tmp_png.c_str());
-    throw data_error(fmt::format("{}: rsvg-convert could not write the PNG", o.output));
-  }
+  write_picture(o.output, picture(doc.shape, o), png);
 }
 
 }  // namespace

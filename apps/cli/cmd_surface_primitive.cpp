@@ -24,15 +24,6 @@ struct surface_primitive_options {
   std::string output;
 };
 
-std::array<double, 3> parse_vec3(const std::string& text, const std::string& option,
-                                 std::array<double, 3> def) {
-  if (text.empty()) return def;
-  const auto v = parse_option_list<double>(text, option);
-  if (v.size() != 3)
-    throw usage_error(fmt::format("{} '{}': expected X,Y,Z (3 numbers)", option, text));
-  return {v[0], v[1], v[2]};
-}
-
 void run(const surface_primitive_options& o) {
   const std::string& k = o.kind;
   // Options a primitive does not take are usage errors, so a typo cannot go unnoticed.

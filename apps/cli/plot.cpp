@@ -2,10 +2,13 @@
 #include "plot.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <splinekit/basis.hpp>
 
 #include "common.hpp"
@@ -501,6 +504,32 @@ std::string plot_basis_svg(const std::vector<double>& knots, int degree, int hig
   const frame f{60, width - 20.0, 60, height - 40.0, {}};
   draw_basis(out, f, knots, degree, highlight, {}, knots.front(), knots.back(), true);
   return out.str();
+}
+
+bool png_output(const std::string& output) {
+  const bool png = output.size() >= 4 && output.compare(output.size() - 4, 4, ".png") == 0;
+  if (png && std::system("command -v rsvg-convert >/dev/null 2>&1") != 0)
+    throw usage_error(fmt::format(
+        "{}: PNG output needs rsvg-convert, which is not installed; write an .svg file instead",
+        output));
+  return png;
+}
+
+void write_picture(const std::string& output, const std::string& svg, bool png) {
+  if (!png) {
+    write_output(output, svg);
+    return;
+  }
+  const std::string tmp_svg = fmt::format("{}.tmp-{}.svg", output, static_cast<long>(getpid()));
+  const std::string tmp_png = fmt::format("{}.tmp-{}.png", output, static_cast<long>(getpid()));
+  write_output(tmp_svg, svg);
+  const int rc =
+      std::system(fmt::format("rsvg-convert -o '{}' '{}' 2>/dev/null", tmp_png, tmp_svg).c_str());
+  std::remove(tmp_svg.c_str());
+  if (rc != 0 || std::rename(tmp_png.c_str(), output.c_str()) != 0) {
+    std::remove(tmp_png.c_str());
+    throw data_error(fmt::format("{}: rsvg-convert could not write the PNG", output));
+  }
 }
 
 }  // namespace splinekit::cli

@@ -37,4 +37,14 @@ struct plot_options {
 [[nodiscard]] std::string plot_basis_svg(const std::vector<double>& knots, int degree,
                                          int highlight, const std::string& title);
 
+/// True when `output` names a PNG file (ends in ".png"): a picture then goes through
+/// rsvg-convert, which is checked for first, before any work.
+/// @throws usage_error  a .png output without rsvg-convert installed.
+[[nodiscard]] bool png_output(const std::string& output);
+
+/// Writes a picture: the SVG text to `output` (stdout for ""), or for `png` an SVG beside the
+/// target converted by rsvg-convert and renamed into place (nothing left on failure).
+/// @throws data_error  rsvg-convert failed.
+void write_picture(const std::string& output, const std::string& svg, bool png);
+
 }  // namespace splinekit::cli

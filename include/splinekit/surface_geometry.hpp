@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Geometry on bspline_surface / nurbs_surface: the global closest point, surface-line
-// intersection points and surface-plane intersection curves (polylines on the surface).
-// Algorithms in detail/surface_geometry.hpp.
+// intersection points and surface-plane intersection curves (polylines on the surface, or
+// cubic B-splines fitted through them within a tolerance). Algorithms in
+// detail/surface_geometry.hpp.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <span>
+#include <splinekit/bspline.hpp>
 #include <splinekit/surface_mesh.hpp>
 #include <vector>
 
@@ -64,6 +68,35 @@ template <surface_form Surface, std::floating_point Real>
                                                                   const std::array<Real, 3>& normal,
                                                                   Real tolerance);
 
+/// An intersection curve as a cubic B-spline (3-D, chord-length parameter on [0, 1]) fitted
+/// through a finely traced polyline, with the error it reached and the trace itself.
+template <std::floating_point Real>
+struct surface_intersection_curve {
+  bspline<Real> curve;
+  Real max_error = 0;            ///< max over the trace's vertices P_i of |P_i - curve(u_i)|
+  bool closed = false;           ///< the curve returns to its start: curve(0) == curve(1) exactly
+  surface_polyline<Real> trace;  ///< the polyline the curve was fitted through
+};
+
+/// The curves where the plane n.(x - q) = 0 cuts the 3-D surface s, as cubic B-splines within
+/// `tolerance` (the style of OpenCASCADE's GeomAPI_PointsToBSpline with Tol3D): each polyline
+/// of intersect_plane traced at tolerance / 4 (or 1e-4 of the surface's size if coarser),
+/// densified along the curve until every chord's sagitta is below tolerance / 8 (each new
+/// vertex on the surface and the plane to rounding, as the contour's), then fitted by the
+/// automatic-knot tolerance fit (fit_auto.hpp's tolerance_fit, chord-length parameters, at most 1/2
+/// the tolerance) and refitted on the same knots with both ends pinned to the trace's ends (so
+/// closed curves close exactly); the target halves until the pinned fit is within `tolerance` at
+/// every vertex. The fit is an affine combination of the vertices, so the curve stays in the plane
+/// to rounding. A trace of 2 or 3 vertices gets degree 1 or 2. max_error is measured at the
+/// vertices; between them the trace is dense enough (sagittas below tolerance / 8) that the curve
+/// stays within about `tolerance` of the true intersection (tests: densely on a sphere's circles).
+/// A loop smaller than the coarse tessellation's cells can be missed, as by intersect_plane.
+/// @throws invalid_input  as intersect_plane.
+template <surface_form Surface, std::floating_point Real>
+[[nodiscard]] std::vector<surface_intersection_curve<Real>> intersect_plane_curves(
+    const Surface& s, const std::array<Real, 3>& point, const std::array<Real, 3>& normal,
+    Real tolerance);
+
 }  // namespace splinekit
 
 #include <splinekit/detail/surface_geometry.hpp>
@@ -84,5 +117,21 @@ std::vector<surface_polyline<Real>> intersect_plane(const Surface& s,
                                                     const std::array<Real, 3>& normal,
                                                     Real tolerance) {
   return detail::intersect_plane_impl(s, point, normal, tolerance);
+}
+template <surface_form Surface, std::floating_point Real>
+std::vector<surface_intersection_curve<Real>> intersect_plane_curves(
+    const Surface& s, const std::array<Real, 3>& point, const std::array<Real, 3>& normal,
+    Real tolerance) {
+  if (!(tolerance > 0) || !std::isfinite(tolerance))
+    throw invalid_input(detail::cat("tolerance = ", tolerance, " must be positive and finite"));
+  std::vector<surface_intersection_curve<Real>> out;
+  // The contour at a quarter of the tolerance, but no finer than 1e-4 of the surface's size
+  // (a finer tessellation grows as 1 / tolerance); the trace is then densified along the
+  // curve itself to chords with sagitta below tolerance / 8.
+  const auto [size, mag] = detail::surface_size<Surface, Real>(s);
+  const Real coarse = std::max(tolerance / 4, Real(1e-4) * size);
+  for (auto& pl : detail::densified_plane_trace(s, point, normal, coarse, tolerance / 8))
+    out.push_back(detail::fit_intersection_curve(std::move(pl), tolerance));
+  return out;
 }
 }  // namespace splinekit

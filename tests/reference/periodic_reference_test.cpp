@@ -15,24 +15,10 @@
 
 namespace {
 
-using table = std::map<std::string, std::vector<double>>;
+using splinekit_test::max_abs;
+using splinekit_test::table;
 
-std::vector<table> load_cases() {
-  std::vector<table> cases;
-  for (auto& [tag, v] : splinekit_test::read_reference("periodic_scipy.txt")) {
-    if (tag == "case")
-      cases.emplace_back();
-    else
-      cases.back()[tag] = std::move(v);
-  }
-  return cases;
-}
-
-double max_abs(const std::vector<double>& v) {
-  double m = 0;
-  for (double a : v) m = std::max(m, std::abs(a));
-  return m;
-}
+std::vector<table> load_cases() { return splinekit_test::read_cases("periodic_scipy.txt"); }
 
 // Values and derivatives 1, 2 at the case's parameters (inside and up to two periods outside
 // the domain, boundary::periodic) against the reference, relative to the largest reference

@@ -2,6 +2,7 @@
 #include "reference_data.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -41,6 +42,25 @@ records read_records(const std::filesystem::path& file) {
     out[r.tag] = std::vector<double>(r.values.begin() + 1, r.values.end());
   }
   return out;
+}
+
+std::vector<table> read_cases(const std::filesystem::path& file) {
+  std::vector<table> cases;
+  for (auto& [tag, v] : read_reference(file)) {
+    if (tag == "case")
+      cases.emplace_back();
+    else if (cases.empty())
+      throw std::runtime_error(file.string() + ": record '" + tag + "' before the first case");
+    else
+      cases.back()[tag] = std::move(v);
+  }
+  return cases;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double a : v) m = std::max(m, std::abs(a));
+  return m;
 }
 
 std::vector<std::string> files_with_prefix(const std::string& prefix) {

@@ -26,6 +26,15 @@ std::vector<reference_line> read_reference(const std::filesystem::path& file);
 using records = std::map<std::string, std::vector<double>>;
 records read_records(const std::filesystem::path& file);
 
+// Files of cases: a line "case" starts one, the lines after it up to the next are its
+// tag -> values (generate_grid.py, generate_periodic.py). Lines before the first case are an
+// error (std::runtime_error naming the file and the tag).
+using table = std::map<std::string, std::vector<double>>;
+std::vector<table> read_cases(const std::filesystem::path& file);
+
+// The largest |v_i| (0 for an empty v): the scale reference tolerances are relative to.
+double max_abs(const std::vector<double>& v);
+
 // The files of tests/reference/data whose names start with `prefix`, sorted, as full paths.
 std::vector<std::string> files_with_prefix(const std::string& prefix);
 

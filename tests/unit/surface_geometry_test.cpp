@@ -2,7 +2,8 @@
 // surface_geometry.hpp: the closest point against the sphere's closed form and against
 // brute-force dense sampling of random surfaces; line intersections against the sphere's
 // quadratic and against brute-force sign changes; plane intersections against the circles
-// a plane cuts from a sphere and a cylinder.
+// a plane cuts from a sphere and a cylinder; the fitted plane intersection curves densely
+// against the sphere's circles and, on random surfaces, against the plane and closest_point.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -146,6 +147,97 @@ TEST(SurfaceGeometry, PlaneThroughTheCylinderAxisCutsTwoLines) {
   }
 }
 
+// The distance of p from the circle of radius r about q in the plane with unit normal n.
+double circle_distance(const v3& p, const v3& q, const v3& n, double r) {
+  const double along = (p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1] + (p[2] - q[2]) * n[2];
+  const v3 in{p[0] - q[0] - along * n[0], p[1] - q[1] - along * n[1], p[2] - q[2] - along * n[2]};
+  return std::hypot(along, std::hypot(in[0], in[1], in[2]) - r);
+}
+
+TEST(SurfaceGeometry, FittedPlaneCurvesOfTheSphereAreItsCircles) {
+  // Spheres at the origin, at a 1e6 offset, small (1e-4) and large (1e4), tolerances scaled.
+  struct sphere_case {
+    v3 c;
+    double R, T;
+  };
+  for (const auto& [c, R, T] :
+       {sphere_case{{0, 0, 0}, 1, 1e-4}, sphere_case{{0, 0, 0}, 1, 1e-7},
+        sphere_case{{-3, 1e6, 2}, 2, 1e-5}, sphere_case{{1e-4, 0, 0}, 1e-4, 1e-9},
+        sphere_case{{0, 5e4, 0}, 1e4, 1}}) {
+    const auto s = sk::sphere_surface<double>(R, {c, {0.1, 0.3, 1}});
+    for (const double h : {-0.75, 0.0, 0.3, 0.95}) {
+      const v3 n0{0.2, -0.5, 1};
+      const double nn = std::hypot(n0[0], n0[1], n0[2]);
+      const v3 n{n0[0] / nn, n0[1] / nn, n0[2] / nn};
+      const v3 q{c[0] + h * R * n[0], c[1] + h * R * n[1], c[2] + h * R * n[2]};
+      const auto curves = sk::intersect_plane_curves(s, q, n0, T);
+      ASSERT_EQ(curves.size(), 1u) << R << " " << h;
+      const auto& k = curves[0];
+      EXPECT_TRUE(k.closed);
+      EXPECT_LE(k.max_error, T);
+      EXPECT_EQ(k.curve.degree(), 3);
+      // A fit, not an interpolation: far fewer control points than traced vertices.
+      EXPECT_LT(k.curve.control_points().size() / 3, k.trace.points.size() / 2);
+      const double r = R * std::sqrt(1 - h * h);
+      v3 a{}, b{};
+      k.curve.eval(0.0, std::span<double>(a));
+      k.curve.eval(1.0, std::span<double>(b));
+      EXPECT_EQ(a, b);  // closed exactly: both ends pinned to the trace's start
+      // Densely (4001 points, 10x the trace's vertices or more) within T of the circle:
+      // the tolerance is the contract; the plane's and the sphere's rounding (1e-15 relative,
+      // 1e-9 at 1e6) is far below every T here.
+      for (int i = 0; i <= 4000; ++i) {
+        v3 p{};
+        k.curve.eval(i / 4000.0, std::span<double>(p));
+        ASSERT_LE(circle_distance(p, q, n, r), T) << R << " " << h << " " << i;
+      }
+    }
+  }
+}
+
+TEST(SurfaceGeometry, FittedPlaneCurvesOfRandomSurfacesLieOnPlaneAndSurface) {
+  std::mt19937 g(2024);
+  std::uniform_real_distribution<double> P(-1, 1), W(0.5, 2);
+  int curves_seen = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    // Badly scaled and offset nets: 1e-3, 1, 1e3 times a unit net, offset by 1e6 * scale / 1e3.
+    const double scale = std::pow(10.0, 3 * (trial % 3) - 3), off = trial % 2 ? 1e3 * scale : 0;
+    const int p = 2 + trial % 2, q = 2 + (trial / 2) % 2;
+    const std::size_t nu = 5, nv = 5;
+    std::vector<double> cp, w;
+    for (std::size_t i = 0; i < nu; ++i)
+      for (std::size_t j = 0; j < nv; ++j) {
+        cp.insert(cp.end(), {off + scale * (double(i) + 0.3 * P(g)),
+                             scale * (double(j) + 0.3 * P(g)), scale * P(g)});
+        w.push_back(W(g));
+      }
+    const sk::nurbs_surface<double> s(sk::knot_vector<double>::clamped(nu, p),
+                                      sk::knot_vector<double>::clamped(nv, q), cp, w, 3);
+    const v3 n0{0.3 * P(g), 0.3 * P(g), 1};
+    const double nn = std::hypot(n0[0], n0[1], n0[2]);
+    const v3 pt{off + 2 * scale, 2 * scale, 0.2 * scale * P(g)};
+    const double T = 1e-4 * scale;
+    const auto curves = sk::intersect_plane_curves(s, pt, n0, T);
+    for (const auto& k : curves) {
+      ++curves_seen;
+      EXPECT_LE(k.max_error, T);
+      for (int i = 0; i <= 200; ++i) {
+        v3 x{};
+        k.curve.eval(i / 200.0, std::span<double>(x));
+        // On the plane to 1e-12 of the coordinates' size (the fit is an affine combination of
+        // vertices on the plane to rounding; 4 scale + the offset bounds the coordinates).
+        const double along =
+            ((x[0] - pt[0]) * n0[0] + (x[1] - pt[1]) * n0[1] + (x[2] - pt[2]) * n0[2]) / nn;
+        ASSERT_LE(std::abs(along), 1e-12 * (5 * scale + off)) << trial << " " << i;
+        // On the surface within the tolerance (closest_point: global to its seed grid).
+        const auto h = sk::closest_point(s, std::span<const double>(x));
+        ASSERT_LE(h.distance, T) << trial << " " << i;
+      }
+    }
+  }
+  EXPECT_GE(curves_seen, 8);  // most planes cut the nets: the test is not vacuous
+}
+
 TEST(SurfaceGeometry, BadInputNamesTheValue) {
   const auto s = sk::sphere_surface<double>(1.0);
   using E = sk::invalid_input;
@@ -162,6 +254,11 @@ TEST(SurfaceGeometry, BadInputNamesTheValue) {
         (void)sk::intersect_plane(s, v3{0, 0, 0}, v3{0, 0, 1}, 0.0);
       },
       ThrowsMessage<E>(HasSubstr("tolerance = 0")));
+  EXPECT_THAT(
+      [&] {
+        (void)sk::intersect_plane_curves(s, v3{0, 0, 0}, v3{0, 0, 1}, -1.0);
+      },
+      ThrowsMessage<E>(HasSubstr("tolerance = -1")));
 }
 
 }  // namespace

@@ -29,6 +29,79 @@ struct smoothing_eval {
   Real residual;  // sum_i w_i |y_i - g_i|^2
 };
 
+/// The LDL^T factorisation of the symmetric pentadiagonal M = R + lambda P of the smoothing
+/// systems (natural: M itself; periodic: M's band part B without the cyclic corners), from
+/// the bands r0 (diagonal), r1 (R_{i,i+1}), p0, p1 (P_{i,i+1}), p2 (P_{i,i+2}):
+/// M_{i,i-1} = l1_i D_{i-1} + l2_i D_{i-2} l1_{i-1}. `what` names the system in the error.
+/// @throws numerical_error  a pivot is not positive against its diagonal (SPD in exact
+///         arithmetic: this is rounding breakdown)
+template <class Real>
+void pentadiagonal_ldlt(std::size_t m, Real lambda, const std::vector<Real>& r0,
+                        const std::vector<Real>& r1, const std::vector<Real>& p0,
+                        const std::vector<Real>& p1, const std::vector<Real>& p2,
+                        std::vector<Real>& d, std::vector<Real>& l1, std::vector<Real>& l2,
+                        const char* what) {
+  constexpr Real tiny = std::numeric_limits<Real>::epsilon() * Real(8);
+  d.resize(m);
+  l1.assign(m, Real(0));
+  l2.assign(m, Real(0));
+  for (std::size_t i = 0; i < m; ++i) {
+    const Real m0 = r0[i] + lambda * p0[i];
+    Real di = m0;
+    if (i >= 2) {
+      l2[i] = lambda * p2[i - 2] / d[i - 2];
+      di -= l2[i] * l2[i] * d[i - 2];
+    }
+    if (i >= 1) {
+      Real off = r1[i - 1] + lambda * p1[i - 1];
+      if (i >= 2) off -= l2[i] * d[i - 2] * l1[i - 1];
+      l1[i] = off / d[i - 1];
+      di -= l1[i] * l1[i] * d[i - 1];
+    }
+    if (!(di > tiny * m0))
+      throw numerical_error(cat(what, ": pivot ", i, " of the ", m, " x ", m, " system is ", di,
+                                " for a diagonal entry of ", m0, " at lambda = ", lambda,
+                                ": the system is too ill-conditioned in double precision"));
+    d[i] = di;
+  }
+}
+
+/// v[i * stride] <- (L D L^T)^-1 v for the factors of pentadiagonal_ldlt, in place.
+template <class Real>
+void pentadiagonal_solve(const std::vector<Real>& d, const std::vector<Real>& l1,
+                         const std::vector<Real>& l2, Real* v, std::size_t stride) {
+  const std::size_t m = d.size();
+  for (std::size_t i = 1; i < m; ++i) {
+    v[i * stride] -= l1[i] * v[(i - 1) * stride];
+    if (i >= 2) v[i * stride] -= l2[i] * v[(i - 2) * stride];
+  }
+  for (std::size_t i = m; i-- > 0;) {
+    Real z = v[i * stride] / d[i];
+    if (i + 1 < m) z -= l1[i + 1] * v[(i + 1) * stride];
+    if (i + 2 < m) z -= l2[i + 2] * v[(i + 2) * stride];
+    v[i * stride] = z;
+  }
+}
+
+/// The bands of (L D L^T)^-1: t0_i = S_{i,i}, t1_i = S_{i,i+1}, t2_i = S_{i,i+2} (0 past the
+/// end), from L^T S = D^-1 L^-1 backwards (Hutchinson & de Hoog), keeping rows i + 1, i + 2.
+template <class Real>
+void pentadiagonal_inverse_band(const std::vector<Real>& d, const std::vector<Real>& l1,
+                                const std::vector<Real>& l2, std::vector<Real>& t0,
+                                std::vector<Real>& t1, std::vector<Real>& t2) {
+  const std::size_t m = d.size();
+  Real s0a(0), s1a(0), s0b(0);  // S0_{i+1}, S1_{i+1}, S0_{i+2}
+  for (std::size_t i = m; i-- > 0;) {
+    const Real la = i + 1 < m ? l1[i + 1] : Real(0);
+    const Real lb = i + 2 < m ? l2[i + 2] : Real(0);
+    const Real v2 = -la * s1a - lb * s0b;
+    const Real v1 = -la * s0a - lb * s1a;
+    const Real v0 = Real(1) / d[i] - la * v1 - lb * v2;
+    t0[i] = v0, t1[i] = v1, t2[i] = v2;
+    s0b = s0a, s0a = v0, s1a = v1;
+  }
+}
+
 /// The lambda-independent parts of the system for n >= 3 strictly increasing abscissas:
 /// h, Q^T (three entries per interior node), R and P = Q^T W^-1 Q (their bands), Q^T y.
 /// Interior node j = 1..n-2 is row r = j - 1 of the m = n - 2 unknowns.
@@ -95,9 +168,6 @@ class smoothing_system {
       pmax_ = std::max(pmax_, pr);
       rmin_ = std::min(rmin_, (h_[r] + h_[r + 1]) / Real(6));
     }
-    d_.resize(m);
-    l1_.assign(m, Real(0));
-    l2_.assign(m, Real(0));
     gamma_.resize(m * dim);
     g_.resize(n * dim);
   }
@@ -123,41 +193,10 @@ class smoothing_system {
   ///         its diagonal (the matrix is SPD in exact arithmetic; this is rounding breakdown)
   smoothing_eval<Real> solve(Real lambda, bool trace) {
     const std::size_t m = m_, n = n_, dim = dim_;
-    // LDL^T of M = R + lambda P: M_{i,i-1} = l1_i D_{i-1} + l2_i D_{i-2} l1_{i-1}.
-    constexpr Real tiny = std::numeric_limits<Real>::epsilon() * Real(8);
-    for (std::size_t i = 0; i < m; ++i) {
-      const Real m0 = r0_[i] + lambda * p0_[i];
-      Real di = m0;
-      if (i >= 2) {
-        l2_[i] = lambda * p2_[i - 2] / d_[i - 2];
-        di -= l2_[i] * l2_[i] * d_[i - 2];
-      }
-      if (i >= 1) {
-        Real off = r1_[i - 1] + lambda * p1_[i - 1];
-        if (i >= 2) off -= l2_[i] * d_[i - 2] * l1_[i - 1];
-        l1_[i] = off / d_[i - 1];
-        di -= l1_[i] * l1_[i] * d_[i - 1];
-      }
-      if (!(di > tiny * m0))
-        throw numerical_error(cat("smoothing spline: pivot ", i, " of the ", m, " x ", m,
-                                  " system is ", di, " for a diagonal entry of ", m0,
-                                  " at lambda = ", lambda,
-                                  ": the system is too ill-conditioned in double precision"));
-      d_[i] = di;
-    }
+    pentadiagonal_ldlt(m, lambda, r0_, r1_, p0_, p1_, p2_, d_, l1_, l2_, "smoothing spline");
     for (std::size_t c = 0; c < dim; ++c) {
-      for (std::size_t i = 0; i < m; ++i) {
-        Real z = qty_[i * dim + c];
-        if (i >= 1) z -= l1_[i] * gamma_[(i - 1) * dim + c];
-        if (i >= 2) z -= l2_[i] * gamma_[(i - 2) * dim + c];
-        gamma_[i * dim + c] = z;
-      }
-      for (std::size_t i = m; i-- > 0;) {
-        Real z = gamma_[i * dim + c] / d_[i];
-        if (i + 1 < m) z -= l1_[i + 1] * gamma_[(i + 1) * dim + c];
-        if (i + 2 < m) z -= l2_[i + 2] * gamma_[(i + 2) * dim + c];
-        gamma_[i * dim + c] = z;
-      }
+      for (std::size_t i = 0; i < m; ++i) gamma_[i * dim + c] = qty_[i * dim + c];
+      pentadiagonal_solve(d_, l1_, l2_, gamma_.data() + c, dim);
     }
     // y - g = lambda W^-1 Q gamma, computed directly (no cancellation against y).
     smoothing_eval<Real> e{Real(0), Real(0), Real(0), Real(0)};
@@ -173,21 +212,12 @@ class smoothing_system {
         e.residual += w_[k] * res * res;
       }
     if (trace) {
-      // tr(A) = n - lambda tr(M^-1 P); the bands S0, S1, S2 of M^-1 from L^T S = D^-1 L^-1,
-      // backwards (Hutchinson & de Hoog), keeping only rows i + 1 and i + 2.
+      // tr(A) = n - lambda tr(M^-1 P), summed backwards over M^-1's bands
+      std::vector<Real> t0(m), t1(m), t2(m);
+      pentadiagonal_inverse_band(d_, l1_, l2_, t0, t1, t2);
       Real t(0);
-      Real s0a(0), s1a(0), s0b(0);  // S0_{i+1}, S1_{i+1}, S0_{i+2}
-      for (std::size_t i = m; i-- > 0;) {
-        const Real la = i + 1 < m ? l1_[i + 1] : Real(0);
-        const Real lb = i + 2 < m ? l2_[i + 2] : Real(0);
-        const Real s2 = -la * s1a - lb * s0b;
-        const Real s1 = -la * s0a - lb * s1a;
-        const Real s0 = Real(1) / d_[i] - la * s1 - lb * s2;
-        t += s0 * p0_[i] + Real(2) * (s1 * p1_[i] + s2 * p2_[i]);
-        s0b = s0a;
-        s0a = s0;
-        s1a = s1;
-      }
+      for (std::size_t i = m; i-- > 0;)
+        t += t0[i] * p0_[i] + Real(2) * (t1[i] * p1_[i] + t2[i] * p2_[i]);
       const Real nn = static_cast<Real>(n);
       const Real lt = lambda * t;  // n - tr(A)
       e.dof = nn - lt;
@@ -495,39 +525,10 @@ class periodic_smoothing_system {
   void banded(Real lambda, bool trace, std::vector<Real>& t0, std::vector<Real>& t1,
               std::vector<Real>& t2) {
     const std::size_t m = m_, dim = dim_;
-    constexpr Real tiny = std::numeric_limits<Real>::epsilon() * Real(8);
-    std::vector<Real> d(m), l1(m, Real(0)), l2(m, Real(0));
-    for (std::size_t i = 0; i < m; ++i) {
-      const Real m0 = r0_[i] + lambda * p0_[i];
-      Real di = m0;
-      if (i >= 2) {
-        l2[i] = lambda * p2_[i - 2] / d[i - 2];
-        di -= l2[i] * l2[i] * d[i - 2];
-      }
-      if (i >= 1) {
-        Real off = r1_[i - 1] + lambda * p1_[i - 1];
-        if (i >= 2) off -= l2[i] * d[i - 2] * l1[i - 1];
-        l1[i] = off / d[i - 1];
-        di -= l1[i] * l1[i] * d[i - 1];
-      }
-      if (!(di > tiny * m0))
-        throw numerical_error(cat("periodic smoothing spline: pivot ", i, " of the ", m, " x ", m,
-                                  " system is ", di, " for a diagonal entry of ", m0,
-                                  " at lambda = ", lambda,
-                                  ": the system is too ill-conditioned in double precision"));
-      d[i] = di;
-    }
-    auto bsolve = [&](Real* v, std::size_t s) {  // v[i * s] <- B^-1 v
-      for (std::size_t i = 1; i < m; ++i) {
-        v[i * s] -= l1[i] * v[(i - 1) * s];
-        if (i >= 2) v[i * s] -= l2[i] * v[(i - 2) * s];
-      }
-      for (std::size_t i = m; i-- > 0;) {
-        Real z = v[i * s] / d[i];
-        if (i + 1 < m) z -= l1[i + 1] * v[(i + 1) * s];
-        if (i + 2 < m) z -= l2[i + 2] * v[(i + 2) * s];
-        v[i * s] = z;
-      }
+    std::vector<Real> d, l1, l2;
+    pentadiagonal_ldlt(m, lambda, r0_, r1_, p0_, p1_, p2_, d, l1, l2, "periodic smoothing spline");
+    auto bsolve = [&](Real* v, std::size_t stride) {  // v[i * stride] <- B^-1 v
+      pentadiagonal_solve(d, l1, l2, v, stride);
     };
     const std::array<std::size_t, 4> idx{0, 1, m - 2, m - 1};
     std::vector<Real> z(m * 4, Real(0));  // z[i * 4 + a] = (B^-1 e_{idx[a]})_i
@@ -594,16 +595,7 @@ class periodic_smoothing_system {
     if (!trace) return;
     // B^-1's band (Hutchinson & de Hoog, as smoothing_system::solve): t0_i, t1_i = (i, i+1),
     // t2_i = (i, i+2) for the pairs inside; the wrapped pairs' B^-1 entries from Z
-    Real s0a(0), s1a(0), s0b(0);
-    for (std::size_t i = m; i-- > 0;) {
-      const Real la = i + 1 < m ? l1[i + 1] : Real(0);
-      const Real lb = i + 2 < m ? l2[i + 2] : Real(0);
-      const Real v2 = -la * s1a - lb * s0b;
-      const Real v1 = -la * s0a - lb * s1a;
-      const Real v0 = Real(1) / d[i] - la * v1 - lb * v2;
-      t0[i] = v0, t1[i] = v1, t2[i] = v2;
-      s0b = s0a, s0a = v0, s1a = v1;
-    }
+    pentadiagonal_inverse_band(d, l1, l2, t0, t1, t2);
     t1[m - 1] = z[(m - 1) * 4 + 0];  // B^-1_{m-1, 0}
     t2[m - 2] = z[(m - 2) * 4 + 0];  // B^-1_{m-2, 0}
     t2[m - 1] = z[(m - 1) * 4 + 1];  // B^-1_{m-1, 1}

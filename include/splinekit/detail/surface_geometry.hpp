@@ -2,7 +2,7 @@
 #pragma once
 // The algorithms behind surface_geometry.hpp: seeded Newton iterations for the closest point
 // and the line intersections, and contouring of a tessellation grid for the plane
-// intersections. Not API.
+// intersections; the B-spline fit of a traced intersection polyline. Not API.
 
 #include <algorithm>
 #include <array>
@@ -13,6 +13,7 @@
 #include <span>
 #include <splinekit/detail/format.hpp>
 #include <splinekit/error.hpp>
+#include <splinekit/fit_auto.hpp>
 #include <splinekit/interval.hpp>
 #include <splinekit/surface_mesh.hpp>
 #include <utility>
@@ -427,6 +428,172 @@ template <class Surface, std::floating_point Real>
       pl.parameters.back() = pl.parameters.front();
       pl.closed = true;
     }
+  return out;
+}
+
+/// The trace of intersect_plane_curves: the contour of intersect_plane_impl at a coarse
+/// tessellation (`coarse`), densified where a chord's sagitta exceeds `sagitta`: the chord's
+/// 3-D midpoint is brought onto the surface by Gauss-Newton on |S(u, v) - m|^2 (seeded at
+/// either end of the chord, so a chord across a seam still finds its side) and onto the plane
+/// by Newton steps along grad f, f = n.(S - q); the new vertex splits the chord, recursively.
+/// Every vertex is S(u, v) at a point where |f| is at rounding.
+template <class Surface, class Real>
+[[nodiscard]] std::vector<surface_polyline<Real>> densified_plane_trace(
+    const Surface& s, const std::array<Real, 3>& q, const std::array<Real, 3>& normal, Real coarse,
+    Real sagitta) {
+  auto traces = intersect_plane_impl(s, q, normal, coarse);
+  const auto n = unit_or_throw(normal, "normal");
+  const auto [size, mag] = surface_size<Surface, Real>(s);
+  const Real scale = size + mag + std::hypot(q[0], q[1], q[2]);
+  const auto du = s.domain_u(), dv = s.domain_v();
+  using v3 = std::array<Real, 3>;
+  using v2 = std::array<Real, 2>;
+  auto eval = [&](const v2& uv, int ku, int kv) {
+    v3 p{};
+    s.eval(uv[0], uv[1], std::span<Real>(p), ku, kv, boundary::clamp);
+    return p;
+  };
+  auto dot = [](const v3& a, const v3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto clamp_uv = [&](v2 uv) {
+    return v2{std::clamp(uv[0], du.lo, du.hi), std::clamp(uv[1], dv.lo, dv.hi)};
+  };
+  // The curve point near m from `seed`; false when it does not settle on the plane.
+  auto curve_point = [&](const v3& m, v2 uv, v2& out_uv, v3& out_p) {
+    for (int it = 0; it < 12; ++it) {
+      const v3 p = eval(uv, 0, 0), su = eval(uv, 1, 0), sv = eval(uv, 0, 1);
+      const v3 r{m[0] - p[0], m[1] - p[1], m[2] - p[2]};
+      const Real a11 = dot(su, su), a12 = dot(su, sv), a22 = dot(sv, sv);
+      const Real det = a11 * a22 - a12 * a12;
+      if (!(det > 0)) break;
+      const Real b1 = dot(su, r), b2 = dot(sv, r);
+      const v2 next =
+          clamp_uv({uv[0] + (a22 * b1 - a12 * b2) / det, uv[1] + (a11 * b2 - a12 * b1) / det});
+      const bool done = std::abs(next[0] - uv[0]) + std::abs(next[1] - uv[1]) <=
+                        Real(1e-15) * (du.hi - du.lo + dv.hi - dv.lo);
+      uv = next;
+      if (done) break;
+    }
+    v3 p = eval(uv, 0, 0);
+    for (int it = 0; it < 20; ++it) {
+      const Real f = dot(n, v3{p[0] - q[0], p[1] - q[1], p[2] - q[2]});
+      if (std::abs(f) <= Real(2) * std::numeric_limits<Real>::epsilon() * scale) break;
+      const Real gu = dot(n, eval(uv, 1, 0)), gv = dot(n, eval(uv, 0, 1));
+      const Real gg = gu * gu + gv * gv;
+      if (!(gg > 0)) break;
+      uv = clamp_uv({uv[0] - f * gu / gg, uv[1] - f * gv / gg});
+      p = eval(uv, 0, 0);
+    }
+    const Real f = dot(n, v3{p[0] - q[0], p[1] - q[1], p[2] - q[2]});
+    out_uv = uv;
+    out_p = p;
+    return std::abs(f) <= Real(8) * std::numeric_limits<Real>::epsilon() * scale;
+  };
+  for (auto& pl : traces) {
+    surface_polyline<Real> d;
+    d.closed = pl.closed;
+    // split(a, b): the vertices strictly between a and b, in order
+    auto split = [&](auto&& self, const v2& ua, const v3& pa, const v2& ub, const v3& pb,
+                     int depth) -> void {
+      const v3 m{(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2};
+      const Real chord = std::hypot(pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]);
+      if (depth > 24 || !(chord > 0)) return;
+      v2 uv{};
+      v3 p{};
+      bool ok = false;
+      for (const v2& seed : {ua, ub}) {
+        ok = curve_point(m, seed, uv, p) &&
+             std::hypot(p[0] - m[0], p[1] - m[1], p[2] - m[2]) <= chord;
+        if (ok) break;
+      }
+      if (!ok) return;  // no curve point near the chord: leave it as it is
+      const Real sag = std::hypot(p[0] - m[0], p[1] - m[1], p[2] - m[2]);
+      if (sag > sagitta) self(self, ua, pa, uv, p, depth + 1);
+      d.parameters.push_back(uv);
+      d.points.push_back(p);
+      if (sag > sagitta) self(self, uv, p, ub, pb, depth + 1);
+    };
+    for (std::size_t i = 0; i < pl.points.size(); ++i) {
+      if (i > 0)
+        split(split, pl.parameters[i - 1], pl.points[i - 1], pl.parameters[i], pl.points[i], 0);
+      d.parameters.push_back(pl.parameters[i]);
+      d.points.push_back(pl.points[i]);
+    }
+    pl = std::move(d);
+  }
+  return traces;
+}
+
+/// The cubic B-spline through a traced intersection polyline (intersect_plane_curves): the
+/// tolerance fit at a target that halves until the end-pinned refit on its knots is within
+/// `tolerance` at every vertex.
+template <std::floating_point Real>
+[[nodiscard]] surface_intersection_curve<Real> fit_intersection_curve(surface_polyline<Real> pl,
+                                                                      Real tolerance) {
+  // The data: consecutive vertices closer than 1e-6 of the tolerance merged (chord-length
+  // parameters must increase; two crossings next to a grid vertex can nearly coincide), the
+  // last vertex kept exactly so a closed trace still ends on its start.
+  std::vector<std::array<Real, 3>> kept;
+  const Real tiny = tolerance * Real(1e-6);
+  auto far = [&](const std::array<Real, 3>& a, const std::array<Real, 3>& b) {
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) > tiny;
+  };
+  for (std::size_t i = 0; i < pl.points.size(); ++i) {
+    if (kept.empty() || far(pl.points[i], kept.back()))
+      kept.push_back(pl.points[i]);
+    else if (i + 1 == pl.points.size() && kept.size() > 1)
+      kept.back() = pl.points[i];
+  }
+  std::vector<Real> y;
+  Real scale = 0;
+  for (const auto& p : kept)
+    for (const Real c : p) {
+      y.push_back(c);
+      scale = std::max(scale, std::abs(c));
+    }
+  const std::size_t m = kept.size();
+  surface_intersection_curve<Real> out{
+      bspline<Real>(knot_vector<Real>({0, 0, 1, 1}, 1),
+                    {y[0], y[1], y[2], y[m * 3 - 3], y[m * 3 - 2], y[m * 3 - 1]}, 3),
+      0,
+      false,
+      {}};
+  if (m >= 2) {
+    const int degree = static_cast<int>(std::min<std::size_t>(3, m - 1));
+    const auto u = curve_parameters(std::span<const Real>(y), 3, parameterization::chord_length);
+    const end_constraints<Real> ends{{{y[0], y[1], y[2]}},
+                                     {{y[m * 3 - 3], y[m * 3 - 2], y[m * 3 - 1]}}};
+    auto error_of = [&](const bspline<Real>& c) {
+      Real e = 0;
+      std::array<Real, 3> q{};
+      for (std::size_t i = 0; i < m; ++i) {
+        c.eval(u[i], std::span<Real>(q));
+        e = std::max(e, std::hypot(q[0] - y[3 * i], q[1] - y[3 * i + 1], q[2] - y[3 * i + 2]));
+      }
+      return e;
+    };
+    // Halving stops where the tolerance fit could no longer tell the target from rounding.
+    const Real floor = Real(128) * std::numeric_limits<Real>::epsilon() * std::max(scale, Real(1));
+    for (Real target = tolerance / 2;; target /= 2) {
+      auto r = tolerance_fit<Real>(std::span<const Real>(u), std::span<const Real>(y), 3,
+                                   std::max(target, floor), degree, {.throw_on_miss = false});
+      bool pinned = true;
+      bspline<Real> c = r.spline;
+      try {
+        c = fit_pinned<Real>(std::span<const Real>(u), std::span<const Real>(y), 3,
+                             r.spline.knots(), ends);
+      } catch (const numerical_error&) {
+        pinned = false;  // the data do not determine the free control points: keep the free fit
+      } catch (const invalid_input&) {
+        pinned = false;  // more end constraints than control points (a 2-point trace)
+      }
+      const Real e = error_of(c);
+      out.curve = std::move(c);
+      out.max_error = e;
+      out.closed = pl.closed && pinned;
+      if (e <= tolerance || target <= floor) break;
+    }
+  }
+  out.trace = std::move(pl);
   return out;
 }
 
