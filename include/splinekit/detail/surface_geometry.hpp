@@ -586,6 +586,14 @@ template <std::floating_point Real>
       } catch (const invalid_input&) {
         pinned = false;  // more end constraints than control points (a 2-point trace)
       }
+      if (pinned) {
+        // The pinned ends to the bit (the pinned solve reproduces them up to rounding), so a
+        // closed trace gives curve(0) == curve(1) exactly.
+        std::vector<Real> cp(c.control_points().begin(), c.control_points().end());
+        std::copy(y.begin(), y.begin() + 3, cp.begin());
+        std::copy(y.end() - 3, y.end(), cp.end() - 3);
+        c = bspline<Real>(c.knots(), std::move(cp), 3);
+      }
       const Real e = error_of(c);
       out.curve = std::move(c);
       out.max_error = e;
