@@ -80,7 +80,7 @@ struct surface_intersection_curve {
 
 /// The curves where the plane n.(x - q) = 0 cuts the 3-D surface s, as cubic B-splines within
 /// `tolerance` (the style of OpenCASCADE's GeomAPI_PointsToBSpline with Tol3D): each polyline
-/// of intersect_plane traced at tolerance / 4 (or 1e-4 of the surface's size if coarser),
+/// of intersect_plane traced at tolerance / 4 (or 1e-3 of the surface's size if coarser),
 /// densified along the curve until every chord's sagitta is below tolerance / 8 (each new
 /// vertex on the surface and the plane to rounding, as the contour's), then fitted by the
 /// automatic-knot tolerance fit (fit_auto.hpp's tolerance_fit, chord-length parameters, at most 1/2
@@ -125,11 +125,11 @@ std::vector<surface_intersection_curve<Real>> intersect_plane_curves(
   if (!(tolerance > 0) || !std::isfinite(tolerance))
     throw invalid_input(detail::cat("tolerance = ", tolerance, " must be positive and finite"));
   std::vector<surface_intersection_curve<Real>> out;
-  // The contour at a quarter of the tolerance, but no finer than 1e-4 of the surface's size
+  // The contour at a quarter of the tolerance, but no finer than 1e-3 of the surface's size
   // (a finer tessellation grows as 1 / tolerance); the trace is then densified along the
   // curve itself to chords with sagitta below tolerance / 8.
   const auto [size, mag] = detail::surface_size<Surface, Real>(s);
-  const Real coarse = std::max(tolerance / 4, Real(1e-4) * size);
+  const Real coarse = std::max(tolerance / 4, Real(1e-3) * size);
   for (auto& pl : detail::densified_plane_trace(s, point, normal, coarse, tolerance / 8))
     out.push_back(detail::fit_intersection_curve(std::move(pl), tolerance));
   return out;
