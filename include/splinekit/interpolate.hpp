@@ -16,6 +16,7 @@
 #include <splinekit/bspline.hpp>
 #include <splinekit/detail/banded.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/interpolate.hpp>
 #include <splinekit/detail/interpolate_cubic.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -238,6 +239,13 @@ template <scalar Real>
                    : interpolate_cubic_ends<Real>(knots, x, y, dim, s0.order, v0, s1.order, v1, cp);
       });
       if (done) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
+    }
+    // Any other degree 2..7: elimination without pivoting (totally positive), the pivoting
+    // solver below when a pivot is tiny (detail/interpolate.hpp).
+    if (solver == interpolation_solver::any) {
+      std::vector<Real> cp;
+      if (interpolate_unpivoted_any(knots, x, y, dim, options.start, options.end, cp))
+        return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
     }
   } else {
     (void)solver;

@@ -10,6 +10,7 @@
 #include <span>
 #include <splinekit/detail/cubic_hermite.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/monotone.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/isa.hpp>
@@ -114,6 +115,22 @@ template <scalar Real>
   const std::size_t cols = columns;
   detail::require_function_data(x, y, cols, 2, "pchip");
   const std::size_t np = x.size(), n = np - 1;
+  if constexpr (std::floating_point<Real>) {
+    // One column: one streaming pass (detail/monotone.hpp), the same bits as the passes
+    // below; they run when its flag is up (K8's checks decide there).
+    if (cols == 1 && n >= 2) {
+      const auto h = [&](std::size_t k) { return Real(x[k + 1] - x[k]); };
+      const auto m = [&](std::size_t k) { return Real((y[k + 1] - y[k]) / h(k)); };
+      const Real s0 = detail::pchip_end_slope(h(0), h(1), m(0), m(1));
+      const Real sn = detail::pchip_end_slope(h(n - 1), h(n - 2), m(n - 1), m(n - 2));
+      detail::uninit_vector<Real> xs, coef;
+      if (detail::pchip_stream(x, y, s0, sn, xs, coef)) {
+        ppoly<Real> p(detail::ppoly_trusted{}, std::move(xs), std::move(coef), 4, 1);
+        detail::pin_last_key(p, y.subspan(n, 1));  // the last key exactly (detail/ppoly.hpp)
+        return p;
+      }
+    }
+  }
   detail::uninit_vector<Real> d(np * cols);  // every slope is assigned below
   detail::uninit_vector<Real> m(n);          // one column's chord slopes
   const Real two(2);
@@ -130,15 +147,10 @@ template <scalar Real>
     for (std::size_t i = 1; i < n; ++i) {
       const Real m0 = ms[i - 1], m1 = ms[i];
       const Real h0 = xs[i] - xs[i - 1], h1 = xs[i + 1] - xs[i];
-      const Real w1 = two * h1 + h0, w2 = h1 + two * h0;
       if constexpr (std::floating_point<Real>) {
-        // flags as wide as Real, bitwise: the loop vectorizes (cubic_hermite.hpp)
-        using flag = detail::hermite_flag<Real>;
-        const flag same = (static_cast<flag>(m0 > Real(0)) & static_cast<flag>(m1 > Real(0))) |
-                          (static_cast<flag>(m0 < Real(0)) & static_cast<flag>(m1 < Real(0)));
-        const Real mean = (w1 + w2) / (w1 / m0 + w2 / m1);
-        ds[i * cols + c] = same != 0 ? mean : Real(0);
+        ds[i * cols + c] = detail::pchip_interior_slope(h0, h1, m0, m1);
       } else {
+        const Real w1 = two * h1 + h0, w2 = h1 + two * h0;
         const bool same = (m0 > Real(0) && m1 > Real(0)) || (m0 < Real(0) && m1 < Real(0));
         ds[i * cols + c] = same ? Real((w1 + w2) / (w1 / m0 + w2 / m1)) : Real(0);
       }
