@@ -42,10 +42,12 @@ set(reference_grid grid_reference)
 set(unit_animation rotation gltf)
 set(unit_exchange exchange)
 set(unit_cad curve_edit conics offset)
+# issue 13's construction speed: unpivoted B-spline interpolation, PCHIP's streaming pass
+set(unit_construct interpolate_unpivoted pchip_stream)
 set(splinekit_test_areas unit_forms unit_interp unit_geometry unit_batch unit_archetype
                          unit_analysis property_analysis reference_analysis property_threads
                          unit_keys unit_smoothing_periodic unit_surface unit_surfgeo unit_grid reference_grid
-                         unit_animation unit_exchange unit_cad)
+                         unit_animation unit_exchange unit_cad unit_construct)
 
 file(GLOB splinekit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/property/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*_test.cpp)

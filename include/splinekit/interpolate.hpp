@@ -314,8 +314,11 @@ template <scalar Real>
 /// derivatives, or with one derivative of order 1 or 2 at each end) have a totally positive,
 /// tridiagonal system after its end rows, solved without pivoting (stable for such matrices)
 /// in O(n dim) time and n extra values; other cubic ones without end derivatives in 1 to 3
-/// dimensions a totally positive banded one, also solved without pivoting. The results agree
-/// with the pivoting solve's to rounding (both backward stable).
+/// dimensions a totally positive banded one, also solved without pivoting; degrees 2 to 7
+/// otherwise (floating point, any end derivatives) by elimination without pivoting as well,
+/// handing the system to the pivoting solve when a pivot is tiny relative to its row
+/// (detail/interpolate.hpp). The results agree with the pivoting solve's to rounding (both
+/// backward stable).
 /// Exact for exact Real. With knot_placement::scipy the result equals SciPy 1.10's
 /// make_interp_spline(x, y, k=degree, bc_type=...) (see docs/interpolation_and_fitting.md).
 /// @param x  finite, strictly increasing (the message says duplicate or unsorted, and where)

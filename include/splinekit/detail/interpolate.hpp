@@ -58,21 +58,32 @@ template <std::floating_point Real, std::size_t P, std::size_t D, class Ends>
   if (n < 2 || static_cast<std::size_t>(knots.degree()) != P || knots.count() != m) return false;
   const std::span<const Real> t = knots.values();
   const std::size_t last_span = knots.find_span(t.back());
-  // The derivative rows (few): their basis derivatives before the sweep, row by row.
+  // The derivative rows (few): their basis derivatives before the sweep, row by row, the
+  // start's by increasing order and the end's by decreasing order (a row permutation that
+  // keeps the diagonal inside every row: at the end the order-k row is nonzero in the last
+  // k + 1 columns only).
   const std::size_t nd = ns + ne;
   std::vector<Real> drow(nd * W);
   std::vector<std::size_t> dspan(nd);
+  std::vector<const Real*> dvalue(nd);
   {
+    std::vector<std::size_t> order(nd);
+    for (std::size_t r = 0; r < nd; ++r) order[r] = r < ns ? r : r - ns;
+    std::sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(ns),
+              [&](std::size_t a, std::size_t b) { return start[a].order < start[b].order; });
+    std::sort(order.begin() + static_cast<std::ptrdiff_t>(ns), order.end(),
+              [&](std::size_t a, std::size_t b) { return end[a].order > end[b].order; });
     std::array<Real, (P + 1) * (P + 1)> ders{};
     for (std::size_t r = 0; r < nd; ++r) {
       const bool at_start = r < ns;
-      const auto& e = at_start ? start[r] : end[r - ns];
+      const auto& e = at_start ? start[order[r]] : end[order[r]];
       const Real u = at_start ? x.front() : x.back();
       const std::size_t s = knots.find_span(u);
-      basis_derivatives(knots, s, u, e.order, std::span<Real>(ders.data(), W * (e.order + 1)));
-      for (std::size_t j = 0; j < W; ++j)
-        drow[r * W + j] = ders[static_cast<std::size_t>(e.order) * W + j];
+      const auto k = static_cast<std::size_t>(e.order);
+      basis_derivatives(knots, s, u, e.order, std::span<Real>(ders.data(), W * (k + 1)));
+      for (std::size_t j = 0; j < W; ++j) drow[r * W + j] = ders[k * W + j];
       dspan[r] = s;
+      dvalue[r] = e.value.data();
     }
   }
   // U (normalized: unit diagonal not stored) P entries a row; right-hand sides, then X.
@@ -150,8 +161,7 @@ template <std::floating_point Real, std::size_t P, std::size_t D, class Ends>
           const std::size_t r = src - n;
           s = dspan[r];
           for (std::size_t j = 0; j < W; ++j) w[j] = dr[r * W + j];
-          const auto& e = r < ns ? start[r] : end[r - ns];
-          for (std::size_t c = 0; c < dim; ++c) bi[c] = e.value[c];
+          for (std::size_t c = 0; c < dim; ++c) bi[c] = dvalue[r][c];
         }
         const std::size_t first = s - P;
         if (first > i || first + P < i) return false;  // the diagonal outside the row
