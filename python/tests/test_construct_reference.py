@@ -47,7 +47,7 @@ def test_make_interp_spline_matches_scipy(k, offset, scale):
 
 @pytest.mark.parametrize("k", [3, 5, 7])
 @pytest.mark.parametrize("scale", [1e-8, 1.0, 1e8])
-def test_make_interp_spline_derivative_ends_match_scipy(k, scale):
+def test_make_interp_spline_derivative_ends(k, scale):
     rng = np.random.default_rng(77 + k)
     half = (k - 1) // 2
     for _ in range(6):
@@ -58,6 +58,17 @@ def test_make_interp_spline_derivative_ends_match_scipy(k, scale):
         left = [(o, float(rng.normal()) / scale**o) for o in range(1, half + 1)]
         right = [(o, float(rng.normal()) / scale**o) for o in range(1, half + 1)]
         a = sk.make_interp_spline(x, y, k=k, bc_type=(left, right))
+        # every condition holds (closed form): values at x to 1e-12, derivatives in units of
+        # 1/scale^o to 1e-10 (order o amplifies the control points' rounding by ~(k/h)^o,
+        # observed <= 3e-13)
+        assert np.abs(a(x) - y).max() < TOL, (k, n, scale)
+        for end, conds in ((x[0], left), (x[-1], right)):
+            for o, v in conds:
+                assert abs(a(end, o) - v) * scale**o < TOL * 1e2, (k, n, scale, o)
+        if scale > 1.0:
+            # SciPy 1.10 does not scale its rows: at x ~ 1e14 with spacing 1e8 its own
+            # derivative conditions are off by up to 1e8 (k = 7), so it is no reference here
+            continue
         b = si.make_interp_spline(x, y, k=k, bc_type=(left, right))
         u = rng.uniform(x[0], x[-1], 500)
         assert rel(a(u), b(u)) < TOL, (k, n, scale)
