@@ -260,7 +260,11 @@ TYPED_TEST(interpolate_fast_test, end_derivative_path_equals_the_generic_path) {
 }
 
 TEST(interpolate_fast, other_end_conditions_take_the_generic_path) {
-  // Two conditions at one end: no tridiagonal structure; the fast path must not claim it.
+  // Two conditions at one end: no tridiagonal structure; the cubic fast paths must not
+  // claim it. It goes to the elimination without pivoting of any degree
+  // (detail/interpolate.hpp: the same bits), which agrees with the pivoting solver to
+  // rounding (both backward stable on a well-conditioned system: 64 ulp of the largest
+  // control point; observed a few).
   const auto pts = random_points<double>(50, 2, 5);
   const auto u =
       splinekit::curve_parameters<double>(pts, 2, splinekit::parameterization::chord_length);
@@ -269,9 +273,26 @@ TEST(interpolate_fast, other_end_conditions_take_the_generic_path) {
   o.start = {{1, {0.0, 1.0}}, {2, {0.0, 0.0}}};
   const auto s =
       splinekit::interpolate_curve<double>(pts, 2, splinekit::parameterization::chord_length, o);
+  {
+    auto knots = splinekit::interpolation_knots<double>(u, 3, o.placement, 2, 0);
+    std::vector<double> cp;
+    ASSERT_TRUE(splinekit::detail::interpolate_unpivoted_any(
+        knots, std::span<const double>(u), std::span<const double>(pts), 2, o.start, o.end, cp));
+    const auto e = splinekit::detail::interpolant_with_ends(std::move(knots), std::move(cp),
+                                                            std::span<const double>(u),
+                                                            std::span<const double>(pts), 2);
+    const auto a = s.control_points(), b = e.control_points();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "i = " << i;
+  }
   const auto g =
       splinekit::detail::interpolate_checked<double>(u, pts, 2, o, interpolation_solver::generic);
-  expect_same<double>(s.control_points(), g.control_points());
+  const auto a = s.control_points(), b = g.control_points();
+  ASSERT_EQ(a.size(), b.size());
+  double scale = 0;
+  for (const double v : b) scale = std::max(scale, std::abs(v));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_NEAR(a[i], b[i], 64 * std::numeric_limits<double>::epsilon() * scale) << "i = " << i;
   // Order 3 at the ends: left to the generic path as well.
   o.placement = knot_placement::scipy;
   o.start = {{3, {0.0, 1.0}}};
