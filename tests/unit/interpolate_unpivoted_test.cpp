@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // B-spline interpolation of degree 2..7 by elimination without pivoting
 // (detail/interpolate.hpp) against the pivoting banded solver it replaces on well-spaced
-// sites (detail/banded.hpp, interpolation_solver::generic): many random cases, 1-4
-// dimensions, SciPy's knots with and without end derivatives and averaged knots with
-// derivatives, abscissas far from the origin (1e6) and badly scaled (1e-8 .. 1e8); and the
-// hand-over to the pivoting solver where a pivot is tiny or the system singular.
+// sites (detail/banded.hpp, interpolation_solver::generic): many random cases, 1-3
+// dimensions (4: declined, the pivoting solver's bits), SciPy's knots with and without end
+// derivatives and averaged knots with derivatives, abscissas far from the origin (1e6) and badly
+// scaled (1e-8 .. 1e8); and the hand-over to the pivoting solver where a pivot is tiny or the
+// system singular.
 
 #include <gtest/gtest.h>
 
@@ -92,17 +93,21 @@ TYPED_TEST(interpolate_unpivoted_test, AgreesWithThePivotingSolver) {
             const auto fast = splinekit::interpolate(xs, ys, dim, o);
             const auto slow = splinekit::detail::interpolate_checked(xs, ys, dim, o,
                                                                      interpolation_solver::generic);
-            // the unpivoted solver took these systems (not the fallback)
+            // the unpivoted solver took these systems (not the fallback) in 1 to 3 dimensions;
+            // it declines 4 (the pivoting solver's bits)
             std::vector<T> cp;
-            const auto knots = o.placement == knot_placement::given
-                                   ? splinekit::knot_vector<T>(o.knots, degree)
-                                   : splinekit::interpolation_knots(xs, degree, o.placement,
-                                                                    o.start.size(), o.end.size());
-            EXPECT_TRUE(splinekit::detail::interpolate_unpivoted_any(knots, xs, ys, dim, o.start,
-                                                                     o.end, cp))
+            const auto knots = splinekit::interpolation_knots(xs, degree, o.placement,
+                                                              o.start.size(), o.end.size());
+            EXPECT_EQ(splinekit::detail::interpolate_unpivoted_any(knots, xs, ys, dim, o.start,
+                                                                   o.end, cp),
+                      dim <= 3)
                 << what;
             const auto a = fast.control_points(), b = slow.control_points();
             ASSERT_EQ(a.size(), b.size()) << what;
+            if (dim > 3 && degree != 3) {
+              for (std::size_t i = 0; i < a.size(); ++i)
+                ASSERT_EQ(a[i], b[i]) << what << " i " << i;
+            }
             const T tol = tolerance<T>() * max_abs(b);
             for (std::size_t i = 0; i < a.size(); ++i)
               ASSERT_NEAR(a[i], b[i], tol) << what << " i " << i;

@@ -218,7 +218,8 @@ template <std::floating_point Real, std::size_t P, std::size_t D, class Ends>
 }
 
 /// interpolate_unpivoted for knots.degree() in 2..7 (P at compile time) and dim 1..3 (D at
-/// compile time) or any; false for other degrees (the caller's pivoting solver runs).
+/// compile time); false for other degrees and dimensions (the caller's pivoting solver runs:
+/// the surface constructors, whose passes interpolate many columns at once, keep its bits).
 template <std::floating_point Real, class Ends>
 [[nodiscard]] bool interpolate_unpivoted_any(const knot_vector<Real>& knots,
                                              std::span<const Real> x, std::span<const Real> y,
@@ -233,7 +234,7 @@ template <std::floating_point Real, class Ends>
       case 3:
         return interpolate_unpivoted<Real, P, 3>(knots, x, y, dim, start, end, cp);
       default:
-        return interpolate_unpivoted<Real, P, 0>(knots, x, y, dim, start, end, cp);
+        return false;
     }
   };
   switch (knots.degree()) {
