@@ -316,9 +316,8 @@ template <scalar Real>
 /// in O(n dim) time and n extra values; other cubic ones without end derivatives in 1 to 3
 /// dimensions a totally positive banded one, also solved without pivoting; degrees 2 to 7
 /// otherwise (floating point, 1 to 3 dimensions, any end derivatives) by elimination without
-/// pivoting as well,
-/// handing the system to the pivoting solve when a pivot is tiny relative to its row
-/// (detail/interpolate.hpp). The results agree with the pivoting solve's to rounding (both
+/// pivoting as well, handing the system to the pivoting solve when a pivot is tiny relative
+/// to its row (detail/interpolate.hpp). The results agree with the pivoting solve's to rounding (both
 /// backward stable).
 /// Exact for exact Real. With knot_placement::scipy the result equals SciPy 1.10's
 /// make_interp_spline(x, y, k=degree, bc_type=...) (see docs/interpolation_and_fitting.md).
