@@ -16,6 +16,7 @@
 #include <splinekit/bspline.hpp>
 #include <splinekit/detail/banded.hpp>
 #include <splinekit/detail/format.hpp>
+#include <splinekit/detail/interpolate.hpp>
 #include <splinekit/detail/interpolate_cubic.hpp>
 #include <splinekit/detail/validate.hpp>
 #include <splinekit/error.hpp>
@@ -239,6 +240,13 @@ template <scalar Real>
       });
       if (done) return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
     }
+    // Any other degree 2..7: elimination without pivoting (totally positive), the pivoting
+    // solver below when a pivot is tiny (detail/interpolate.hpp).
+    if (solver == interpolation_solver::any) {
+      std::vector<Real> cp;
+      if (interpolate_unpivoted_any(knots, x, y, dim, options.start, options.end, cp))
+        return interpolant_with_ends(std::move(knots), std::move(cp), x, y, dim);
+    }
   } else {
     (void)solver;
   }
@@ -306,8 +314,11 @@ template <scalar Real>
 /// derivatives, or with one derivative of order 1 or 2 at each end) have a totally positive,
 /// tridiagonal system after its end rows, solved without pivoting (stable for such matrices)
 /// in O(n dim) time and n extra values; other cubic ones without end derivatives in 1 to 3
-/// dimensions a totally positive banded one, also solved without pivoting. The results agree
-/// with the pivoting solve's to rounding (both backward stable).
+/// dimensions a totally positive banded one, also solved without pivoting; degrees 2 to 7
+/// otherwise (floating point, 1 to 3 dimensions, any end derivatives) by elimination without
+/// pivoting as well, handing the system to the pivoting solve when a pivot is tiny relative
+/// to its row (detail/interpolate.hpp). The results agree with the pivoting solve's to rounding (both
+/// backward stable).
 /// Exact for exact Real. With knot_placement::scipy the result equals SciPy 1.10's
 /// make_interp_spline(x, y, k=degree, bc_type=...) (see docs/interpolation_and_fitting.md).
 /// @param x  finite, strictly increasing (the message says duplicate or unsorted, and where)
