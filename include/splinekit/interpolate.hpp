@@ -317,10 +317,10 @@ template <scalar Real>
 /// dimensions a totally positive banded one, also solved without pivoting; degrees 2 to 7
 /// otherwise (floating point, 1 to 3 dimensions, any end derivatives) by elimination without
 /// pivoting as well, handing the system to the pivoting solve when a pivot is tiny relative
-/// to its row (detail/interpolate.hpp). The results agree with the pivoting solve's to rounding (both
-/// backward stable).
-/// Exact for exact Real. With knot_placement::scipy the result equals SciPy 1.10's
-/// make_interp_spline(x, y, k=degree, bc_type=...) (see docs/interpolation_and_fitting.md).
+/// to its row (detail/interpolate.hpp). The results agree with the pivoting solve's to rounding
+/// (both backward stable). Exact for exact Real. With knot_placement::scipy the result equals
+/// SciPy 1.10's make_interp_spline(x, y, k=degree, bc_type=...) (see
+/// docs/interpolation_and_fitting.md).
 /// @param x  finite, strictly increasing (the message says duplicate or unsorted, and where)
 /// @throws invalid_input   sizes, degree < 1, too few points for the degree, bad end
 ///         derivatives (order outside [1, degree], repeated order, wrong size), given knots of

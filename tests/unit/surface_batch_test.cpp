@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "surface_test_knots.hpp"
+#include "test_build.hpp"
 
 namespace {
 
@@ -59,7 +60,9 @@ void expect_bits(const S& s, const std::vector<double>& us, const std::vector<do
 TEST(SurfaceBatch, GridAndScatteredHaveThePointEvaluationsBits) {
   std::mt19937 g(99);
   std::uniform_real_distribution<double> T(0, 1), X(-1, 1);
-  for (int trial = 0; trial < 60; ++trial) {
+  // under ASan/UBSan (-O0) the first 15 of the 60 random surfaces, both large cases (trials
+  // 0 and 10) among them
+  for (int trial = 0; trial < splinekit::test::random_trials(60, 4); ++trial) {
     const int p = 1 + static_cast<int>(g() % 4), q = 1 + static_cast<int>(g() % 4);
     const std::size_t nu = static_cast<std::size_t>(p) + 1 + g() % 8;
     const std::size_t nv = static_cast<std::size_t>(q) + 1 + g() % 8;

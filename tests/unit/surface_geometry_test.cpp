@@ -13,6 +13,8 @@
 #include <splinekit/splinekit.hpp>
 #include <vector>
 
+#include "test_build.hpp"
+
 namespace {
 
 namespace sk = splinekit;
@@ -46,7 +48,9 @@ TEST(SurfaceGeometry, ClosestPointOnTheSphereIsRadial) {
 TEST(SurfaceGeometry, ClosestPointBeatsBruteForceOnRandomSurfaces) {
   std::mt19937 g(99);
   std::uniform_real_distribution<double> P(-1, 1), W(0.5, 2);
-  for (int trial = 0; trial < 20; ++trial) {
+  // under ASan/UBSan (-O0; the 401^2 brute force dominates) 6 of the 20 surfaces: every
+  // (p, q) pair still runs
+  for (int trial = 0; trial < splinekit::test::random_trials(20, 3); ++trial) {
     const int p = 2 + trial % 2, q = 1 + trial % 3;
     const std::size_t nu = 5, nv = 4 + trial % 3;
     std::vector<double> cp, w;

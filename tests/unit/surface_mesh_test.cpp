@@ -16,6 +16,8 @@
 #include <sstream>
 #include <vector>
 
+#include "test_build.hpp"
+
 namespace {
 
 namespace sk = splinekit;
@@ -106,6 +108,8 @@ std::pair<long, bool> euler_and_closed(const sk::triangle_mesh<double>& m) {
 TEST(SurfaceMesh, SphereWithinTheToleranceAtDenseSamples) {
   for (const double tol : {1e-1, 1e-2, 1e-3, 1e-4})
     for (const v3 c : {v3{0, 0, 0}, v3{1e6, 2e6, -1e6}}) {
+      // 1e-4 (210k triangles, 160 samples each) only in optimized builds: minutes at -O0 ASan
+      if (splinekit::test::sanitized && tol < 1e-3) continue;
       const auto s = sk::sphere_surface<double>(2.0, {c, {0, 1, 1}});
       const auto m = sk::tessellate(s, tol, {.normals = false, .weld = false});
       // The samples' own rounding at 1e6 (~1e-10) is far below every tolerance here.
@@ -116,7 +120,8 @@ TEST(SurfaceMesh, SphereWithinTheToleranceAtDenseSamples) {
 TEST(SurfaceMesh, RandomSurfacesWithinTheTolerance) {
   std::mt19937 g(2026);
   std::uniform_real_distribution<double> P(-1, 1), W(0.5, 2);
-  for (int trial = 0; trial < 12; ++trial) {
+  // under ASan/UBSan (-O0) half the surfaces: p = 1..3 against q = 1, 2 still run
+  for (int trial = 0; trial < splinekit::test::random_trials(12, 2); ++trial) {
     const int p = 1 + trial % 3, q = 1 + (trial / 3) % 3;
     const std::size_t nu = static_cast<std::size_t>(p) + 2 + trial % 3,
                       nv = static_cast<std::size_t>(q) + 3;
