@@ -21,7 +21,7 @@ struct surface_hit {
   Real u = 0, v = 0;
   std::vector<Real> point;  ///< S(u, v)
   Real distance = 0;        ///< closest_point: |S(u, v) - p|
-  Real t = 0;               ///< intersect_line: the line parameter, S(u, v) = origin + t d
+  Real t = 0;  ///< intersect_line: the signed distance along the line, S = origin + t d/|d|
 };
 
 /// An intersection curve as a polyline on the surface: the (u, v) and the points of its
@@ -43,9 +43,10 @@ template <surface_form Surface, std::floating_point Real>
 [[nodiscard]] surface_hit<Real> closest_point(const Surface& s, std::span<const Real> p,
                                               int samples = 8);
 
-/// Every point where the line origin + t * direction (t any real) meets the 3-D surface s:
-/// seeds where the line crosses a tessellation of s (at 1e-3 of its size), each refined by
-/// Newton's method on S(u, v) - origin - t d = 0; duplicates (seams, shared triangle edges)
+/// Every point where the line through origin along direction meets the 3-D surface s: seeds
+/// where the line crosses a tessellation of s (at 1e-3 of its size), each refined by Newton's
+/// method on S(u, v) - origin - t d = 0 with d = direction / |direction|, so each hit's t is
+/// its signed distance from origin along the line; duplicates (seams, shared triangle edges)
 /// merged. Sorted by t. Points converge to rounding (|S - L| <= 1e-11 of the size). A line
 /// that enters the surface by less than the seeding tessellation's tolerance (nearly
 /// tangent) may be missed; a tangent touch may be missed or reported once.
