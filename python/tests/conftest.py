@@ -1,4 +1,8 @@
 # SPDX-License-Identifier: MIT
+import os
+import pathlib
+import shutil
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, settings
@@ -23,3 +27,14 @@ def close(a, b, scale, ulps=64):
     ok = ~np.isnan(a)
     err = np.abs(a[ok] - b[ok]).max(initial=0.0)
     assert err <= ulps * np.finfo(float).eps * scale, (err, scale)
+
+
+def cli():
+    """The splinekit CLI to cross-check against: $SPLINEKIT_CLI, the release or ci build of this
+    checkout, or one on PATH; None when there is none (those tests skip)."""
+    root = pathlib.Path(__file__).resolve().parents[2]
+    for p in [os.environ.get("SPLINEKIT_CLI"), root / "build" / "release" / "bin" / "splinekit",
+              root / "build" / "ci" / "bin" / "splinekit", shutil.which("splinekit")]:
+        if p and pathlib.Path(p).exists():
+            return str(p)
+    return None

@@ -4,26 +4,19 @@ of circles), round trips (reverse twice bit for bit), evaluation identities (sub
 and projective maps), the continuity a join reaches, degree reduction's bound checked by
 dense sampling, the CLI's results when it is built, and errors with the C++ message."""
 import json
-import os
 import pathlib
-import shutil
 import subprocess
 
 import numpy as np
 import pytest
 
 import splinekit as sk
+from conftest import cli
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 EPS = np.finfo(float).eps
 
 
-def cli():
-    for p in [os.environ.get("SPLINEKIT_CLI"), ROOT / "build" / "release" / "bin" / "splinekit",
-              ROOT / "build" / "ci" / "bin" / "splinekit", shutil.which("splinekit")]:
-        if p and pathlib.Path(p).exists():
-            return str(p)
-    return None
 
 
 def random_bspline(rng, n=8, k=3, dim=2, offset=0.0):

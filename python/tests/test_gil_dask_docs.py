@@ -5,9 +5,7 @@ written from Python evaluates identically with the CLI (when the CLI is built)."
 
 import doctest
 import json
-import os
 import pathlib
-import shutil
 import subprocess
 import threading
 import time
@@ -16,6 +14,7 @@ import numpy as np
 import pytest
 
 import splinekit as sk
+from conftest import cli
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -105,12 +104,6 @@ def test_docs_python_md_examples():
             assert r.failures == 0, f"block {i}"
 
 
-def cli():
-    for p in [os.environ.get("SPLINEKIT_CLI"), ROOT / "build" / "release" / "bin" / "splinekit",
-              ROOT / "build" / "ci" / "bin" / "splinekit", shutil.which("splinekit")]:
-        if p and pathlib.Path(p).exists():
-            return str(p)
-    return None
 
 
 @pytest.mark.skipif(cli() is None, reason="the CLI is not built (set SPLINEKIT_CLI)")

@@ -5,7 +5,6 @@ hand-made file, the same bytes as the CLI's writer, files the CLI reads, the Khr
 validator when it is installed (tests/gltf/node_modules), and errors that name the member."""
 import base64
 import json
-import os
 import pathlib
 import shutil
 import struct
@@ -15,17 +14,12 @@ import numpy as np
 import pytest
 
 import splinekit as sk
+from conftest import cli
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 f32 = np.float32
 
 
-def cli():
-    for p in [os.environ.get("SPLINEKIT_CLI"), ROOT / "build" / "release" / "bin" / "splinekit",
-              ROOT / "build" / "ci" / "bin" / "splinekit", shutil.which("splinekit")]:
-        if p and pathlib.Path(p).exists():
-            return str(p)
-    return None
 
 
 def validator():

@@ -10,6 +10,7 @@ import pytest
 from scipy.spatial.transform import Rotation, Slerp
 
 import splinekit as sk
+from conftest import cli as _cli
 
 METHODS = ["slerp", "squad", "catmull-rom", "kochanek-bartels", "step"]
 
@@ -230,17 +231,6 @@ def test_json_rotation_document_round_trip(rng):
         sk.from_json('{"version": 1, "type": "rotation_spline", "method": "x", "keys": []}')
 
 
-def _cli():
-    import os
-    import pathlib
-    import shutil
-
-    root = pathlib.Path(__file__).resolve().parents[2]
-    for p in [os.environ.get("SPLINEKIT_CLI"), root / "build" / "release" / "bin" / "splinekit",
-              root / "build" / "ci" / "bin" / "splinekit", shutil.which("splinekit")]:
-        if p and pathlib.Path(p).exists():
-            return str(p)
-    return None
 
 
 @pytest.mark.skipif(_cli() is None, reason="the CLI is not built (set SPLINEKIT_CLI)")

@@ -18,6 +18,7 @@ from scipy.interpolate import BSpline as SciBSpline
 
 import splinekit
 from splinekit import surfaces
+from conftest import cli as _cli
 
 EPS = np.finfo(float).eps
 
@@ -401,16 +402,6 @@ def test_bad_input_raises_splinekit_errors_with_the_cpp_message():
         splinekit.from_json(json.dumps(ragged))
 
 
-def _cli():
-    import os
-    import pathlib
-    import shutil
-    root = pathlib.Path(__file__).resolve().parents[2]
-    for p in [os.environ.get("SPLINEKIT_CLI"), root / "build" / "release" / "bin" / "splinekit",
-              root / "build" / "ci" / "bin" / "splinekit", shutil.which("splinekit")]:
-        if p and pathlib.Path(p).exists():
-            return str(p)
-    return None
 
 
 @pytest.mark.skipif(_cli() is None, reason="the CLI is not built (set SPLINEKIT_CLI)")
