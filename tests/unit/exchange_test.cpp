@@ -354,6 +354,61 @@ TEST(exchange_svg, rotated_ellipse_points_satisfy_its_equation) {
   }
 }
 
+TEST(exchange_svg, arcs_scale_exactly_up_to_the_top_of_the_double_range) {
+  // Scaling every coordinate and radius by a power of two scales the control points by it,
+  // bit for bit: the arc's construction works in units of its radii (a fuzzer found an arc at
+  // x = 1e211 that overflowed F.6.5's squares into a NaN control point).
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> coord(-10, 10), radius(0.1, 20), angle(-180, 180);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double x1 = coord(rng), y1 = coord(rng), x2 = coord(rng), y2 = coord(rng);
+    const double rx = radius(rng), ry = radius(rng), phi = angle(rng);
+    const int large = trial % 2, sweep = (trial / 2) % 2;
+    const auto path = [&](int e) {
+      char d[512];
+      std::snprintf(d, sizeof d, "M %.17g %.17g A %.17g %.17g %.17g %d %d %.17g %.17g",
+                    std::ldexp(x1, e), std::ldexp(y1, e), std::ldexp(rx, e), std::ldexp(ry, e), phi,
+                    large, sweep, std::ldexp(x2, e), std::ldexp(y2, e));
+      return splinekit::read_svg_path(d);
+    };
+    const auto unit = path(0);
+    for (const int e : {-900, -40, 40, 1015}) {
+      const auto big = path(e);
+      ASSERT_EQ(big.size(), 1U);
+      ASSERT_EQ(big[0].control_points.size(), unit[0].control_points.size()) << trial << " " << e;
+      EXPECT_EQ(big[0].weights, unit[0].weights) << trial << " " << e;
+      for (std::size_t k = 0; k < unit[0].control_points.size(); ++k)
+        ASSERT_EQ(big[0].control_points[k], std::ldexp(unit[0].control_points[k], e))
+            << trial << " " << e << " " << k;
+    }
+  }
+}
+
+TEST(exchange_svg, radii_negligible_against_the_chord_give_the_half_ellipse_through_both_ends) {
+  // rx / chord below the double range (1e-300 / 1e10): F.6.6 scales the radii up to fit.
+  const auto c = splinekit::read_svg_path("M 0 0 A 1e-300 1e-300 0 0 1 1e10 0");
+  ASSERT_EQ(c[0].size(), 5U);  // a half circle of radius 5e9 about (5e9, 0): two pieces
+  const double hi = c[0].knots.back();
+  for (int i = 0; i <= 64; ++i) {
+    const auto p = eval(c[0], hi * i / 64);
+    EXPECT_NEAR(std::hypot(p[0] - 5e9, p[1]), 5e9, 5e9 * 1e-15) << i;  // as the circle above
+  }
+  // An ellipse of axis ratio 1e600 through points 1 apart reaches x = 5e599: rejected.
+  EXPECT_THAT([] { (void)splinekit::read_svg_path("M 0 0 A 1e300 1e-300 0 0 1 1e-10 1"); },
+              ThrowsMessage<splinekit::invalid_input>(HasSubstr("command 'A' gives a point")));
+}
+
+TEST(exchange_svg, coordinates_that_overflow_are_rejected_naming_the_command) {
+  using splinekit::invalid_input;
+  EXPECT_THAT([] { (void)splinekit::read_svg_path("M 1e308 0 l 1e308 0"); },
+              ThrowsMessage<invalid_input>(HasSubstr("command 'l' gives a point with a "
+                                                     "coordinate beyond the double range")));
+  // A half circle of radius 1.7e308 fits (its corner control points are at +-1.7e308).
+  const auto top = splinekit::read_svg_path("M 1.7e308 0 A 1 1 0 0 1 -1.7e308 0");
+  EXPECT_NEAR(eval(top[0], 1)[0], 0, 1e293);
+  EXPECT_NEAR(std::abs(eval(top[0], 1)[1]), 1.7e308, 1.7e308 * 4e-16);
+}
+
 TEST(exchange_svg, every_command_relative_and_absolute_with_implicit_repeats) {
   // The same square written four ways.
   const char* ds[] = {"M0 0 L10 0 L10 10 L0 10 Z", "M0,0 10,0 10,10 0,10z", "m0 0h10v10h-10z",

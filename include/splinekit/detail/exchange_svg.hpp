@@ -120,23 +120,46 @@ inline void arc(std::vector<piece>& out, double x1, double y1, double rx, double
   }
   const double phi = phi_deg * std::numbers::pi / 180;
   const double cp = std::cos(phi), sp = std::sin(phi);
-  const double dx = (x1 - x2) / 2, dy = (y1 - y2) / 2;
+  // Everything below is in units of the radii (ha, hb = the half chord over rx, ry), and the
+  // halves are taken before the sums, so coordinates near the top of the double range do not
+  // overflow in F.6.5's squares.
+  const double dx = x1 / 2 - x2 / 2, dy = y1 / 2 - y2 / 2;
   const double x1p = cp * dx + sp * dy, y1p = -sp * dx + cp * dy;
-  const double lambda = (x1p * x1p) / (rx * rx) + (y1p * y1p) / (ry * ry);
-  if (lambda > 1) {
-    const double s = std::sqrt(lambda);
-    rx *= s;
-    ry *= s;
+  if (!std::isfinite(x1p / rx) || !std::isfinite(y1p / ry)) {
+    // Radii negligible against the chord: scale both by the same power of two first, to
+    // below half the chord (F.6.6 then scales them up to fit it; only their ratio matters).
+    const int e =
+        std::ilogb(std::max(std::abs(x1p), std::abs(y1p))) - std::ilogb(std::max(rx, ry)) - 2;
+    rx = std::ldexp(rx, e);
+    ry = std::ldexp(ry, e);
+    if (rx == 0 || ry == 0) {  // the ratio of the radii is below the double range: a line
+      out.push_back({1, {x1, y1, x2, y2}, {1, 1}});
+      return;
+    }
   }
-  const double num = rx * rx * ry * ry - rx * rx * y1p * y1p - ry * ry * x1p * x1p;
-  const double den = rx * rx * y1p * y1p + ry * ry * x1p * x1p;
-  double coef = std::sqrt(std::max(0.0, num / den));
-  if (large == sweep) coef = -coef;
-  const double cxp = coef * rx * y1p / ry, cyp = -coef * ry * x1p / rx;
-  const double cx = cp * cxp - sp * cyp + (x1 + x2) / 2;
-  const double cy = sp * cxp + cp * cyp + (y1 + y2) / 2;
-  const double ux = (x1p - cxp) / rx, uy = (y1p - cyp) / ry;
-  const double vx = (-x1p - cxp) / rx, vy = (-y1p - cyp) / ry;
+  double ha = x1p / rx, hb = y1p / ry;
+  const double len = std::hypot(ha, hb);
+  if (len == 0) {  // the half chord underflows: the ends differ by a few subnormals
+    out.push_back({1, {x1, y1, x2, y2}, {1, 1}});
+    return;
+  }
+  double n = len;
+  if (len > 1) {  // F.6.6: the radii scaled up until the ellipse just reaches both ends
+    rx *= len;
+    ry *= len;
+    ha /= len;
+    hb /= len;
+    n = 1;
+  }
+  // F.6.5.2's centre in units of the radii: tc (hb, -ha) / n with tc = sqrt(1 - n^2), written
+  // with the unit vector (oa, ob) so that no intermediate overflows when n is tiny.
+  const double oa = hb / n, ob = ha / n;
+  const double tc = (large == sweep ? -1 : 1) * std::sqrt(std::max(0.0, (1 - n) * (1 + n)));
+  const double cxp = rx * (tc * oa), cyp = -(ry * (tc * ob));
+  const double cx = cp * cxp - sp * cyp + (x1 / 2 + x2 / 2);
+  const double cy = sp * cxp + cp * cyp + (y1 / 2 + y2 / 2);
+  const double ux = ha - tc * oa, uy = hb + tc * ob;
+  const double vx = -ha - tc * oa, vy = -hb + tc * ob;
   const double theta1 = std::atan2(uy, ux);
   double delta = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
   if (!sweep && delta > 0) delta -= 2 * std::numbers::pi;
@@ -286,6 +309,17 @@ class path_parser {
   }
 
   void command(char cmd, bool first) {
+    const std::size_t before = pieces_.size(), at = i_;
+    step(cmd, first);
+    for (std::size_t k = before; k < pieces_.size(); ++k)
+      for (const double v : pieces_[k].p)
+        if (!std::isfinite(v)) {
+          i_ = at;
+          fail(cat("command '", std::string(1, cmd), "' gives a point with a coordinate beyond ",
+                   "the double range (", v, "); the path's coordinates are too large"));
+        }
+  }
+  void step(char cmd, bool first) {
     const bool rel = std::islower(static_cast<unsigned char>(cmd)) != 0;
     const char up = static_cast<char>(std::toupper(static_cast<unsigned char>(cmd)));
     const double ox = rel ? x_ : 0, oy = rel ? y_ : 0;
