@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "curve.hpp"
+#include "result_buffer.hpp"
 
 namespace splinekit_py {
 
@@ -72,10 +73,13 @@ curve make_nurbs(const farray& t, const farray& c, const farray& w, int k) {
 
 // Evaluates derivative nu at every x into a (size, dim) array, `out` when given.
 py::array_t<real> evaluate(const curve& c, const farray& x, int nu, int policy,
-                           std::optional<py::array_t<real>> out, unsigned threads) {
+                           std::optional<py::array_t<real>> out, unsigned threads, int stores) {
   if (nu < 0)
     throw sk::invalid_input("derivative order nu = " + std::to_string(nu) + " must be >= 0");
   if (threads == 0) throw py::value_error("threads must be >= 1");
+  if (stores < 0 || stores > 2)
+    throw py::value_error("stores must be 0 (automatic), 1 (cached) or 2 (streaming), got " +
+                          std::to_string(stores));
   const auto n = static_cast<std::size_t>(x.size());
   const std::size_t dim = c.dim();
   py::array_t<real> result;
@@ -88,9 +92,11 @@ py::array_t<real> evaluate(const curve& c, const farray& x, int nu, int policy,
                             std::to_string(n) + " points in dim " + std::to_string(dim) + " need " +
                             std::to_string(n * dim));
   } else {
-    result = py::array_t<real>({n, dim});
+    result = new_result(n, dim);
   }
-  const sk::batch_options o{.policy = policy_of(policy), .threads = threads};
+  const sk::batch_options o{.policy = policy_of(policy),
+                            .threads = threads,
+                            .stores = static_cast<sk::batch_stores>(stores)};
   const std::span<const real> u(x.data(), n);
   const std::span<real> dst(result.mutable_data(), n * dim);
   {
@@ -142,7 +148,8 @@ void bind_forms(py::module_& m) {
                                return py::make_tuple(d.lo, d.hi);
                              })
       .def("eval", &evaluate, py::arg("x"), py::arg("nu") = 0, py::arg("policy") = 0,
-           py::arg("out") = py::none(), py::arg("threads") = 1u)
+           py::arg("out") = py::none(), py::arg("threads") = 1u, py::arg("stores") = 0)
+      .def_static("_set_result_alloc", [](int mode) { result_alloc_mode() = mode; })
       .def("breakpoints",
            [](const curve& c) {
              if (const auto* p = std::get_if<ppoly_t>(&c.form())) return to_array(p->breakpoints());

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The result arrays of batch evaluation: large ones (at least result_huge_bytes) are mapped by
+// the module itself, 2 MB aligned with MADV_HUGEPAGE (Linux), so that filling a fresh 80 MB
+// result takes 40 page faults of 2 MB instead of 20 000 of 4 KB; a freed one is kept (one
+// buffer, at most result_keep_bytes) and handed to the next large result, whose pages are then
+// already mapped (no faults, no kernel zeroing). Elsewhere, and below the threshold, numpy
+// allocates as usual.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <new>
+#include <utility>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace splinekit_py {
+
+namespace py = pybind11;
+
+inline constexpr std::size_t result_huge_bytes = std::size_t{4} << 20;
+inline constexpr std::size_t result_keep_bytes = std::size_t{512} << 20;
+
+// How the next large result is allocated (set by the benchmarks' hidden knob; 2 by default):
+// 0 numpy, 1 mapped with MADV_HUGEPAGE, 2 mapped and the freed buffer kept for reuse.
+inline int& result_alloc_mode() {
+  static int mode = 2;
+  return mode;
+}
+
+#if defined(__linux__)
+namespace detail_rb {
+inline constexpr std::size_t huge_page = std::size_t{2} << 20;
+struct mapping {
+  void* base = nullptr;
+  std::size_t bytes = 0;  // a multiple of huge_page
+};
+struct kept {
+  std::mutex mutex;
+  mapping m;
+};
+inline kept& keeper() {
+  static kept* k = new kept;  // never destroyed: capsules may run at interpreter exit
+  return *k;
+}
+inline void unmap(mapping m) {
+  if (m.base != nullptr) munmap(m.base, m.bytes);
+}
+// A mapping of at least `bytes`, 2 MB aligned, hinted for transparent huge pages.
+inline mapping map_fresh(std::size_t bytes) {
+  const std::size_t want = (bytes + huge_page - 1) / huge_page * huge_page;
+  void* raw =
+      mmap(nullptr, want + huge_page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (raw == MAP_FAILED) throw std::bad_alloc();
+  auto addr = reinterpret_cast<std::uintptr_t>(raw);
+  const std::uintptr_t aligned = (addr + huge_page - 1) / huge_page * huge_page;
+  if (aligned > addr) munmap(raw, aligned - addr);  // trim to the 2 MB boundaries
+  const std::uintptr_t end = addr + want + huge_page;
+  if (end > aligned + want) munmap(reinterpret_cast<void*>(aligned + want), end - aligned - want);
+  void* p = reinterpret_cast<void*>(aligned);
+  madvise(p, want, MADV_HUGEPAGE);  // only a hint: ignored where THP is off
+  return {p, want};
+}
+inline mapping take(std::size_t bytes, bool reuse) {
+  if (reuse) {
+    kept& k = keeper();
+    std::lock_guard<std::mutex> lock(k.mutex);
+    // Reused only when it is at most twice the need: a small result does not pin a big buffer.
+    if (k.m.base != nullptr && k.m.bytes >= bytes && k.m.bytes <= 2 * bytes + huge_page) {
+      const mapping m = k.m;
+      k.m = {};
+      return m;
+    }
+  }
+  return map_fresh(bytes);
+}
+inline void give_back(mapping m, bool reuse) {
+  if (reuse && m.bytes <= result_keep_bytes) {
+    kept& k = keeper();
+    std::lock_guard<std::mutex> lock(k.mutex);
+    std::swap(k.m, m);  // keep the newest; unmap the one it replaces
+  }
+  unmap(m);
+}
+}  // namespace detail_rb
+#endif
+
+// A new C-contiguous (rows, cols) float64 array, uninitialised as np.empty.
+[[nodiscard]] inline py::array_t<double> new_result(std::size_t rows, std::size_t cols) {
+  const std::size_t bytes = rows * cols * sizeof(double);
+#if defined(__linux__)
+  const int mode = result_alloc_mode();
+  if (mode != 0 && bytes >= result_huge_bytes) {
+    const bool reuse = mode == 2;
+    auto* m = new detail_rb::mapping(detail_rb::take(bytes, reuse));
+    py::capsule owner(m, reuse ? +[](void* q) {
+      auto* mm = static_cast<detail_rb::mapping*>(q);
+      detail_rb::give_back(*mm, true);
+      delete mm;
+    }
+                               : +[](void* q) {
+                                   auto* mm = static_cast<detail_rb::mapping*>(q);
+                                   detail_rb::give_back(*mm, false);
+                                   delete mm;
+                                 });
+    return py::array_t<double>({rows, cols}, static_cast<double*>(m->base), owner);
+  }
+#endif
+  return py::array_t<double>({rows, cols});
+}
+
+}  // namespace splinekit_py
