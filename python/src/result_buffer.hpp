@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The result arrays of batch evaluation: large ones (at least result_huge_bytes) are mapped by
-// the module itself, 2 MB aligned with MADV_HUGEPAGE (Linux), so that filling a fresh 80 MB
-// result takes 40 page faults of 2 MB instead of 20 000 of 4 KB; a freed one is kept (one
-// buffer, at most result_keep_bytes) and handed to the next large result, whose pages are then
-// already mapped (no faults, no kernel zeroing). Elsewhere, and below the threshold, numpy
-// allocates as usual.
+// The result arrays of batch evaluation. A fresh 80 MB np.empty result costs its fill more
+// than the evaluation: numpy already asks for transparent huge pages (madvise) from 4 MB, but
+// the kernel zeroes every fresh page (clear_page, 38% of a W3 sorted-evaluation loop's
+// profile). So large results (at least result_huge_bytes) are mapped by the module itself,
+// 2 MB aligned with MADV_HUGEPAGE (Linux), and when one is freed its mapping is kept (one
+// buffer, at most result_keep_bytes, marked MADV_FREE so that the kernel may reclaim it under
+// memory pressure) and handed to the next large result of up to twice its size: pages already
+// mapped, no faults, no zeroing. Elsewhere, and below the threshold, numpy allocates.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -24,7 +26,7 @@ namespace splinekit_py {
 namespace py = pybind11;
 
 inline constexpr std::size_t result_huge_bytes = std::size_t{4} << 20;
-inline constexpr std::size_t result_keep_bytes = std::size_t{512} << 20;
+inline constexpr std::size_t result_keep_bytes = std::size_t{256} << 20;
 
 // How the next large result is allocated (set by the benchmarks' hidden knob; 2 by default):
 // 0 numpy, 1 mapped with MADV_HUGEPAGE, 2 mapped and the freed buffer kept for reuse.
@@ -82,6 +84,11 @@ inline mapping take(std::size_t bytes, bool reuse) {
 inline void give_back(mapping m, bool reuse) {
   if (reuse && m.bytes <= result_keep_bytes) {
     kept& k = keeper();
+#if defined(MADV_FREE)
+    // The kernel may take the kept pages back under memory pressure (a later write then
+    // faults a fresh page in); untouched, the next result reuses them without a fault.
+    madvise(m.base, m.bytes, MADV_FREE);
+#endif
     std::lock_guard<std::mutex> lock(k.mutex);
     std::swap(k.m, m);  // keep the newest; unmap the one it replaces
   }

@@ -81,8 +81,8 @@ def test_many_large_results_in_a_row_stay_correct():
     # Alternating sizes (one kept buffer, reused only within a factor 2 of the need), kept and
     # dropped results: every array holds its own values.
     x, y = _spline(11)
-    s_sp = si.CubicSpline(x, y)
-    s_sk = sk.CubicSpline(x, y)
+    s_sp = si.CubicSpline(x, y, bc_type="natural")
+    s_sk = sk.CubicSpline(x, y, bc_type="natural")
     rng = np.random.default_rng(5)
     alive = []
     for i in range(12):
@@ -91,9 +91,9 @@ def test_many_large_results_in_a_row_stay_correct():
         r = s_sk(q)
         if i % 3 == 0:
             alive.append((q, r))
-        assert np.max(np.abs(r - s_sp(q))) <= 1e-13 * np.max(np.abs(r))
+        assert np.max(np.abs(r - s_sp(q))) <= 1e-13 * np.max(np.abs(r))  # as above
     for q, r in alive:
-        assert np.max(np.abs(r - s_sp(q))) <= 1e-13 * np.max(np.abs(r))
+        assert np.max(np.abs(r - s_sp(q))) <= 1e-13 * np.max(np.abs(r))  # as above
 
 
 def test_errors_leave_no_broken_state():
@@ -105,6 +105,9 @@ def test_errors_leave_no_broken_state():
         with pytest.raises(sk.OutOfDomainError):
             s(q, extrapolate="raise")
     q[-1] = x[-1]
-    np.testing.assert_allclose(s(q), si.CubicSpline(x, y)(q), rtol=0, atol=1e-13 * 10)
+    _core.Curve._set_result_alloc(0)
+    ref = s(q)  # numpy's allocation: the values must be the same to the bit
+    _core.Curve._set_result_alloc(2)
+    np.testing.assert_array_equal(s(q), ref)
     with pytest.raises(ValueError, match="stores"):
         s._core.eval(q, 0, 2, None, 1, 3)
