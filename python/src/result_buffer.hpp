@@ -3,7 +3,7 @@
 // The result arrays of batch evaluation. A fresh 80 MB np.empty result costs its fill more
 // than the evaluation: numpy already asks for transparent huge pages (madvise) from 4 MB, but
 // the kernel zeroes every fresh page (clear_page, 38% of a W3 sorted-evaluation loop's
-// profile). So large results (at least result_huge_bytes) are mapped by the module itself,
+// profile). So large results (at least result_huge_bytes, 32 MB) are mapped by the module itself,
 // 2 MB aligned with MADV_HUGEPAGE (Linux), and when one is freed its mapping is kept (one
 // buffer, at most result_keep_bytes, marked MADV_FREE so that the kernel may reclaim it under
 // memory pressure) and handed to the next large result of up to twice its size: pages already
@@ -25,7 +25,10 @@ namespace splinekit_py {
 
 namespace py = pybind11;
 
-inline constexpr std::size_t result_huge_bytes = std::size_t{4} << 20;
+// From glibc's largest dynamic mmap threshold (32 MB on 64-bit): below it, after the first
+// free, malloc serves such blocks from its heap and reuses their pages by itself (a fresh
+// mapping measured slower there: 24 MB results, 2.9 against 2.4 ms).
+inline constexpr std::size_t result_huge_bytes = std::size_t{32} << 20;
 inline constexpr std::size_t result_keep_bytes = std::size_t{256} << 20;
 
 // How the next large result is allocated (set by the benchmarks' hidden knob; 2 by default):

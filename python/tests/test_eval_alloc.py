@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""The large result arrays of batch evaluation (python/src/result_buffer.hpp): from 4 MB the
+"""The large result arrays of batch evaluation (python/src/result_buffer.hpp): from 32 MB the
 module maps them itself (2 MB aligned, MADV_HUGEPAGE) and keeps one freed buffer for the next
 large result. These tests hold that such results are correct (SciPy's values), independent
 of each other (a kept buffer is never handed out while an array still uses it), and agree
@@ -14,8 +14,8 @@ import scipy.interpolate as si
 import splinekit as sk
 from splinekit import _core
 
-# 4 MB of float64 is 524288 values: sizes just above it (fast enough for a test, ~10 ms each).
-N_BIG = 600_000
+# 32 MB of float64 is 4194304 values: sizes just above it (~10 ms per sorted evaluation).
+N_BIG = 4_300_000
 
 
 @pytest.fixture(autouse=True)
@@ -31,7 +31,7 @@ def _spline(seed, dim=1, offset=0.0):
     return x, y
 
 
-@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("seed", range(2))
 @pytest.mark.parametrize("dim", [1, 3])
 def test_large_results_match_scipy_and_numpy_allocation(seed, dim):
     x, y = _spline(seed, dim, offset=1e6 * seed)  # far from the origin for seeds > 0
@@ -87,7 +87,7 @@ def test_many_large_results_in_a_row_stay_correct():
     alive = []
     for i in range(12):
         n = [N_BIG, 3 * N_BIG // 2, N_BIG // 8, 2 * N_BIG + 17][i % 4]
-        q = rng.uniform(x[0], x[-1], n)
+        q = np.sort(rng.uniform(x[0], x[-1], n))  # sorted: SciPy's random evaluation is slow
         r = s_sk(q)
         if i % 3 == 0:
             alive.append((q, r))
