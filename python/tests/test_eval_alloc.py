@@ -79,21 +79,25 @@ def test_kept_buffer_is_not_shared_with_a_live_array():
 
 def test_many_large_results_in_a_row_stay_correct():
     # Alternating sizes (one kept buffer, reused only within a factor 2 of the need), kept and
-    # dropped results: every array holds its own values.
+    # dropped results: every array holds its own values, bit for bit those of a
+    # numpy-allocated result, and SciPy's on every 97th point.
     x, y = _spline(11)
     s_sp = si.CubicSpline(x, y, bc_type="natural")
     s_sk = sk.CubicSpline(x, y, bc_type="natural")
     rng = np.random.default_rng(5)
     alive = []
-    for i in range(12):
+    for i in range(8):
         n = [N_BIG, 3 * N_BIG // 2, N_BIG // 8, 2 * N_BIG + 17][i % 4]
-        q = np.sort(rng.uniform(x[0], x[-1], n))  # sorted: SciPy's random evaluation is slow
+        # sorted and distinct in every round, without sorting millions of values
+        q = x[0] + (x[-1] - x[0]) * ((np.arange(n) + rng.uniform()) / n)
         r = s_sk(q)
         if i % 3 == 0:
             alive.append((q, r))
-        assert np.max(np.abs(r - s_sp(q))) <= 1e-13 * np.max(np.abs(r))  # as above
+        sub = q[::97]
+        assert np.max(np.abs(r[::97] - s_sp(sub))) <= 1e-13 * np.max(np.abs(r))  # as above
+    _core.Curve._set_result_alloc(0)
     for q, r in alive:
-        assert np.max(np.abs(r - s_sp(q))) <= 1e-13 * np.max(np.abs(r))  # as above
+        np.testing.assert_array_equal(r, s_sk(q))
 
 
 def test_errors_leave_no_broken_state():
