@@ -16,6 +16,7 @@ remove_knot) and the CLI's JSON document (to_json, from_json).
 """
 
 from ._core import InvalidInputError, NumericalError, OutOfDomainError
+from ._core import release_buffers
 from ._core import version as __version__
 from ._families import (bezier, cardinal, catmull_rom, hermite, kochanek_bartels, nurbs,
                         uniform_cubic)
@@ -36,6 +37,7 @@ __all__ = [
     "from_scipy", "InvalidInputError", "OutOfDomainError", "NumericalError", "__version__",
     "interpolate_closed_curve", "fit_periodic", "make_smoothing_spline", "smoothing_curve",
 ]
+__all__ += ["release_buffers"]
 __all__ += ["splrep", "splprep", "fit_tolerance", "fit_tolerance_curve", "reduce"]
 __all__ += ["read_step", "write_step", "read_iges", "write_iges", "read_dxf", "write_dxf",
             "read_svg", "read_svg_path"]

@@ -13,6 +13,9 @@ class NumericalError(ArithmeticError): ...
 
 __version__: str
 
+def release_buffers() -> int:
+    """Unmaps the kept result buffer of batch evaluation; the bytes released."""
+
 class Curve:
     axis: int
     extrapolate: Extrapolate

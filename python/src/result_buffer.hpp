@@ -97,8 +97,34 @@ inline void give_back(mapping m, bool reuse) {
   }
   unmap(m);
 }
+inline void release_reused(void* q) {
+  auto* m = static_cast<mapping*>(q);
+  give_back(*m, true);
+  delete m;
+}
+inline void release_fresh(void* q) {
+  auto* m = static_cast<mapping*>(q);
+  give_back(*m, false);
+  delete m;
+}
 }  // namespace detail_rb
 #endif
+
+// Unmaps the kept buffer, if any (splinekit.release_buffers()); returns the bytes released.
+inline std::size_t release_kept_result() {
+#if defined(__linux__)
+  detail_rb::mapping m;
+  {
+    detail_rb::kept& k = detail_rb::keeper();
+    std::lock_guard<std::mutex> lock(k.mutex);
+    std::swap(m, k.m);
+  }
+  detail_rb::unmap(m);
+  return m.bytes;
+#else
+  return 0;
+#endif
+}
 
 // A new C-contiguous (rows, cols) float64 array, uninitialised as np.empty.
 [[nodiscard]] inline py::array_t<double> new_result(std::size_t rows, std::size_t cols) {
@@ -108,16 +134,15 @@ inline void give_back(mapping m, bool reuse) {
   if (mode != 0 && bytes >= result_huge_bytes) {
     const bool reuse = mode == 2;
     auto* m = new detail_rb::mapping(detail_rb::take(bytes, reuse));
-    py::capsule owner(m, reuse ? +[](void* q) {
-      auto* mm = static_cast<detail_rb::mapping*>(q);
-      detail_rb::give_back(*mm, true);
-      delete mm;
+    // The capsule owns the mapping from here on; if making it fails, the mapping goes back.
+    py::capsule owner;
+    try {
+      owner = py::capsule(m, reuse ? &detail_rb::release_reused : &detail_rb::release_fresh);
+    } catch (...) {
+      detail_rb::give_back(*m, false);
+      delete m;
+      throw;
     }
-                               : +[](void* q) {
-                                   auto* mm = static_cast<detail_rb::mapping*>(q);
-                                   detail_rb::give_back(*mm, false);
-                                   delete mm;
-                                 });
     return py::array_t<double>({rows, cols}, static_cast<double*>(m->base), owner);
   }
 #endif

@@ -115,3 +115,14 @@ def test_errors_leave_no_broken_state():
     np.testing.assert_array_equal(s(q), ref)
     with pytest.raises(ValueError, match="stores"):
         s._core.eval(q, 0, 2, None, 1, 3)
+
+
+def test_release_buffers_unmaps_the_kept_buffer_and_later_results_stay_right():
+    x, y = _spline(7)
+    s = sk.CubicSpline(x, y, bc_type="natural")
+    q = np.linspace(x[0], x[-1], N_BIG)
+    want = s(q).copy()  # freed at once: its mapping is kept
+    gc.collect()
+    assert sk.release_buffers() >= N_BIG * 8
+    assert sk.release_buffers() == 0  # nothing kept any more
+    np.testing.assert_array_equal(s(q), want)  # a fresh mapping after the release
