@@ -5,7 +5,8 @@
 #   limits.jsonl   machine limits (the shared harness's limits program when present)
 #   scaling.jsonl  splinekit scaling in n, M, N and threads (scaling.md: tables; SVG plot)
 #   kernels.json   Google Benchmark kernels
-# Usage: scripts/bench.sh [--workload W]...   (REPS=3 for a quicker run)
+# Usage: scripts/bench.sh [--workload W]...   (REPS=3 for a quicker run; SPLINEKIT_SHARED_BENCH=DIR
+# names the shared harness when it is not ../shared/bench)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build/bench}
@@ -17,7 +18,12 @@ cmake --build "$build" -j2 --target splinekit_workloads splinekit_peers splineki
 mkdir -p "$out"
 bin="$build/bin"
 echo "generator check vs the shared harness's workloads.py" >&2
-shared="$root/../shared/bench"
+# The shared harness beside the project (../shared/bench); from a git worktree, beside the main
+# checkout; or wherever SPLINEKIT_SHARED_BENCH says.
+shared=${SPLINEKIT_SHARED_BENCH:-$root/../shared/bench}
+if [ ! -d "$shared" ] && common=$(git -C "$root" rev-parse --path-format=absolute --git-common-dir 2>/dev/null); then
+  shared="$(dirname "$common")/../shared/bench"
+fi
 if [ -f "$shared/workloads.py" ]; then
   diff <("$bin/splinekit_workloads" --gencheck) <(cd "$shared" && /usr/bin/python3 workloads.py) >&2
 fi
