@@ -206,7 +206,10 @@ class batch_evaluator {
     const Real width = hi - lo;
     const Real last = static_cast<Real>(m - 1);
     detail::parallel_chunks(m, o.threads, [&](std::size_t b, std::size_t e) {
-      std::array<Real, detail::batch_block> u;
+      // 64-byte aligned: fill_grid and the kernels run at the dispatcher's level (v4: 64-byte
+      // vectors), while this frame is compiled for the build's (16-byte stack alignment at
+      // the x86-64 baseline), and a misaligned block splits every load and store in two
+      alignas(64) std::array<Real, detail::batch_block> u;
       for (std::size_t i0 = b; i0 < e; i0 += detail::batch_block) {
         const std::size_t n = std::min(detail::batch_block, e - i0);
         detail::fill_grid(u.data(), i0, n, lo, width, last);  // at the dispatcher's level

@@ -4,7 +4,8 @@
 // the dispatched kernels (ppoly of orders 2-6 in 1-5 dimensions, which Hermite, Catmull-Rom
 // and the cubic splines evaluate through; B-splines, NURBS; uniform cubic values and
 // derivatives), sorted and random parameters, far from the origin
-// and badly scaled; the lane construction of long cubic splines (every end condition, 1 and
+// and badly scaled; a centripetal Catmull-Rom curve (W4: eval_grid, sorted and random);
+// the lane construction of long cubic splines (every end condition, 1 and
 // 3 columns, float and double) and the uniform cubic solver; PCHIP, Akima and makima (and
 // K8's underflow error: the same message); B-spline interpolation of degrees 1-7 (the banded
 // LU), W5's cubic solvers and parameters, periodic cubic splines (the cyclic tridiagonal
@@ -21,6 +22,7 @@
 #include <span>
 #include <splinekit/batch.hpp>
 #include <splinekit/bspline.hpp>
+#include <splinekit/catmull_rom.hpp>
 #include <splinekit/cubic_spline.hpp>
 #include <splinekit/error.hpp>
 #include <splinekit/interpolate.hpp>
@@ -219,6 +221,53 @@ TEST_P(isa_levels, EvalGridGivesTheBaselineBits) {
         "eval_grid dim " + std::to_string(dim));
     if (HasFailure() || IsSkipped()) return;
   }
+}
+
+TEST_P(isa_levels, CentripetalCatmullRomGivesTheBaselineBits) {
+  // W4's form: a centripetal Catmull-Rom curve in 3-D (non-uniform breakpoints: the
+  // parameter steps are |dQ|^(1/2)), its batch evaluator's grid and sorted and random
+  // batches of values and first derivatives; points far from the origin (offset 1e6) and
+  // badly scaled (spreads 1e-8 .. 1e8), 300 points so that each block crosses segments
+  unsigned seed = 40;
+  for (const double off : {0.0, 1e6})
+    for (const double sc : {1e-8, 1.0, 1e8}) {
+      if (sc < off * 100 * std::numeric_limits<double>::epsilon()) continue;
+      ++seed;
+      auto q = random_values<double>(3 * 300, seed, -1.0, 1.0);
+      for (double& v : q) v = off + sc * v;
+      splinekit::catmull_rom_options<double> o;
+      o.alpha = 0.5;
+      const auto h = splinekit::catmull_rom<double>(std::span<const double>(q), 3, o);
+      for (const int deriv : {0, 1}) {
+        const splinekit::batch_evaluator<double> ev(h, deriv);
+        const auto dom = ev.domain();
+        const std::string what = "centripetal Catmull-Rom offset " + std::to_string(off) +
+                                 " scale " + std::to_string(sc) + " derivative " +
+                                 std::to_string(deriv);
+        // more than one block per thread chunk, the last one partial
+        expect_level_matches_baseline(
+            GetParam(),
+            [&] {
+              std::vector<double> out(3 * 20011);
+              ev.eval_grid(dom, 20011, out);
+              return out;
+            },
+            what + " eval_grid");
+        if (HasFailure() || IsSkipped()) return;
+        for (const bool sorted : {true, false}) {
+          const auto u = params<double>(2 * 2048 + 5, dom.lo, dom.hi, sorted, seed + 7);
+          expect_level_matches_baseline(
+              GetParam(),
+              [&] {
+                std::vector<double> out(3 * u.size());
+                ev(std::span<const double>(u), out);
+                return out;
+              },
+              what + (sorted ? " sorted" : " random"));
+          if (HasFailure()) return;
+        }
+      }
+    }
 }
 
 TEST_P(isa_levels, UniformCubicGivesTheBaselineBits) {
