@@ -29,9 +29,26 @@ nice -n 5 "$py" -m build --wheel --no-isolation --outdir "$dist" python/ >"$root
   { tail -40 "$root/build/python-wheel.log"; echo "test-python: wheel build failed"; exit 1; }
 "$py" -m venv --system-site-packages "$venv"
 "$venv/bin/pip" install --no-index --no-deps --quiet "$dist"/splinekit-*.whl
+# Arguments go to pytest. Test files or directories among them (relative to the project root
+# or absolute) replace the default python/tests, so `scripts/test-python.sh
+# python/tests/test_grids.py -k integral` runs just those.
+args=()
+paths=0
+for a in "$@"; do
+  if [[ $a != -* && -e "$root/$a" ]]; then
+    args+=("$root/$a")
+    paths=1
+  elif [[ $a != -* && $a == /* && -e $a ]]; then
+    args+=("$a")
+    paths=1
+  else
+    args+=("$a")
+  fi
+done
+((paths)) || args=("$root/python/tests" "${args[@]}")
 cd "$root/build"  # not the source tree: the tests must import the installed package
 set +e
-"$venv/bin/python" -m pytest -q -p no:cacheprovider "$root/python/tests" "$@"
+"$venv/bin/python" -m pytest -q -p no:cacheprovider "${args[@]}"
 rc=$?
 set -e
 if ((rc == 5)); then echo "test-python: no tests were collected"; exit 1; fi
