@@ -5,13 +5,14 @@ RectBivariateSpline (s = 0) and RegularGridInterpolator (the spline methods) wit
 signatures, values and shapes (docs/python.md lists the differences).
 """
 
+import math
 import numbers
 
 import numpy as np
 
 from . import _core
 from ._core import InvalidInputError  # a ValueError: SciPy-style handlers still catch it
-from ._forms import _as_float_array, _order
+from ._forms import BSpline, _as_float_array, _order
 from ._surfaces import BSplineSurface
 
 __all__ = ["GridSpline", "interpolate_grid", "RectBivariateSpline", "RegularGridInterpolator"]
@@ -188,10 +189,110 @@ def interpolate_grid(points, values, k=3, bc_type=None, *, extrapolate=True):
     return GridSpline._from_core(core, extrapolate)
 
 
-class RectBivariateSpline:
+def _clip(a, lo, hi, name):
+    """a in [lo, hi] (FITPACK's fpintb takes the B-splines as zero outside the base interval)."""
+    a = float(a)
+    if math.isnan(a):
+        raise InvalidInputError(f"{name} = nan (splinekit refuses NaN input)")
+    return min(max(a, lo), hi)
+
+
+def _basis_integral(t, c, k, a, b, names):
+    """sum_i c[i, ...] * (the integral of the B-spline B_i over [a, b] clipped to the base
+    interval [t[k], t[n]]); a > b gives the negative — FITPACK's fpintb, computed by
+    splinekit's own 1-D calculus (BSpline.integrate of the vector-valued spline)."""
+    s = BSpline(t, c, k)
+    lo, hi = s.domain
+    return s.integrate(_clip(a, lo, hi, names[0]), _clip(b, lo, hi, names[1]))
+
+
+class _BivariateSplineBase:
+    """The calls SciPy's bivariate splines share, on a 2-D GridSpline (self._spline) that
+    evaluates clamped to its box, as FITPACK does."""
+
+    def _set(self, spline):
+        self._spline = spline
+        self.degrees = tuple(spline.k)
+        tx, ty = spline.t
+        self.tck = (tx, ty, spline.c.reshape(-1))
+
+    def __call__(self, x, y, dx=0, dy=0, grid=True):
+        """Values or partial derivatives: on the grid x × y (sorted 1-D arrays; shape
+        (x.size, y.size)) or, with grid=False, at the broadcast points (x[i], y[i])."""
+        x = _as_float_array(x, "x").reshape(np.shape(x))  # keep 0-d as 0-d
+        y = _as_float_array(y, "y").reshape(np.shape(y))
+        nu = [_order(dx, "dx"), _order(dy, "dy")]
+        if grid:
+            x, y = x.reshape(-1), y.reshape(-1)
+            if x.size == 0 or y.size == 0:
+                return np.zeros((x.size, y.size))
+            if x.size >= 2 and not np.all(np.diff(x) >= 0.0):
+                raise InvalidInputError("x must be strictly increasing when `grid` is True")
+            if y.size >= 2 and not np.all(np.diff(y) >= 0.0):
+                raise InvalidInputError("y must be strictly increasing when `grid` is True")
+            return self._spline.grid(x, y, nu=nu, extrapolate="clamp")
+        x, y = np.broadcast_arrays(x, y)
+        return self._spline(np.stack([x, y], axis=-1), nu=nu, extrapolate="clamp")
+
+    def ev(self, xi, yi, dx=0, dy=0):
+        """Values at the points (xi[i], yi[i]) (broadcast)."""
+        return self.__call__(xi, yi, dx=dx, dy=dy, grid=False)
+
+    def get_knots(self):
+        """(tx, ty): the full knot vectors."""
+        return self.tck[:2]
+
+    def get_coeffs(self):
+        """The coefficients, flat (C order: c[i * ny + j])."""
+        return self.tck[2]
+
+    def integral(self, xa, xb, ya, yb):
+        """The integral of the spline over [xa, xb] x [ya, yb], as SciPy's (FITPACK's
+        dblint): the spline is taken as zero outside its box (the part of the rectangle
+        outside adds nothing), and xa > xb or ya > yb flips the sign."""
+        tx, ty, c = self.tck
+        kx, ky = self.degrees
+        cx = c.reshape(len(tx) - kx - 1, len(ty) - ky - 1)
+        # sum_ij c_ij I_i J_j: first the x integrals (one per column j), then y
+        cy = _basis_integral(tx, cx, kx, xa, xb, ("xa", "xb"))
+        return float(_basis_integral(ty, cy, ky, ya, yb, ("ya", "yb")))
+
+    def partial_derivative(self, dx, dy):
+        """The partial derivative d^(dx+dy) s / dx^dx dy^dy as a spline of degrees
+        (kx - dx, ky - dy) on the knots tx[dx:-dx], ty[dy:-dy] (SciPy's
+        _DerivedBivariateSpline); dx = dy = 0 returns self. As SciPy: 0 <= dx < kx and
+        0 <= dy < ky, else InvalidInputError (a ValueError)."""
+        dx, dy = _order(dx, "dx"), _order(dy, "dy")
+        if dx == 0 and dy == 0:
+            return self
+        kx, ky = self.degrees
+        for name, d, k in (("dx", dx, kx), ("dy", dy, ky)):
+            if d < 0:
+                raise InvalidInputError(f"{name} = {d}: order of derivative must be positive "
+                                        "or zero")
+            if d >= k:
+                raise InvalidInputError(f"{name} = {d}: order of derivative must be less than "
+                                        f"degree of spline (k{name[1]} = {k})")
+        tx, ty, c = self.tck
+        cx = c.reshape(len(tx) - kx - 1, len(ty) - ky - 1)
+        if dx:  # differentiate every column (a vector-valued spline in x) by splinekit's 1-D rule
+            d = BSpline(tx, cx, kx).derivative(dx)
+            tx, cx = d.t, d.c
+        if dy:
+            d = BSpline(ty, cx.T, ky).derivative(dy)
+            ty, cx = d.t, d.c.T
+        return _DerivedBivariateSpline._from_tck((tx, ty, cx.reshape(-1), kx - dx, ky - dy))
+
+    def to_grid_spline(self):
+        """The GridSpline behind it (splinekit's tensor spline)."""
+        return self._spline
+
+
+class RectBivariateSpline(_BivariateSplineBase):
     """SciPy's RectBivariateSpline(x, y, z, bbox=[None]*4, kx=3, ky=3, s=0) for s = 0: the
     interpolating tensor spline (the same knots and coefficients as FITPACK's for
-    kx, ky in {1, 2, 3, 5}). Evaluation outside the box clamps to it, as FITPACK does.
+    kx, ky in {1, 2, 3, 5}). Evaluation outside the box clamps to it, as FITPACK does;
+    integral(xa, xb, ya, yb) and partial_derivative(dx, dy) as SciPy's.
     """
 
     def __init__(self, x, y, z, bbox=[None] * 4, kx=3, ky=3, s=0):  # noqa: B006 (SciPy's)
@@ -229,48 +330,43 @@ class RectBivariateSpline:
                 raise InvalidInputError(f"{name} = 4: FITPACK places the knots of degree 4 "
                                         "asymmetrically; use splinekit.interpolate_grid for its "
                                         "symmetric degree-4 spline")
-        self._spline = interpolate_grid([x, y], z, [int(kx), int(ky)])
-        self.degrees = (int(kx), int(ky))
+        self._set(interpolate_grid([x, y], z, [int(kx), int(ky)]))
         self.fp = 0.0
-        tx, ty = self._spline.t
-        self.tck = (tx, ty, self._spline.c.reshape(-1))
-
-    def __call__(self, x, y, dx=0, dy=0, grid=True):
-        """Values or partial derivatives: on the grid x × y (sorted 1-D arrays; shape
-        (x.size, y.size)) or, with grid=False, at the broadcast points (x[i], y[i])."""
-        x = _as_float_array(x, "x").reshape(np.shape(x))  # keep 0-d as 0-d
-        y = _as_float_array(y, "y").reshape(np.shape(y))
-        nu = [_order(dx, "dx"), _order(dy, "dy")]
-        if grid:
-            x, y = x.reshape(-1), y.reshape(-1)
-            if x.size == 0 or y.size == 0:
-                return np.zeros((x.size, y.size))
-            if x.size >= 2 and not np.all(np.diff(x) >= 0.0):
-                raise InvalidInputError("x must be strictly increasing when `grid` is True")
-            if y.size >= 2 and not np.all(np.diff(y) >= 0.0):
-                raise InvalidInputError("y must be strictly increasing when `grid` is True")
-            return self._spline.grid(x, y, nu=nu, extrapolate="clamp")
-        x, y = np.broadcast_arrays(x, y)
-        return self._spline(np.stack([x, y], axis=-1), nu=nu, extrapolate="clamp")
-
-    def ev(self, xi, yi, dx=0, dy=0):
-        """Values at the points (xi[i], yi[i]) (broadcast)."""
-        return self.__call__(xi, yi, dx=dx, dy=dy, grid=False)
-
-    def get_knots(self):
-        """(tx, ty): the full knot vectors."""
-        return self.tck[:2]
-
-    def get_coeffs(self):
-        """The coefficients, flat (C order: c[i * ny + j])."""
-        return self.tck[2]
 
     def get_residual(self):
         return self.fp
 
-    def to_grid_spline(self):
-        """The GridSpline behind it (splinekit's tensor spline)."""
-        return self._spline
+
+class _DerivedBivariateSpline(_BivariateSplineBase):
+    """A spline made from the knots and coefficients of another (SciPy's
+    _DerivedBivariateSpline, what partial_derivative returns): __call__, ev, integral,
+    partial_derivative, get_knots, get_coeffs, tck, degrees; fp and get_residual raise
+    AttributeError, as SciPy's."""
+
+    _invalid_why = ("is unavailable, because _DerivedBivariateSpline instance is not "
+                    "constructed from data that are to be interpolated or smoothed, but derived "
+                    "from the underlying knots and coefficients of another spline object")
+
+    @classmethod
+    def _from_tck(cls, tck):
+        """From (tx, ty, c, kx, ky), c flat in C order (as SciPy's _from_tck)."""
+        if len(tck) != 5:
+            raise InvalidInputError("tck should be a 5 element tuple of tx, ty, c, kx, ky")
+        tx, ty, c, kx, ky = tck
+        tx = _as_float_array(tx, "tx").reshape(-1)
+        ty = _as_float_array(ty, "ty").reshape(-1)
+        kx, ky = _order(kx, "kx"), _order(ky, "ky")
+        c = _as_float_array(c, "c").reshape(len(tx) - kx - 1, len(ty) - ky - 1)
+        obj = cls.__new__(cls)
+        obj._set(GridSpline([tx, ty], c, [kx, ky], extrapolate="clamp"))
+        return obj
+
+    @property
+    def fp(self):
+        raise AttributeError(f'attribute "fp" {self._invalid_why}')
+
+    def get_residual(self):
+        raise AttributeError(f'method "get_residual" {self._invalid_why}')
 
 
 class RegularGridInterpolator:
