@@ -13,7 +13,7 @@ import numpy as np
 
 from . import _core
 from ._core import InvalidInputError  # a ValueError: SciPy-style handlers still catch it
-from ._forms import _as_float_array, _order, _wrap
+from ._forms import BSpline, _as_float_array, _order, _wrap
 
 __all__ = ["BSplineSurface", "write_mesh", "from_surface_json"]
 
@@ -225,6 +225,31 @@ class BSplineSurface:
     def bezier_patches(self):
         """The Bézier patches (one per pair of non-empty knot spans, u-span major)."""
         return [BSplineSurface._from_core(p) for p in self._core.bezier_patches()]
+
+    # -- calculus ----------------------------------------------------------------------
+    def integral(self, u0=None, u1=None, v0=None, v1=None):
+        """The parametric integral of the coordinates, the vector of the dim integrals of
+        S(u, v) du dv over [u0, u1] x [v0, v1] (None: that end of the domain; u0 > u1 or
+        v0 > v1 flips the sign). Non-rational surfaces only (a NURBS's integral is not a
+        sum over its control points: InvalidInputError); a bound outside the domain is an
+        OutOfDomainError naming it. sum_ij c_ij I_i J_j by splinekit's 1-D calculus: the
+        net as one vector-valued BSpline in u, integrated, then that result in v."""
+        if self.is_rational:
+            raise InvalidInputError("integral: a NURBS surface (weights) has no closed-form "
+                                    "integral; evaluate it on a quadrature grid instead")
+        net, (nu, nv), dim = self.c, self.shape, self.dim
+        bounds = []
+        for names, (lo, hi), pair in ((("u0", "u1"), self.domain_u, (u0, u1)),
+                                      (("v0", "v1"), self.domain_v, (v0, v1))):
+            for name, b, end in zip(names, pair, (lo, hi)):
+                b = end if b is None else float(b)
+                if not lo <= b <= hi:  # NaN too
+                    raise _core.OutOfDomainError(f"integral: {name} = {b} is outside the "
+                                                 f"domain [{lo}, {hi}]")
+                bounds.append(b)
+        cu = BSpline(self.tu, net.reshape(nu, nv * dim), self.ku).integrate(*bounds[:2])
+        cv = BSpline(self.tv, cu.reshape(nv, dim), self.kv).integrate(*bounds[2:])
+        return np.asarray(cv, dtype=np.float64).reshape(dim)
 
     # -- geometry ----------------------------------------------------------------------
     def closest_point(self, p, samples=8):

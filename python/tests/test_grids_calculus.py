@@ -254,3 +254,80 @@ def test_derived_spline_pickles_and_keeps_its_values():
     assert e.integral(x[0], x[-1], y[0], y[-1]) == d.integral(x[0], x[-1], y[0], y[-1])
     f = pickle.loads(pickle.dumps(a))
     assert f.integral(x[1], x[3], y[0], y[2]) == a.integral(x[1], x[3], y[0], y[2])
+
+
+def _gauss(t, k, a, b):
+    """Gauss-Legendre nodes and weights on [a, b], k + 1 per knot span inside it (exact for
+    the degree-k pieces, which are smooth within a span)."""
+    x, w = np.polynomial.legendre.leggauss(k + 1)
+    cuts = np.unique(np.clip(np.concatenate([[a, b], t]), min(a, b), max(a, b)))
+    nodes, weights = [], []
+    for lo, hi in zip(cuts[:-1], cuts[1:]):
+        nodes.append((lo + hi) / 2 + (hi - lo) / 2 * x)
+        weights.append((hi - lo) / 2 * w)
+    sign = 1.0 if b >= a else -1.0
+    return np.concatenate(nodes), sign * np.concatenate(weights)
+
+
+@pytest.mark.parametrize("ku,kv", [(1, 1), (2, 3), (3, 3), (5, 2), (1, 5)])
+def test_surface_integral_against_gauss_legendre_quadrature(ku, kv):
+    """BSplineSurface.integral against tensor Gauss-Legendre quadrature of the surface's own
+    evaluation, one rule per knot span (exact for polynomials; an independent path: evaluation,
+    not the basis integrals). Far from the origin the reference is the quadrature of the
+    translated copy (knots - offset; the round trip is checked), because quadrature nodes
+    rounded at |u| ~ 1e6 would move by 1e-10 on spans of 1e-5 and the reference, not the
+    integral, would lose 5 digits. Tolerance 1e-12 of max|c| * area, as for
+    RectBivariateSpline (measured < 2e-15)."""
+    rng = np.random.default_rng(40 + 10 * ku + kv)
+    for offset, scale in [(0.0, 1.0), (1e6, 1e-3), (-1e3, 1e6)]:
+        def knots(k, n):
+            inner = np.sort(rng.uniform(0.0, 1.0, n - k - 1))
+            return offset + scale * np.concatenate([[0.0] * (k + 1), inner, [1.0] * (k + 1)])
+        tu, tv = knots(ku, ku + 5), knots(kv, kv + 4)
+        assert np.array_equal(tu - offset + offset, tu) and np.array_equal(tv - offset + offset, tv)
+        c = rng.uniform(-1, 1, (ku + 5, kv + 4, 3)) * 10.0 ** rng.integers(-2, 3)
+        s = splinekit.BSplineSurface(tu, tv, c, ku, kv)
+        local = splinekit.BSplineSurface(tu - offset, tv - offset, c, ku, kv)
+        cmax = np.abs(c).max()
+        (u_lo, u_hi), (v_lo, v_hi) = s.domain_u, s.domain_v
+        for _ in range(4):
+            u0, u1 = rng.uniform(u_lo, u_hi, 2)
+            v0, v1 = rng.uniform(v_lo, v_hi, 2)
+            for r in [(u0, u1, v0, v1), (None, None, None, None), (u1, None, v0, None)]:
+                a, b, cc, d = (e if e is not None else f
+                               for e, f in zip(r, (u_lo, u_hi, v_lo, v_hi)))
+                nu, wu = _gauss(tu - offset, ku, a - offset, b - offset)
+                nv, wv = _gauss(tv - offset, kv, cc - offset, d - offset)
+                ref = np.einsum("i,j,ijd->d", wu, wv, local.grid(nu, nv))
+                got = s.integral(*r)
+                assert got.shape == (3,)
+                assert np.abs(got - ref).max() <= 1e-12 * cmax * abs(b - a) * abs(d - cc)
+
+
+def test_surface_integral_closed_forms_and_errors():
+    # the bilinear patch (u, v, u v) on [0, 2] x [1, 3]: (4 * 2, 2 * 4, 2 * 4) / (1, 1, 1)
+    s = splinekit.BSplineSurface([0, 0, 2, 2], [1, 1, 3, 3],
+                                 [[[0, 1, 0], [0, 3, 0]], [[2, 1, 2], [2, 3, 6]]], 1, 1)
+    assert s.integral().tolist() == [4.0, 8.0, 8.0]  # dyadic: exact
+    assert s.integral(2, 0, 1, 3).tolist() == [-4.0, -8.0, -8.0]
+    # the surface of a RectBivariateSpline's GridSpline is (x, y, g(x, y)): its z integral is
+    # the spline's double integral (Greville control points, equal to rounding)
+    rng = np.random.default_rng(9)
+    x, y, a, _ = _pair(rng, 3, 5, PLACES[1])
+    surf = a.to_grid_spline().to_surface()
+    xa, xb, ya, yb = x[1], x[-2], y[2], y[-1]
+    cmax = np.abs(a.get_coeffs()).max()
+    area = (xb - xa) * (yb - ya)
+    got = surf.integral(xa, xb, ya, yb)
+    assert abs(got[2] - a.integral(xa, xb, ya, yb)) <= 1e-12 * cmax * area
+    # x: the integral of u over the rectangle, (xb^2 - xa^2) / 2 * (yb - ya), written so
+    # that the 1e6 offset does not cancel
+    assert abs(got[0] - (xb - xa) * (xa + xb) / 2 * (yb - ya)) <= 1e-12 * abs(xa) * area
+    with pytest.raises(splinekit.OutOfDomainError, match="v1 = 9"):
+        s.integral(0, 1, 1, 9)
+    with pytest.raises(splinekit.OutOfDomainError, match="u0 = nan"):
+        s.integral(math.nan, 1)
+    w = splinekit.BSplineSurface([0, 0, 1, 1], [0, 0, 1, 1], np.ones((2, 2, 3)), 1, 1,
+                                 weights=[[1, 2], [2, 1]])
+    with pytest.raises(splinekit.InvalidInputError, match="NURBS"):
+        w.integral()
