@@ -81,8 +81,7 @@ template <polynomial_form S>
                                                        calculus_real_t<S> b,
                                                        boundary bd = boundary::error) {
   using Real = calculus_real_t<S>;
-  auto v = detail::polynomial_integral(
-      detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, bd, "integral"), s.dim());
+  auto v = detail::polynomial_integral(detail::form_pieces_on(s, a, b, bd, "integral"), s.dim());
   if (b < a)
     for (Real& x : v) x = -x;
   return v;
@@ -121,9 +120,8 @@ template <std::floating_point Real>
                                                       boundary bd = boundary::error) {
   if (!(tolerance == tolerance))
     throw invalid_input(detail::cat("integral: tolerance = ", tolerance, " is not a number"));
-  auto r = detail::rational_integral(
-      detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, bd, "integral"), s.dim(),
-      tolerance);
+  auto r = detail::rational_integral(detail::form_pieces_on(s, a, b, bd, "integral"), s.dim(),
+                                     tolerance);
   if (b < a)
     for (Real& x : r.value) x = -x;
   return {std::move(r.value), r.error, r.intervals};
@@ -136,7 +134,7 @@ requires std::floating_point<calculus_real_t<S>>
     const S& s, calculus_real_t<S> a, calculus_real_t<S> b,
     calculus_real_t<S> tolerance = calculus_real_t<S>(-1), boundary bd = boundary::error) {
   (void)tolerance;
-  auto ps = detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, bd, "integral");
+  auto ps = detail::form_pieces_on(s, a, b, bd, "integral");
   auto v = detail::polynomial_integral(ps, s.dim());
   if (b < a)
     for (auto& x : v) x = -x;
@@ -304,8 +302,7 @@ requires std::floating_point<calculus_real_t<S>>
   using Real = calculus_real_t<S>;
   const std::size_t c = detail::calculus_component(s, o.component, "solve");
   if (!detail::is_finite(y)) throw invalid_input(detail::cat("solve: y = ", y, " is not finite"));
-  const auto ps =
-      detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, o.bounds, "solve");
+  const auto ps = detail::form_pieces_on(s, a, b, o.bounds, "solve");
   if (ps.empty()) {  // a == b: the one point
     const Real v = s(a, o.bounds)[c];
     const Real tol =
@@ -346,8 +343,7 @@ requires std::floating_point<calculus_real_t<S>>
                                                          calculus_real_t<S> b,
                                                          const extrema_options& o = {}) {
   const std::size_t c = detail::calculus_component(s, o.component, "extrema");
-  const auto ps =
-      detail::pieces_on(detail::calculus_pieces(s), s.domain(), a, b, o.bounds, "extrema");
+  const auto ps = detail::form_pieces_on(s, a, b, o.bounds, "extrema");
   auto r = detail::extrema_pieces(ps, c, o.ends, detail::power_basis_form<S>);
   return {std::move(r.minima), std::move(r.maxima)};
 }

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <splinekit/bezier.hpp>
 #include <splinekit/bspline.hpp>
 #include <splinekit/calculus.hpp>
@@ -19,6 +20,7 @@
 #include <splinekit/ppoly.hpp>
 #include <splinekit/rational.hpp>
 #include <splinekit/uniform_cubic_spline.hpp>
+#include <utility>
 #include <vector>
 
 #include "random_values.hpp"
@@ -121,6 +123,63 @@ TEST(calculus, beyond_the_domain_follows_the_boundary_policy) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THAT([&] { (void)splinekit::integral(b, nan, 1.0, boundary::clamp); },
               ThrowsMessage<splinekit::out_of_domain>(HasSubstr("a = nan is not finite")));
+}
+
+TEST(calculus, a_ppoly_continued_beyond_its_domain_integrates_to_rounding) {
+  // The integral of a natural cubic spline continued past both ends, against the exact
+  // integral of the same (double) coefficients in rationals, written out here term by term
+  // (sum_j c_j ((u1 - x_k)^(j+1) - (u0 - x_k)^(j+1)) / (j + 1), the end segments' polynomials
+  // continued). The continuation is built from the power-basis coefficients: de Casteljau
+  // beyond [0, 1] on the rounded Bézier points lost up to 1.7e-12 of the value here. Bound:
+  // 64 eps of the sum of |terms| (a few dozen well-conditioned products and sums).
+  std::mt19937_64 rng(1222);
+  std::uniform_real_distribution<double> step(0.1, 0.5), val(-1, 1);
+  for (const double offset : {0.0, 1e6, -3e8}) {
+    for (int trial = 0; trial < 8; ++trial) {
+      // odd trials: noise; even: samples of a smooth function, whose small cubic terms are
+      // where the old continuation lost most (its error did not scale with them)
+      const bool smooth = trial % 2 == 0;
+      std::vector<double> x{offset}, y{smooth ? 0.0 : val(rng)};
+      for (int i = 1; i < 30; ++i) {
+        x.push_back(x.back() + step(rng));
+        y.push_back(smooth ? std::sin(x.back() - offset) : val(rng));
+      }
+      const auto s = splinekit::natural_cubic_spline<double>(x, y);
+      const auto bp = s.breakpoints();
+      const std::size_t n = s.segments();
+      for (const double ext : {0.5, 2.0, 20.0}) {
+        for (const auto& [a, b] : std::vector<std::pair<double, double>>{
+                 {x[3], x.back() + ext}, {x[0] - ext, x[20]}, {x.back() + ext, x[0] - ext}}) {
+          const double lo = std::min(a, b), hi = std::max(a, b);
+          rational want(0);
+          double scale = 0;
+          for (std::size_t k = 0; k < n; ++k) {
+            const double u0 = k == 0 ? std::min(lo, bp[0]) : bp[k];
+            const double u1 = k + 1 == n ? std::max(hi, bp[n]) : bp[k + 1];
+            const double c0 = std::max(u0, lo), c1 = std::min(u1, hi);
+            if (!(c0 < c1)) continue;
+            const rational xk = rational::from_double(bp[k]);
+            const rational r0 = rational::from_double(c0) - xk, r1 = rational::from_double(c1) - xk;
+            rational p0 = r0, p1 = r1;
+            for (int j = 0; j <= 3; ++j) {
+              const double c = s.coefficient(k, static_cast<std::size_t>(j), 0);
+              want += rational::from_double(c) * (p1 - p0) / rational(j + 1);
+              scale +=
+                  std::abs(c) *
+                  (std::pow(std::abs(c1 - bp[k]), j + 1) + std::pow(std::abs(c0 - bp[k]), j + 1)) /
+                  (j + 1);
+              p0 *= r0;
+              p1 *= r1;
+            }
+          }
+          if (b < a) want = -want;
+          const double got = splinekit::integral(s, a, b, boundary::extrapolate)[0];
+          EXPECT_LE(std::abs(got - static_cast<double>(want)), 64 * 2.2e-16 * scale)
+              << offset << " " << trial << " " << ext << " [" << a << ", " << b << "]";
+        }
+      }
+    }
+  }
 }
 
 // Composite Simpson on n intervals: an independent reference for the NURBS quadrature.

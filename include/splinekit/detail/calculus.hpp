@@ -107,9 +107,8 @@ template <scalar Real>
 /// once instead of once per segment: the root finder's 10^5-piece inputs spend most of their
 /// time here otherwise.
 template <scalar Real>
-[[nodiscard]] std::vector<splinekit::bezier_piece<Real>> ppoly_pieces(const ppoly<Real>& pp) {
-  const std::size_t ord = pp.order(), dim = pp.dim(), p = ord - 1;
-  const auto x = pp.breakpoints();
+[[nodiscard]] std::vector<Real> power_to_bernstein_table(std::size_t ord) {
+  const std::size_t p = ord - 1;
   const auto cp = binomial_row<Real>(p);
   std::vector<Real> table(ord * ord, Real(0));  // table[i * ord + j] = C(i, j) / C(p, j)
   for (std::size_t j = 0; j <= p; ++j) {
@@ -119,23 +118,66 @@ template <scalar Real>
       cij = cij * from_int<Real>(i + 1) / from_int<Real>(i + 1 - j);
     }
   }
-  std::vector<splinekit::bezier_piece<Real>> out(pp.segments());
-  std::vector<Real> ah(ord);
-  for (std::size_t k = 0; k < pp.segments(); ++k) {
-    const Real h = x[k + 1] - x[k];
-    auto& piece = out[k];
-    piece.range = {x[k], x[k + 1]};
-    piece.dim = dim;
-    piece.control_points.assign(ord * dim, Real(0));
-    for (std::size_t c = 0; c < dim; ++c) {
-      Real hj(1);
-      for (std::size_t j = 0; j <= p; ++j, hj *= h) ah[j] = pp.coefficient(k, j, c) * hj;
-      for (std::size_t i = 0; i <= p; ++i) {
-        Real v(0);
-        for (std::size_t j = 0; j <= i; ++j) v += table[i * ord + j] * ah[j];
-        piece.control_points[i * dim + c] = v;
-      }
+  return table;
+}
+
+/// Segment k's polynomial as a Bézier piece on [x_k + (reversed ? -len : 0), x_k + (reversed ?
+/// 0 : len)]: the power-basis coefficients (about x_k) scaled by len^j (by (-len)^j reversed)
+/// and mapped with the positive weights of `table` (t^j, or (1 - t)^j reversed, in Bernstein
+/// form), so each point is a well-conditioned sum of the scaled terms.
+template <scalar Real>
+void power_piece(const ppoly<Real>& pp, std::size_t k, const Real& len, bool reversed,
+                 const std::vector<Real>& table, std::vector<Real>& ah,
+                 splinekit::bezier_piece<Real>& piece) {
+  const std::size_t ord = pp.order(), dim = pp.dim(), p = ord - 1;
+  const Real x0 = pp.breakpoints()[k];
+  piece.range = reversed ? interval<Real>{x0 - len, x0} : interval<Real>{x0, x0 + len};
+  piece.dim = dim;
+  piece.control_points.assign(ord * dim, Real(0));
+  ah.resize(ord);
+  const Real step = reversed ? -len : len;
+  for (std::size_t c = 0; c < dim; ++c) {
+    Real hj(1);
+    for (std::size_t j = 0; j <= p; ++j, hj *= step) ah[j] = pp.coefficient(k, j, c) * hj;
+    for (std::size_t i = 0; i <= p; ++i) {
+      const std::size_t r = reversed ? p - i : i;
+      Real v(0);
+      for (std::size_t j = 0; j <= r; ++j) v += table[r * ord + j] * ah[j];
+      piece.control_points[i * dim + c] = v;
     }
+  }
+}
+
+template <scalar Real>
+[[nodiscard]] std::vector<splinekit::bezier_piece<Real>> ppoly_pieces(const ppoly<Real>& pp) {
+  const auto x = pp.breakpoints();
+  const auto table = power_to_bernstein_table<Real>(pp.order());
+  std::vector<splinekit::bezier_piece<Real>> out(pp.segments());
+  std::vector<Real> ah;
+  for (std::size_t k = 0; k < pp.segments(); ++k)
+    power_piece(pp, k, x[k + 1] - x[k], false, table, ah, out[k]);
+  return out;
+}
+
+/// ppoly_pieces continued to cover [lo, hi] (boundary::extrapolate): the last segment's
+/// polynomial as one piece on [x_{n-1}, hi], the first's as a piece of its own on [lo, x_0],
+/// both from the power-basis coefficients. Continuing the Bézier pieces by de Casteljau beyond
+/// [0, 1] instead would amplify their rounding by about (length / h)^p (measured: 1.7e-12
+/// relative for a cubic spline's integral continued by two units past spans of ~0.3; 4e-16
+/// this way, as SciPy's PPoly.integrate).
+template <scalar Real>
+[[nodiscard]] std::vector<splinekit::bezier_piece<Real>> ppoly_pieces_continued(
+    const ppoly<Real>& pp, const Real& lo, const Real& hi) {
+  auto out = ppoly_pieces(pp);
+  const auto x = pp.breakpoints();
+  const std::size_t n = pp.segments();
+  const auto table = power_to_bernstein_table<Real>(pp.order());
+  std::vector<Real> ah;
+  if (hi > x[n]) power_piece(pp, n - 1, hi - x[n - 1], false, table, ah, out.back());
+  if (lo < x[0]) {
+    splinekit::bezier_piece<Real> left;
+    power_piece(pp, 0, x[0] - lo, true, table, ah, left);
+    out.insert(out.begin(), std::move(left));
   }
   return out;
 }
@@ -242,6 +284,25 @@ template <scalar Real>
     }
   }
   return cut_to(std::move(segs), lo, hi);
+}
+
+/// pieces_on over a form's own pieces: for a ppoly continued beyond its domain
+/// (boundary::extrapolate) the continuation comes from its power-basis coefficients
+/// (ppoly_pieces_continued), otherwise as pieces_on continues the Bézier pieces.
+template <class S, scalar Real>
+[[nodiscard]] auto form_pieces_on(const S& s, const Real& a, const Real& b, boundary bd,
+                                  std::string_view what) {
+  const auto d = s.domain();
+  if constexpr (requires { ppoly_pieces(s); }) {
+    if (bd == boundary::extrapolate && is_finite(a) && is_finite(b)) {
+      const Real lo = a < b ? a : b, hi = a < b ? b : a;
+      if (lo < d.lo || hi > d.hi) {
+        const interval<Real> e{lo < d.lo ? lo : d.lo, hi > d.hi ? hi : d.hi};
+        return pieces_on(ppoly_pieces_continued(s, lo, hi), e, a, b, bd, what);
+      }
+    }
+  }
+  return pieces_on(calculus_pieces(s), d, a, b, bd, what);
 }
 
 // ---------------------------------------------------------------------------------------------
