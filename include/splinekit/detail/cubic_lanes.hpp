@@ -5,8 +5,9 @@
 // state and verified bit for bit. The one file of the cubic spline that uses the GCC/Clang
 // vector extensions; other compilers build without it (SPLINEKIT_CUBIC_LANES undefined) and
 // run the serial sweep, with the same results. The construction runs at the dispatcher's
-// level (detail/dispatch.hpp): an 8-lane vector is one AVX-512 register at v4, two AVX2
-// registers at v3, four SSE2 registers at the baseline. Not API.
+// level (detail/dispatch.hpp), each row of 8 lanes in pieces of the level's registers: one
+// AVX-512 register at v4, two AVX2 registers at v3, four SSE2 (or NEON) registers at the
+// baseline (double; float: 8 lanes in one register from AVX2 on). Not API.
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,7 @@
 #include <splinekit/isa.hpp>
 #include <splinekit/scalar.hpp>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace splinekit::detail {
@@ -70,14 +72,41 @@ struct cubic_lane_tuning {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-/// The lanes' vector types: 8 values (GCC and Clang vector extensions). Their alignment
-/// follows the translation unit's flags (16 bytes at the baseline), while the dispatched
-/// wrappers' code assumes their registers' (64 at v4): the lane buffer is aligned by hand.
-typedef double cubic_lanes_d __attribute__((vector_size(8 * sizeof(double))));
-typedef float cubic_lanes_f __attribute__((vector_size(8 * sizeof(float))));
-template <class Real>
-using cubic_lanes_vec =
-    std::conditional_t<std::is_same_v<Real, double>, cubic_lanes_d, cubic_lanes_f>;
+/// The lanes' vectors: N values of Real (GCC and Clang vector extensions). The 8 lanes of a
+/// block are computed in pieces of the widest register the level has (lane_piece), never as
+/// one 8-wide value that the level must emulate: GCC 12 keeps such a value (64 bytes of
+/// double at v3, 32 or 64 bytes at the baseline) in memory and moves it element by element
+/// through general registers at every copy, which made W3 build at v3 2.2x slower than at v4.
+template <class Real, std::size_t N>
+struct lane_vector {
+  typedef Real type __attribute__((vector_size(N * sizeof(Real))));
+  /// The same at any address of a Real: loads and stores of whole registers (a memcpy of 32
+  /// bytes would be two 16-byte moves under GCC's generic tuning, and the register then read
+  /// back whole stalls on the store forwarding).
+  typedef Real unaligned __attribute__((vector_size(N * sizeof(Real)), aligned(alignof(Real))));
+};
+template <class Real, std::size_t N>
+using lane_vector_t = typename lane_vector<Real, N>::type;
+
+/// Bytes of the widest vector register of level L in this translation unit: the dispatched
+/// levels' own, or for the baseline what the compiler's flags give (-march=native: the
+/// native level; otherwise SSE2's, or NEON's, 16).
+template <isa L>
+[[nodiscard]] constexpr std::size_t lane_register_bytes() noexcept {
+  if constexpr (L == isa::v4) {
+    return 64;
+  } else if constexpr (L == isa::v3) {
+    return 32;
+  } else {
+#if defined(__AVX512F__)
+    return 64;
+#elif defined(__AVX__)
+    return 32;
+#else
+    return 16;
+#endif
+  }
+}
 
 /// Bit-for-bit equality (so that -0 and +0 differ, as their later rows may).
 template <class Real>
@@ -133,7 +162,7 @@ class cubic_lanes {
         Jp_(up8(J_ + 1)),
         tc_(PK_ + WB_ + 2),
         nat_(Lp_ * (1 + 2 * C) + (PK_ + 1) * C + (1 + C) * WB_),
-        lane_(Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C + 1),  // + 1: room to align
+        lane_((Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C) * P + per_line),  // room to align
         tail_(tc_ * (2 + 3 * C)),
         blocks_(Q_ * (1 + 3 * C)),
         stream_(can_stream<Real>() && n_ * seg * sizeof(Real) >= kn.stream_bytes),
@@ -184,139 +213,147 @@ class cubic_lanes {
       for (std::size_t c = 0; c < C; ++c) fsN_[q * C + c] = tn_[c];
       natural(B0);
       if (!forward_block<L>(q, B0)) return false;
-      rows_past_block();
+      rows_past_block<L>();
       back_block<L>(q);
       drain(PK_ * seg);  // the previous block's rest, before `pend` takes this one
       hermite(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, true, stream_);
     }
     drain(PK_ * seg);
-    if (!run_tail(last_row)) return false;
-    repair_blocks();
-    first_segment(ratio0, rn0);
+    if (!run_tail<L>(last_row)) return false;
+    repair_blocks<L>();
+    first_segment<L>(ratio0, rn0);
     if (stream_) stream_fence();
     return true;
   }
 
   static constexpr std::size_t P = 8, seg = 4 * C;
-  using V = cubic_lanes_vec<Real>;
-  using M = decltype(V{} > V{});
   static constexpr std::size_t per_line = 64 / sizeof(Real);
   [[nodiscard]] static constexpr std::size_t up8(std::size_t v) { return (v + 7) / 8 * 8; }
-  /// The first address in p[0, 2) aligned to sizeof(V) (p is aligned to alignof(V), which
-  /// divides sizeof(V)).
-  [[nodiscard]] static V* aligned_lanes(V* p) noexcept {
-    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p), s = sizeof(V);
-    return a % s == 0 ? p : reinterpret_cast<V*>(reinterpret_cast<char*>(p) + (s - a % s));
+  /// The first 64-byte boundary in p[0, per_line).
+  [[nodiscard]] static Real* aligned_rows(Real* p) noexcept {
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p) % 64;
+    return a == 0 ? p : p + (64 - a) / sizeof(Real);
+  }
+  /// Lanes per piece at level L (a piece: one register; G<L> = P / NP<L> pieces a row).
+  template <isa L>
+  static constexpr std::size_t NP = std::min<std::size_t>(P,
+                                                          lane_register_bytes<L>() / sizeof(Real));
+  template <isa L>
+  static constexpr std::size_t G = P / NP<L>;
+  template <isa L>
+  using VP = lane_vector_t<Real, NP<L>>;
+  template <class VT>
+  using mask_of = decltype(VT{} > VT{});
+
+  // (Vectors are passed and returned through references: a vector by value in a function
+  // compiled for the baseline would change the ABI, -Wpsabi.)
+  /// v = every element s (the sign of a zero kept).
+  template <class VT, std::size_t... I>
+  static void splat_n(const Real& s, VT& v, std::index_sequence<I...>) {
+    v = VT{((void)I, s)...};
+  }
+  template <class VT>
+  static void splat(const Real& s, VT& v) {
+    splat_n(s, v, std::make_index_sequence<sizeof(VT) / sizeof(Real)>{});
+  }
+  template <class VT>
+  using unaligned_of = typename lane_vector<Real, sizeof(VT) / sizeof(Real)>::unaligned;
+  template <class VT>
+  static void load(const Real* p, VT& v) {
+    v = *reinterpret_cast<const unaligned_of<VT>*>(p);
+  }
+  template <class VT>
+  static void store(Real* p, const VT& v) {
+    *reinterpret_cast<unaligned_of<VT>*>(p) = v;
+  }
+  /// v = (a_1, ..., a_{N-1}, b_0): the elements one lane on, the next piece's first coming in.
+  template <class VT, std::size_t... I>
+  static void shift_in_n(const VT& a, const VT& b, VT& v, std::index_sequence<I...>) {
+    v = __builtin_shufflevector(a, b, (I + 1)...);
+  }
+  template <class VT>
+  static void shift_in(const VT& a, const VT& b, VT& v) {
+    shift_in_n(a, b, v, std::make_index_sequence<sizeof(VT) / sizeof(Real)>{});
   }
 
-  static void splat(const Real& s, V& v) { v = V{s, s, s, s, s, s, s, s}; }
-  /// One forward row in every lane (the serial sweep's thomas_row and right-hand sides):
-  /// lower lo, upper up, right-hand sides rh; state r (ratio) and rp; failing pivots into bm.
-  /// L: the pivot test's form (pivot_test); the values are the same at every level.
-  template <isa L = isa::baseline>
-  static void fwd(const V& lo, const V& up, const V* rh, V& r, V* rp, M& bm) {
+  /// One forward row in every lane of a piece (the serial sweep's thomas_row and right-hand
+  /// sides): lower lo, upper up, right-hand sides rh; state r (ratio) and rp; failing pivots
+  /// into bm. Every lane, recomputation and broadcast row runs this code, on the pieces of
+  /// its level: the same operations on the same values, so the same bits.
+  template <class VT, class MT>
+  static void fwd(const VT& lo, const VT& up, const VT* rh, VT& r, VT* rp, MT& bm) {
     const Real tiny = Real(4) * std::numeric_limits<Real>::epsilon();
-    const M absm = ~(M)(-V{});  // all bits but the sign
+    const MT absm = ~(MT)(-VT{});  // all bits but the sign
     // 2 (up + lo) as a sum, the same value: no second product that a multiply-add could
     // absorb instead of lo * r, so that every copy of this code contracts alike.
-    const V sum = up + lo, diag = sum + sum;
-    V piv = diag;
+    const VT sum = up + lo, diag = sum + sum;
+    VT piv = diag;
     piv -= lo * r;
-    const V scale = (V)((M)diag & absm) + (V)((M)lo & absm) + (V)((M)up & absm);
-    pivot_test<L>((V)((M)piv & absm), tiny * scale, bm);
+    const VT scale = (VT)((MT)diag & absm) + (VT)((MT)lo & absm) + (VT)((MT)up & absm);
+    bm |= ~((VT)((MT)piv & absm) > tiny * scale);
     r = up / piv;
     for (std::size_t c = 0; c < C; ++c) {
-      V v = rh[c];
+      VT v = rh[c];
       v -= lo * rp[c];
       rp[c] = v / piv;
     }
   }
-  /// bm |= ~(a > b), lane by lane. At v3 in double GCC 12 lowers the 8-wide comparison
-  /// element by element (vcomisd and a conditional move per lane, through the stack: the
-  /// hottest code of W3 build at v3); there it runs as two 4-wide comparisons. The same mask.
-  template <isa L>
-  static void pivot_test(const V& a, const V& b, M& bm) {
-    if constexpr (L == isa::v3 && std::is_same_v<Real, double>) {
-      typedef Real H __attribute__((vector_size(4 * sizeof(Real))));
-      const H a0 = __builtin_shufflevector(a, a, 0, 1, 2, 3);
-      const H a1 = __builtin_shufflevector(a, a, 4, 5, 6, 7);
-      const H b0 = __builtin_shufflevector(b, b, 0, 1, 2, 3);
-      const H b1 = __builtin_shufflevector(b, b, 4, 5, 6, 7);
-      const auto m0 = a0 > b0, m1 = a1 > b1;
-      bm |= ~(M)__builtin_shufflevector(m0, m1, 0, 1, 2, 3, 4, 5, 6, 7);
-    } else {
-      bm |= ~(a > b);
-    }
-  }
   /// One back-substitution row: s = nn - rr s.
-  static void back(const V& rr, const V& nn, V& s) { s = nn - rr * s; }
+  template <class VT>
+  static void back(const VT& rr, const VT& nn, VT& s) {
+    s = nn - rr * s;
+  }
 
-  /// 8 x 8 transpose in place: r[i][k] -> r[k][i]. Moves only, so every form gives the
-  /// same bits. At v3 in double (two AVX2 registers per vector) GCC 12 lowers the 8-wide
-  /// two-source shuffles below through the stack, element by element (a third of W3 build's
-  /// time at v3 went there): there the transpose runs on the 4-wide halves, four 4 x 4
-  /// transposes of in-register shuffles (transpose_halves).
-  template <isa L>
-  static void transpose(V* r) {
-    if constexpr (L == isa::v3 && std::is_same_v<Real, double>) {
-      transpose_halves(r);
-      return;
-    }
-    V t[8], u[8];
-    for (std::size_t i = 0; i < 8; i += 2) {
-      t[i] = __builtin_shufflevector(r[i], r[i + 1], 0, 8, 2, 10, 4, 12, 6, 14);
-      t[i + 1] = __builtin_shufflevector(r[i], r[i + 1], 1, 9, 3, 11, 5, 13, 7, 15);
-    }
-    for (std::size_t i = 0; i < 8; i += 4)
-      for (std::size_t k = 0; k < 2; ++k) {
-        u[i + k] = __builtin_shufflevector(t[i + k], t[i + k + 2], 0, 1, 8, 9, 4, 5, 12, 13);
-        u[i + k + 2] = __builtin_shufflevector(t[i + k], t[i + k + 2], 2, 3, 10, 11, 6, 7, 14, 15);
-      }
-    // u[k]: columns k and k + 4 of rows 0-3 (u[k + 4]: of rows 4-7)
-    for (std::size_t k = 0; k < 4; ++k) {
-      r[k] = __builtin_shufflevector(u[k], u[k + 4], 0, 1, 2, 3, 8, 9, 10, 11);
-      r[k + 4] = __builtin_shufflevector(u[k], u[k + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+  /// N x N transpose in place, r[i][k] -> r[k][i] (N = a piece's lanes): log2 N rounds of
+  /// two-source shuffles in registers, round S pairing rows i and i + S (i & S == 0) and
+  /// interleaving their blocks of S lanes. Moves only, so every form gives the same bits.
+  template <std::size_t S, class VT, std::size_t... I>
+  static void transpose_round(VT* r, std::index_sequence<I...>) {
+    constexpr std::size_t N = sizeof...(I);
+    for (std::size_t i = 0; i < N; ++i) {
+      if ((i & S) != 0) continue;
+      const VT lo = __builtin_shufflevector(r[i], r[i + S], ((I & S) != 0 ? N + I - S : I)...);
+      const VT hi = __builtin_shufflevector(r[i], r[i + S], ((I & S) != 0 ? N + I : I + S)...);
+      r[i] = lo;
+      r[i + S] = hi;
     }
   }
-  /// transpose by 4-wide halves (double): row i = (a_i, b_i); the result's row k < 4 is
-  /// (column k of a_0..a_3, of a_4..a_7), row k + 4 likewise of the b halves.
-  static void transpose_halves(V* r) {
-    typedef Real H __attribute__((vector_size(4 * sizeof(Real))));
-    H a[8], b[8];
-    for (std::size_t i = 0; i < 8; ++i) {
-      a[i] = __builtin_shufflevector(r[i], r[i], 0, 1, 2, 3);
-      b[i] = __builtin_shufflevector(r[i], r[i], 4, 5, 6, 7);
-    }
-    // x[0..4) -> y: y[k][i] = x[i][k]
-    auto t4 = [](const H* x, H* y) {
-      const H t0 = __builtin_shufflevector(x[0], x[1], 0, 4, 2, 6);
-      const H t1 = __builtin_shufflevector(x[0], x[1], 1, 5, 3, 7);
-      const H t2 = __builtin_shufflevector(x[2], x[3], 0, 4, 2, 6);
-      const H t3 = __builtin_shufflevector(x[2], x[3], 1, 5, 3, 7);
-      y[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
-      y[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
-      y[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-      y[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
-    };
-    H ta[4], tb[4], tc[4], td[4];
-    t4(a, ta);
-    t4(a + 4, tb);
-    t4(b, tc);
-    t4(b + 4, td);
-    for (std::size_t k = 0; k < 4; ++k) {
-      r[k] = __builtin_shufflevector(ta[k], tb[k], 0, 1, 2, 3, 4, 5, 6, 7);
-      r[k + 4] = __builtin_shufflevector(tc[k], td[k], 0, 1, 2, 3, 4, 5, 6, 7);
-    }
+  template <class VT>
+  static void transpose(VT* r) {
+    constexpr std::size_t N = sizeof(VT) / sizeof(Real);
+    static_assert(N == 2 || N == 4 || N == 8);
+    transpose_round<1>(r, std::make_index_sequence<N>{});
+    if constexpr (N >= 4) transpose_round<2>(r, std::make_index_sequence<N>{});
+    if constexpr (N >= 8) transpose_round<4>(r, std::make_index_sequence<N>{});
   }
-  /// Lane layout: dst[j][p] = src[p * K + j], j < cnt (rounded up to 8; src has room).
+  /// Lane layout: dst[8 j + p] = src[p K + j], j < cnt (rounded up to 8; src has room), by
+  /// NP x NP blocks in registers.
   template <isa L>
-  void to_lanes(const Real* src, V* dst, std::size_t cnt) const {
-    for (std::size_t j0 = 0; j0 < cnt; j0 += 8) {
-      V r[8];
-      for (std::size_t p = 0; p < P; ++p) std::memcpy(&r[p], src + p * K_ + j0, sizeof(V));
-      transpose<L>(r);
-      for (std::size_t k = 0; k < 8; ++k) dst[j0 + k] = r[k];
-    }
+  void to_lanes(const Real* src, Real* dst, std::size_t cnt) const {
+    using W = VP<L>;
+    constexpr std::size_t N = NP<L>;
+    for (std::size_t j0 = 0; j0 < cnt; j0 += 8)
+      for (std::size_t a = 0; a < P; a += N)
+        for (std::size_t b = 0; b < 8; b += N) {
+          W t[N];
+          for (std::size_t i = 0; i < N; ++i) load(src + (a + i) * K_ + j0 + b, t[i]);
+          transpose(t);
+          for (std::size_t k = 0; k < N; ++k) store(dst + (j0 + b + k) * P + a, t[k]);
+        }
+  }
+  /// Natural layout: dst[p K + u] = src[8 u + p], u < cnt (a multiple of 8).
+  template <isa L>
+  void from_lanes(const Real* src, Real* dst, std::size_t cnt) const {
+    using W = VP<L>;
+    constexpr std::size_t N = NP<L>;
+    for (std::size_t u0 = 0; u0 < cnt; u0 += 8)
+      for (std::size_t a = 0; a < 8; a += N)
+        for (std::size_t b = 0; b < P; b += N) {
+          W t[N];
+          for (std::size_t i = 0; i < N; ++i) load(src + (u0 + a + i) * P + b, t[i]);
+          transpose(t);
+          for (std::size_t k = 0; k < N; ++k) store(dst + (b + k) * K_ + u0 + a, t[k]);
+        }
   }
 
   /// Natural-order inputs of rows B0 - W - 1 .. B0 + PK + WB - 1 (rows before 0: stand-ins).
@@ -411,12 +448,14 @@ class cubic_lanes {
     bad_ |= nf;
   }
 
-  /// Serial forward rows (broadcast: the lanes' code) from state (r, rp) over `cnt` rows with
-  /// lower h[u], upper h[u - 1], right-hand sides rh[c * ls + u]; results into R[u], N[u C + c].
-  static void serial_fwd(V& r, V* rp, std::size_t cnt, const Real* h, const Real* rh,
-                         std::size_t ls, Real* R, Real* N, M& bm) {
+  /// Serial forward rows (broadcast in one piece of level L: the lanes' code) from state
+  /// (r, rp) over `cnt` rows with lower h[u], upper h[u - 1], right-hand sides rh[c * ls + u];
+  /// results into R[u], N[u C + c].
+  template <class VT, class MT>
+  static void serial_fwd(VT& r, VT* rp, std::size_t cnt, const Real* h, const Real* rh,
+                         std::size_t ls, Real* R, Real* N, MT& bm) {
     for (std::size_t u = 0; u < cnt; ++u) {
-      V lo{}, up{}, rv[C]{};
+      VT lo, up, rv[C];
       splat(h[u], lo);
       splat(h[static_cast<std::ptrdiff_t>(u) - 1], up);
       for (std::size_t c = 0; c < C; ++c) splat(rh[c * ls + u], rv[c]);
@@ -426,13 +465,13 @@ class cubic_lanes {
     }
   }
   /// Serial back substitution from s over `cnt` rows: S[c * ss + u].
-  static void serial_back(V* s, std::size_t cnt, const Real* R, const Real* N, Real* S,
+  template <class VT>
+  static void serial_back(VT* s, std::size_t cnt, const Real* R, const Real* N, Real* S,
                           std::size_t ss) {
     for (std::size_t u = cnt; u-- > 0;) {
-      V rr{};
+      VT rr, nn;
       splat(R[u], rr);
       for (std::size_t c = 0; c < C; ++c) {
-        V nn{};
         splat(N[u * C + c], nn);
         back(rr, nn, s[c]);
         S[c * ss + u] = s[c][0];
@@ -478,17 +517,28 @@ class cubic_lanes {
     f.ow += 64;
     f.ox += 64;
   }
-  /// Forward steps j0 .. j1 - 1 of every lane from state (r, rp); the warmup's and the
-  /// lanes' rows run this same code, so that they round (and contract multiply-adds) alike.
+  /// Forward steps j0 .. j1 - 1 of every lane from state (r, rp), piece by piece; the
+  /// warmup's and the lanes' rows run this same code, so that they round (and contract
+  /// multiply-adds) alike.
   template <isa L>
-  void forward_steps(std::size_t j0, std::size_t j1, V& r, V* rp, M& bm, block_prefetch& f) {
+  void forward_steps(std::size_t j0, std::size_t j1, VP<L>* r, VP<L> (*rp)[C], mask_of<VP<L>>* bm,
+                     block_prefetch& f) {
+    using W = VP<L>;
+    constexpr std::size_t N = NP<L>;
     for (std::size_t j = j0; j < j1; ++j) {
       prefetch_step(f);
-      V rh[C];
-      for (std::size_t c = 0; c < C; ++c) rh[c] = LB_[c * Jp_ + j];
-      fwd<L>(LH_[j + 1], LH_[j], rh, r, rp, bm);
-      LR_[j + 1] = r;
-      for (std::size_t c = 0; c < C; ++c) LN_[c * (J_ + 1) + j + 1] = rp[c];
+      const Real* const lo = LH_ + (j + 1) * P;
+      const Real* const up = LH_ + j * P;
+      for (std::size_t k = 0; k < G<L>; ++k) {
+        W l, u, rh[C];
+        load(lo + k * N, l);
+        load(up + k * N, u);
+        for (std::size_t c = 0; c < C; ++c) load(LB_ + (c * Jp_ + j) * P + k * N, rh[c]);
+        fwd(l, u, rh, r[k], rp[k], bm[k]);
+        store(LR_ + (j + 1) * P + k * N, r[k]);
+        for (std::size_t c = 0; c < C; ++c)
+          store(LN_ + (c * (J_ + 1) + j + 1) * P + k * N, rp[k][c]);
+      }
     }
   }
 
@@ -497,50 +547,55 @@ class cubic_lanes {
   /// (tr, tn). False when a pivot fails.
   template <isa L>
   [[nodiscard]] bool forward_block(std::size_t q, std::size_t B0) {
+    using W = VP<L>;
+    using MW = mask_of<W>;
+    constexpr std::size_t N = NP<L>;
     // Lane layout: lane p's step j is row B0 + p K - W + j (natural index p K + j + 1).
     to_lanes<L>(hN_, LH_, J_ + 1);
-    for (std::size_t c = 0; c < C; ++c) to_lanes<L>(rhN_ + c * Lp_ + 1, LB_ + c * Jp_, J_);
-    V r{}, rp[C]{};
-    M bm{};
-    LR_[0] = r;
-    for (std::size_t c = 0; c < C; ++c) LN_[c * (J_ + 1)] = rp[c];
+    for (std::size_t c = 0; c < C; ++c) to_lanes<L>(rhN_ + c * Lp_ + 1, LB_ + c * Jp_ * P, J_);
+    W r[G<L>]{}, rp[G<L>][C]{};
+    MW bm[G<L>]{};
+    std::fill_n(LR_, P, Real(0));
+    for (std::size_t c = 0; c < C; ++c) std::fill_n(LN_ + c * (J_ + 1) * P, P, Real(0));
     block_prefetch f = prefetch_plan(B0);
     forward_steps<L>(0, W_, r, rp, bm, f);
-    bm = M{};  // the warmup's pivots do not count
+    for (MW& m : bm) m = MW{};  // the warmup's pivots do not count
     forward_steps<L>(W_, J_, r, rp, bm, f);
     // Verify lane by lane against the true state; recompute a lane that differs.
     for (std::size_t p = 0; p < P; ++p) {
-      bool match = !(q == 0 && p == 0 && W_ > 0) && same_bits(Real(LR_[W_][p]), tr_);
+      bool match = !(q == 0 && p == 0 && W_ > 0) && same_bits(LR_[W_ * P + p], tr_);
       for (std::size_t c = 0; c < C && match; ++c)
-        match = same_bits(Real(LN_[c * (J_ + 1) + W_][p]), tn_[c]);
-      bool pivot_bad = bm[p] != 0;
+        match = same_bits(LN_[(c * (J_ + 1) + W_) * P + p], tn_[c]);
+      bool pivot_bad = bm[p / N][p % N] != 0;
       if (!match) {
-        V r1{}, rp1[C]{};
-        M bm1{};
+        W r1, rp1[C];
+        MW bm1{};
         splat(tr_, r1);
         for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp1[c]);
         for (std::size_t j = W_; j < J_; ++j) {
-          V lo{}, up{}, rh[C]{};
-          splat(LH_[j + 1][p], lo);
-          splat(LH_[j][p], up);
-          for (std::size_t c = 0; c < C; ++c) splat(LB_[c * Jp_ + j][p], rh[c]);
+          W lo, up, rh[C];
+          splat(LH_[(j + 1) * P + p], lo);
+          splat(LH_[j * P + p], up);
+          for (std::size_t c = 0; c < C; ++c) splat(LB_[(c * Jp_ + j) * P + p], rh[c]);
           fwd(lo, up, rh, r1, rp1, bm1);
-          LR_[j + 1][p] = r1[0];
-          for (std::size_t c = 0; c < C; ++c) LN_[c * (J_ + 1) + j + 1][p] = rp1[c][0];
+          LR_[(j + 1) * P + p] = r1[0];
+          for (std::size_t c = 0; c < C; ++c) LN_[(c * (J_ + 1) + j + 1) * P + p] = rp1[c][0];
         }
         pivot_bad = bm1[0] != 0;
       }
       if (pivot_bad) return false;
-      tr_ = LR_[J_][p];
-      for (std::size_t c = 0; c < C; ++c) tn_[c] = LN_[c * (J_ + 1) + J_][p];
+      tr_ = LR_[J_ * P + p];
+      for (std::size_t c = 0; c < C; ++c) tn_[c] = LN_[(c * (J_ + 1) + J_) * P + p];
     }
     return true;
   }
 
   /// The forward rows past the block, for the last lane's back warmup.
+  template <isa L>
   void rows_past_block() {
-    V r{}, rp[C]{};
-    M bm{};
+    using W = VP<L>;
+    W r, rp[C];
+    mask_of<W> bm{};
     splat(tr_, r);
     for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp[c]);
     serial_fwd(r, rp, WB_, hN_ + W_ + 1 + PK_, rhN_ + W_ + 1 + PK_, Lp_, lookR_, lookN_, bm);
@@ -552,71 +607,86 @@ class cubic_lanes {
   /// first slope into vq.
   template <isa L>
   void back_block(std::size_t q) {
-    V s[C]{}, g[C]{};
+    using W = VP<L>;
+    constexpr std::size_t N = NP<L>, GL = G<L>;
+    W s[GL][C]{}, g[GL][C]{};
+    // The warmup: lane p's rows are lane p + 1's first ones (shift_in), lane 7's the rows
+    // past the block.
     for (std::size_t t = WB_; t-- > 0;) {
-      V lr{}, rr{};
-      splat(lookR_[t], lr);
-      rr = __builtin_shufflevector(LR_[W_ + t + 1], lr, 1, 2, 3, 4, 5, 6, 7, 8);
-      for (std::size_t c = 0; c < C; ++c) {
-        V ln{}, nn{};
-        splat(lookN_[t * C + c], ln);
-        nn = __builtin_shufflevector(LN_[c * (J_ + 1) + W_ + t + 1], ln, 1, 2, 3, 4, 5, 6, 7, 8);
-        back(rr, nn, s[c]);
+      const Real* const rrow = LR_ + (W_ + t + 1) * P;
+      for (std::size_t k = 0; k < GL; ++k) {
+        W a, b, rr, nn;
+        load(rrow + k * N, a);
+        if (k + 1 < GL)
+          load(rrow + (k + 1) * N, b);
+        else
+          splat(lookR_[t], b);
+        shift_in(a, b, rr);
+        for (std::size_t c = 0; c < C; ++c) {
+          const Real* const nrow = LN_ + (c * (J_ + 1) + W_ + t + 1) * P;
+          load(nrow + k * N, a);
+          if (k + 1 < GL)
+            load(nrow + (k + 1) * N, b);
+          else
+            splat(lookN_[t * C + c], b);
+          shift_in(a, b, nn);
+          back(rr, nn, s[k][c]);
+        }
       }
     }
-    for (std::size_t c = 0; c < C; ++c) g[c] = s[c];
+    for (std::size_t k = 0; k < GL; ++k)
+      for (std::size_t c = 0; c < C; ++c) g[k][c] = s[k][c];
     for (std::size_t j = J_; j-- > W_;)
-      for (std::size_t c = 0; c < C; ++c) {
-        back(LR_[j + 1], LN_[c * (J_ + 1) + j + 1], s[c]);
-        LS_[c * K_ + (j - W_)] = s[c];
-      }
+      for (std::size_t k = 0; k < GL; ++k)
+        for (std::size_t c = 0; c < C; ++c) {
+          W rr, nn;
+          load(LR_ + (j + 1) * P + k * N, rr);
+          load(LN_ + (c * (J_ + 1) + j + 1) * P + k * N, nn);
+          back(rr, nn, s[k][c]);
+          store(LS_ + (c * K_ + (j - W_)) * P + k * N, s[k][c]);
+        }
     for (std::size_t p = P - 1; p-- > 0;) {
       bool match = true;
       for (std::size_t c = 0; c < C && match; ++c)
-        match = same_bits(Real(g[c][p]), Real(LS_[c * K_][p + 1]));
+        match = same_bits(Real(g[p / N][c][p % N]), LS_[c * K_ * P + p + 1]);
       if (match) continue;
-      V s1[C]{};
+      W s1[C];
       for (std::size_t c = 0; c < C; ++c) {
-        splat(LS_[c * K_][p + 1], s1[c]);
-        g[c][p] = LS_[c * K_][p + 1];
+        splat(LS_[c * K_ * P + p + 1], s1[c]);
+        g[p / N][c][p % N] = LS_[c * K_ * P + p + 1];
       }
       for (std::size_t j = J_; j-- > W_;) {
-        V rr{};
-        splat(LR_[j + 1][p], rr);
+        W rr, nn;
+        splat(LR_[(j + 1) * P + p], rr);
         for (std::size_t c = 0; c < C; ++c) {
-          V nn{};
-          splat(LN_[c * (J_ + 1) + j + 1][p], nn);
+          splat(LN_[(c * (J_ + 1) + j + 1) * P + p], nn);
           back(rr, nn, s1[c]);
-          LS_[c * K_ + (j - W_)][p] = s1[c][0];
+          LS_[(c * K_ + (j - W_)) * P + p] = s1[c][0];
         }
       }
     }
     for (std::size_t c = 0; c < C; ++c) {
-      gq_[q * C + c] = g[c][P - 1];
-      vq_[q * C + c] = LS_[c * K_][0];
+      gq_[q * C + c] = g[GL - 1][c][N - 1];
+      vq_[q * C + c] = LS_[c * K_ * P];
       Real* sc = sN_ + c * (PK_ + 1);
-      for (std::size_t u0 = 0; u0 < K_; u0 += 8) {
-        V r[8];
-        for (std::size_t k = 0; k < 8; ++k) r[k] = LS_[c * K_ + u0 + k];
-        transpose<L>(r);
-        for (std::size_t p = 0; p < P; ++p) std::memcpy(sc + p * K_ + u0, &r[p], sizeof(V));
-      }
-      sc[PK_] = g[c][P - 1];
+      from_lanes<L>(LS_ + c * K_ * P, sc, K_);
+      sc[PK_] = g[GL - 1][c][N - 1];
     }
   }
 
   /// The tail: rows BT .. n - 1 serially, row n (the end condition), back substitution from
   /// the exact s_n. False when a pivot fails.
-  template <class LastRow>
+  template <isa L, class LastRow>
   [[nodiscard]] bool run_tail(LastRow& last_row) {
+    using W = VP<L>;
     const Real three(3);
     const std::size_t BT = 1 + Q_ * PK_, tl = n_ - BT;
     unsigned good = 1;
     Real hp = x_[BT] - x_[BT - 1];
     Real slp[C];
     for (std::size_t c = 0; c < C; ++c) slp[c] = (y_[BT * C + c] - y_[(BT - 1) * C + c]) / hp;
-    V r{}, rp[C]{};
-    M bm{};
+    W r, rp[C];
+    mask_of<W> bm{};
     splat(tr_, r);
     for (std::size_t c = 0; c < C; ++c) splat(tn_[c], rp[c]);
     for (std::size_t u = 0; u < tl; ++u) {
@@ -624,7 +694,7 @@ class cubic_lanes {
       const Real hi = x_[i + 1] - x_[i];
       good &= static_cast<unsigned>(hi > Real(0));
       tH_[u] = hi;
-      V lo{}, up{}, rh[C]{};
+      W rh[C];
       for (std::size_t c = 0; c < C; ++c) {
         const Real y1 = y_[(i + 1) * C + c];
         good &= static_cast<unsigned>(finite_value(y1));
@@ -633,6 +703,7 @@ class cubic_lanes {
         splat(three * (hi * slp[c] + hp * sl), rh[c]);
         slp[c] = sl;
       }
+      W lo, up;
       splat(hi, lo);
       splat(hp, up);
       fwd(lo, up, rh, r, rp, bm);
@@ -645,7 +716,7 @@ class cubic_lanes {
     Real rl[C], rn[C];
     for (std::size_t c = 0; c < C; ++c) rl[c] = rp[c][0];
     last_row(Real(r[0]), rl, slp, hp, rn);
-    V s[C]{};
+    W s[C];
     for (std::size_t c = 0; c < C; ++c) {
       splat(rn[c], s[c]);
       tS_[c * tc_ + tl] = rn[c];
@@ -658,7 +729,9 @@ class cubic_lanes {
   /// Verifies each block's guess at its end against the true next slope, right to left; a
   /// block that differs is recomputed serially from its start state and the true value.
   /// Leaves s_1 in `next`.
+  template <isa L>
   void repair_blocks() {
+    using W = VP<L>;
     for (std::size_t c = 0; c < C; ++c) next_[c] = tS_[c * tc_];  // s_BT
     for (std::size_t q = Q_; q-- > 0;) {
       bool match = true;
@@ -666,8 +739,8 @@ class cubic_lanes {
       if (!match) {
         const std::size_t B0 = 1 + q * PK_;
         natural(B0);
-        V r{}, rp[C]{}, s[C]{};
-        M bm{};
+        W r, rp[C], s[C];
+        mask_of<W> bm{};
         splat(fsR_[q], r);
         for (std::size_t c = 0; c < C; ++c) splat(fsN_[q * C + c], rp[c]);
         serial_fwd(r, rp, PK_, hN_ + W_ + 1, rhN_ + W_ + 1, Lp_, tR_, tN_, bm);
@@ -684,16 +757,18 @@ class cubic_lanes {
   }
 
   /// Segment 0 (row 0's slope from s_1).
+  template <isa L>
   void first_segment(const Real& ratio0, const Real* rn0) {
+    using W = VP<L>;
     const Real h0 = x_[1] - x_[0];
     Real sl0[C], s01[2 * C];
-    V rr{};
+    W rr;
     splat(ratio0, rr);
     for (std::size_t c = 0; c < C; ++c) {
       sl0[c] = (y_[C + c] - y_[c]) / h0;
-      V nn{}, s{};
-      splat(rn0[c], nn);
+      W s, nn;
       splat(next_[c], s);
+      splat(rn0[c], nn);
       back(rr, nn, s);
       s01[2 * c] = s[0];
       s01[2 * c + 1] = next_[c];
@@ -715,20 +790,21 @@ class cubic_lanes {
   // Buffers, allocated once: natural-order inputs of a block (column planes), lane layout,
   // the tail's rows, per block its start state (ratio, rn), its guess g and first slope v.
   std::vector<Real> nat_;
-  std::vector<V> lane_;
+  std::vector<Real> lane_;  // rows of 8 lanes, from a 64-byte boundary
   std::vector<Real> tail_;
   std::vector<Real> blocks_;
   Real* const hN_ = nat_.data();      // h of row B0 - W - 1 + t
   Real* const slN_ = hN_ + Lp_;       // [C][Lp]: chord slopes
   Real* const rhN_ = slN_ + Lp_ * C;  // [C][Lp]: right-hand sides
   Real* const sN_ = rhN_ + Lp_ * C;   // [C][PK + 1]: the block's slopes s, and the next's first
-  Real* const lookR_ = sN_ + (PK_ + 1) * C;    // forward rows past the block (lane 7's back warmup)
-  Real* const lookN_ = lookR_ + WB_;           // [t * C + c]
-  V* const LH_ = aligned_lanes(lane_.data());  // [Jp]: h of the row before step j, then step j's
-  V* const LB_ = LH_ + Jp_;                    // [C][Jp]: step j's right-hand side inputs
-  V* const LR_ = LB_ + Jp_ * C;                // [J + 1]: ratio after step j - 1 (LR[0]: the guess)
-  V* const LN_ = LR_ + (J_ + 1);               // [C][J + 1]: right-hand sides after step j - 1
-  V* const LS_ = LN_ + (J_ + 1) * C;           // [C][K]: slopes of the lanes' rows
+  Real* const lookR_ = sN_ + (PK_ + 1) * C;  // forward rows past the block (lane 7's back warmup)
+  Real* const lookN_ = lookR_ + WB_;         // [t * C + c]
+  Real* const LH_ =
+      aligned_rows(lane_.data());        // [Jp][8]: h of the row before step j, then step j's
+  Real* const LB_ = LH_ + Jp_ * P;       // [C][Jp][8]: step j's right-hand side inputs
+  Real* const LR_ = LB_ + Jp_ * C * P;   // [J + 1][8]: ratio after step j - 1 (row 0: the guess)
+  Real* const LN_ = LR_ + (J_ + 1) * P;  // [C][J + 1][8]: right-hand sides after step j - 1
+  Real* const LS_ = LN_ + (J_ + 1) * C * P;  // [C][K][8]: slopes of the lanes' rows
   Real* const tR_ = tail_.data();
   Real* const tH_ = tR_ + tc_;
   Real* const tN_ = tH_ + tc_;       // [u * C + c]
