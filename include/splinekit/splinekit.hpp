@@ -7,6 +7,7 @@
 #include <splinekit/interval.hpp>
 #include <splinekit/isa.hpp>
 #include <splinekit/knots.hpp>
+#include <splinekit/memory.hpp>
 #include <splinekit/point.hpp>
 #include <splinekit/rational.hpp>
 #include <splinekit/scalar.hpp>

@@ -134,9 +134,12 @@ curve map_bspline(const curve& c, const char* what, F&& f) {
 }  // namespace
 
 void bind_forms(py::module_& m) {
-  m.def("release_buffers", &release_kept_result,
-        "Unmaps the result buffer batch evaluation keeps for reuse (one, up to 256 MB, kept\n"
-        "after a result of 32 MB or more is freed); returns the bytes released (0: none kept).");
+  m.def(
+      "release_buffers", [] { return release_kept_result() + splinekit::release_buffers(); },
+      "Frees the buffers splinekit keeps for reuse: the result buffer batch evaluation keeps\n"
+      "(one, up to 256 MB, kept after a result of 32 MB or more is freed) and the library's\n"
+      "large arrays (up to 4, 128 MB in all, kept after coefficients or tables of 2 MB or more\n"
+      "are freed); returns the bytes released (0: none kept).");
   py::class_<curve>(m, "Curve",
                     "A curve in one of splinekit's forms (internal; use the package's classes).")
       .def_static("from_ppoly", &make_ppoly, py::arg("breakpoints"), py::arg("coefficients"))

@@ -226,23 +226,34 @@ class record_buffer {
   record_buffer() = default;
   record_buffer(const record_buffer&) = delete;
   record_buffer& operator=(const record_buffer&) = delete;
-  record_buffer(record_buffer&& o) noexcept : p_(std::exchange(o.p_, nullptr)) {}
+  record_buffer(record_buffer&& o) noexcept
+      : p_(std::exchange(o.p_, nullptr)), bytes_(std::exchange(o.bytes_, 0)) {}
   record_buffer& operator=(record_buffer&& o) noexcept {
     std::swap(p_, o.p_);
+    std::swap(bytes_, o.bytes_);
     return *this;
   }
-  ~record_buffer() { free_aligned(p_); }
+  ~record_buffer() { release(); }
   [[nodiscard]] Real* data() const noexcept { return p_; }
   /// Replaces the contents by n uninitialized values.
   void allocate(std::size_t n) {
-    free_aligned(std::exchange(p_, nullptr));
+    release();
     const std::size_t bytes = n * sizeof(Real);
     p_ = static_cast<Real*>(wants_huge_pages(bytes) ? allocate_huge(bytes)
                                                     : allocate_aligned(bytes, 64));
+    bytes_ = bytes;
   }
 
  private:
+  void release() noexcept {
+    if (wants_huge_pages(bytes_))
+      free_huge(std::exchange(p_, nullptr), bytes_);
+    else
+      free_aligned(std::exchange(p_, nullptr));
+    bytes_ = 0;
+  }
   Real* p_ = nullptr;
+  std::size_t bytes_ = 0;
 };
 
 /// Builds the random-access records of an order-4 table into `store` and points t.rec at

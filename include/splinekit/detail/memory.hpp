@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The one home of the library's memory policy: aligned allocation, and which buffers go on
-// transparent huge pages. Every huge-page-aware buffer (uninit_vector's allocator in
-// storage.hpp, the batch evaluator's records, the interpolation scratch) asks
-// wants_huge_pages(), so that all of them switch at the same size. Not API.
+// transparent huge pages, and which freed ones are kept for reuse (huge_keep). Every
+// huge-page-aware buffer (uninit_vector's allocator in storage.hpp, the batch evaluator's
+// records, the interpolation scratch) asks wants_huge_pages(), so that all of them switch at
+// the same size. Not API (splinekit/memory.hpp: release_buffers).
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <new>
+#include <utility>
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -70,12 +73,107 @@ inline void free_aligned(void* p) noexcept {
 #endif
 }
 
+/// Freed huge buffers kept for the next large allocations, as malloc keeps freed heap blocks
+/// below its mmap threshold: glibc maps every block of 32 MiB and more afresh (a 10^6-point
+/// cubic spline's coefficients: 32 MB, which the 2 MB alignment takes past the threshold), and
+/// the kernel zeroes each fresh page, which cost a fifth of the construction's time (about
+/// 1 ms per 32 MB on the benchmark VM). At most `slots` buffers and `max_bytes` in all, the
+/// oldest given back first; release() (splinekit::release_buffers) gives all back.
+class huge_keep {
+ public:
+  static constexpr std::size_t slots = 4;
+  static constexpr std::size_t max_bytes = std::size_t{128} << 20;
+
+  /// A kept buffer of at least `bytes` (a multiple of huge_page_bytes) and at most twice
+  /// that, or nullptr.
+  [[nodiscard]] void* take(std::size_t bytes) noexcept {
+    const std::lock_guard<std::mutex> lock(m_);
+    std::size_t best = slots;
+    for (std::size_t i = 0; i < slots; ++i)
+      if (kept_[i].p && kept_[i].bytes >= bytes && kept_[i].bytes / 2 <= bytes &&
+          (best == slots || kept_[i].bytes < kept_[best].bytes))
+        best = i;
+    if (best == slots) return nullptr;
+    total_ -= kept_[best].bytes;
+    return std::exchange(kept_[best], block{}).p;
+  }
+  /// Keeps p (`bytes`, a multiple of huge_page_bytes, from allocate_aligned); frees what no
+  /// longer fits, oldest first (p itself when it alone exceeds max_bytes).
+  void give(void* p, std::size_t bytes) noexcept {
+    block out[slots + 1];
+    std::size_t nout = 0;
+    if (bytes > max_bytes) {
+      out[nout++] = {p, bytes, 0};
+    } else {
+      const std::lock_guard<std::mutex> lock(m_);
+      for (;;) {
+        std::size_t empty = slots, oldest = slots;
+        for (std::size_t i = 0; i < slots; ++i) {
+          if (!kept_[i].p)
+            empty = i;
+          else if (oldest == slots || kept_[i].age < kept_[oldest].age)
+            oldest = i;
+        }
+        if (empty != slots && total_ + bytes <= max_bytes) {
+#if defined(__linux__) && defined(MADV_FREE)
+          // The kernel may take the pages back under memory pressure (they then read as
+          // zero: the next owner writes before it reads); otherwise they stay mapped.
+          (void)madvise(p, bytes, MADV_FREE);
+#endif
+          kept_[empty] = {p, bytes, ++clock_};
+          total_ += bytes;
+          break;
+        }
+        total_ -= kept_[oldest].bytes;
+        out[nout++] = std::exchange(kept_[oldest], block{});
+      }
+    }
+    for (std::size_t i = 0; i < nout; ++i) free_aligned(out[i].p);
+  }
+  /// Frees every kept buffer; returns their bytes.
+  std::size_t release() noexcept {
+    block out[slots];
+    std::size_t bytes = 0;
+    {
+      const std::lock_guard<std::mutex> lock(m_);
+      for (std::size_t i = 0; i < slots; ++i) out[i] = std::exchange(kept_[i], block{});
+      bytes = std::exchange(total_, 0);
+    }
+    for (const block& b : out)
+      if (b.p) free_aligned(b.p);
+    return bytes;
+  }
+  /// The process's one instance (never destroyed: buffers may be freed during static
+  /// destruction; what it keeps at exit is reachable, not leaked).
+  [[nodiscard]] static huge_keep& instance() {
+    static huge_keep* const k = new huge_keep;
+    return *k;
+  }
+
+ private:
+  struct block {
+    void* p = nullptr;
+    std::size_t bytes = 0;
+    std::size_t age = 0;
+  };
+  std::mutex m_;
+  block kept_[slots];
+  std::size_t total_ = 0, clock_ = 0;
+};
+
 /// allocate_aligned for a buffer that wants_huge_pages(bytes): aligned to a huge page and
-/// advised to use huge pages.
+/// advised to use huge pages; a kept buffer when one fits (huge_keep). Freed by free_huge
+/// with the same `bytes`.
 [[nodiscard]] inline void* allocate_huge(std::size_t bytes) {
-  void* p = allocate_aligned(bytes, huge_page_bytes);
-  advise_huge_pages(p, round_up(bytes, huge_page_bytes));
+  const std::size_t rounded = round_up(bytes, huge_page_bytes);
+  if (void* k = huge_keep::instance().take(rounded)) return k;
+  void* p = allocate_aligned(rounded, huge_page_bytes);
+  advise_huge_pages(p, rounded);
   return p;
+}
+/// Frees (or keeps for reuse) a buffer of allocate_huge(bytes).
+inline void free_huge(void* p, std::size_t bytes) noexcept {
+  if (p) huge_keep::instance().give(p, round_up(bytes, huge_page_bytes));
 }
 
 /// Uninitialized scratch of n trivially copyable values, freed on destruction. Large ones

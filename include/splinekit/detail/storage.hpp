@@ -45,7 +45,7 @@ struct default_init_allocator : std::allocator<T> {
       std::allocator<T>::deallocate(p, n);
       return;
     }
-    free_aligned(p);
+    free_huge(p, n * sizeof(T));
   }
 
   template <class U>

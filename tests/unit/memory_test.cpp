@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+// The huge buffers splinekit keeps for reuse (detail/memory.hpp, huge_keep) and
+// splinekit::release_buffers: what is kept, what is handed out again, the limits, and that a
+// construction into a reused buffer gives the bits of one into fresh memory.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <splinekit/cubic_spline.hpp>
+#include <splinekit/memory.hpp>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace detail = splinekit::detail;
+constexpr std::size_t MiB = std::size_t{1} << 20;
+
+TEST(HugeKeep, AFreedBufferIsHandedToTheNextAllocationThatFits) {
+  (void)splinekit::release_buffers();
+  void* p = detail::allocate_huge(32 * MiB);
+  std::memset(p, 1, 32 * MiB);
+  detail::free_huge(p, 32 * MiB);
+  // 17..32 MB fit (at most twice the request); the kept buffer comes back
+  void* q = detail::allocate_huge(20 * MiB);
+  EXPECT_EQ(q, p);
+  detail::free_huge(q, 20 * MiB);  // kept as 20 MB (the size its owner knows)
+  EXPECT_EQ(splinekit::release_buffers(), 20 * MiB);
+  EXPECT_EQ(splinekit::release_buffers(), 0u);
+}
+
+TEST(HugeKeep, ABufferMoreThanTwiceTheRequestStaysKept) {
+  (void)splinekit::release_buffers();
+  void* p = detail::allocate_huge(32 * MiB);
+  detail::free_huge(p, 32 * MiB);
+  void* q = detail::allocate_huge(4 * MiB);  // 32 MB is more than twice 4: a fresh buffer
+  EXPECT_NE(q, p);
+  detail::free_huge(q, 4 * MiB);
+  EXPECT_EQ(splinekit::release_buffers(), 36 * MiB);
+}
+
+TEST(HugeKeep, AtMostFourBuffersAnd128MBTheOldestGivenBackFirst) {
+  (void)splinekit::release_buffers();
+  std::vector<void*> ps;
+  for (int i = 0; i < 5; ++i) ps.push_back(detail::allocate_huge(30 * MiB));
+  for (void* p : ps) detail::free_huge(p, 30 * MiB);  // 30 MB is 15 huge pages: no rounding
+  // four kept (120 MB); the first freed was given back
+  std::vector<void*> back;
+  for (int i = 0; i < 4; ++i) back.push_back(detail::allocate_huge(30 * MiB));
+  for (int i = 1; i < 5; ++i) EXPECT_NE(std::find(back.begin(), back.end(), ps[i]), back.end());
+  for (void* p : back) detail::free_huge(p, 30 * MiB);
+  // 40 MB more: the oldest go until it fits (120 + 40 and 90 + 40 pass 128 MB)
+  void* big = detail::allocate_huge(40 * MiB);
+  detail::free_huge(big, 40 * MiB);
+  EXPECT_EQ(splinekit::release_buffers(), 2 * 30 * MiB + 40 * MiB);
+  // a buffer over 128 MB on its own is not kept
+  void* huge = detail::allocate_huge(200 * MiB);
+  detail::free_huge(huge, 200 * MiB);
+  EXPECT_EQ(splinekit::release_buffers(), 0u);
+}
+
+TEST(HugeKeep, SizesRoundToWholeHugePages) {
+  (void)splinekit::release_buffers();
+  void* p = detail::allocate_huge(3 * MiB + 1);
+  detail::free_huge(p, 3 * MiB + 1);
+  EXPECT_EQ(splinekit::release_buffers(), 4 * MiB);
+}
+
+// A construction whose coefficient array is a reused buffer (still holding another spline's
+// coefficients) gives the bits of one into fresh memory: every value is written.
+TEST(HugeKeep, ConstructionIntoAReusedBufferGivesTheFreshBits) {
+  const std::size_t n = 300000;  // 9.6 MB of coefficients: a huge buffer, the lanes
+  std::mt19937_64 g(7);
+  std::uniform_real_distribution<double> step(0.5, 1.5), val(-1, 1);
+  std::vector<double> x(n), y1(n), y2(n);
+  double a = 1e6;
+  for (std::size_t i = 0; i < n; ++i) {
+    a += step(g);
+    x[i] = a;
+    y1[i] = val(g);
+    y2[i] = std::sin(1e-3 * a);
+  }
+  (void)splinekit::release_buffers();
+  const auto fresh = splinekit::natural_cubic_spline(x, y2);
+  const std::vector<double> want(fresh.coefficients().begin(), fresh.coefficients().end());
+  for (int round = 0; round < 3; ++round) {
+    { const auto other = splinekit::natural_cubic_spline(x, y1); }  // frees into the keep
+    const auto again = splinekit::natural_cubic_spline(x, y2);
+    ASSERT_EQ(again.coefficients().size(), want.size());
+    EXPECT_EQ(std::memcmp(again.coefficients().data(), want.data(), want.size() * sizeof(double)),
+              0)
+        << "round " << round;
+  }
+  EXPECT_GT(splinekit::release_buffers(), 0u);
+}
+
+TEST(HugeKeep, ThreadsAllocatingAndFreeingKeepTheirOwnData) {
+  (void)splinekit::release_buffers();
+  auto work = [](unsigned char tag, bool& ok) {
+    for (int i = 0; i < 50; ++i) {
+      const std::size_t bytes = (2 + static_cast<std::size_t>(i % 3)) * MiB;
+      auto* p = static_cast<unsigned char*>(detail::allocate_huge(bytes));
+      std::memset(p, tag, bytes);
+      std::this_thread::yield();
+      for (std::size_t k = 0; k < bytes; k += 4096) ok = ok && p[k] == tag;
+      detail::free_huge(p, bytes);
+    }
+  };
+  bool ok1 = true, ok2 = true;
+  std::thread t1(work, 0x5a, std::ref(ok1)), t2(work, 0xa5, std::ref(ok2));
+  t1.join();
+  t2.join();
+  EXPECT_TRUE(ok1);
+  EXPECT_TRUE(ok2);
+  (void)splinekit::release_buffers();
+}
+
+}  // namespace
