@@ -13,7 +13,6 @@ the kernel alone into a warm `out`.
 """
 
 import argparse
-import importlib.util
 import os
 import statistics
 import time
@@ -24,20 +23,15 @@ import scipy.interpolate as si
 import splinekit as sk
 from splinekit import _core
 
-from workloads import cpu_name  # python/bench/workloads.py (this directory)
+from workloads import add_shared_argument, cpu_name, load_shared_workloads  # this directory
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--reps", type=int, default=9)
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap.add_argument("--shared", default=os.environ.get(
-        "SPLINEKIT_SHARED_BENCH", os.path.join(here, "..", "..", "..", "shared", "bench")))
+    add_shared_argument(ap)
     a = ap.parse_args()
-    spec = importlib.util.spec_from_file_location("shared_workloads",
-                                                  os.path.join(a.shared, "workloads.py"))
-    W = importlib.util.module_from_spec(spec)  # the harness's generator (same file name)
-    spec.loader.exec_module(W)
+    W = load_shared_workloads(a.shared)  # the harness's generator
 
     d = W.w3(False)
     q = d["q_sorted"]

@@ -14,6 +14,7 @@ exported coefficients), which is what a SciPy user would write.
 """
 
 import argparse
+import importlib.util
 import os
 import platform
 import statistics
@@ -24,6 +25,24 @@ import numpy as np
 import scipy.interpolate as si
 
 import splinekit as sk
+
+
+def add_shared_argument(ap):
+    """--shared DIR: the shared harness, by default $SPLINEKIT_SHARED_BENCH or ../shared/bench
+    beside the checkout."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap.add_argument("--shared", default=os.environ.get(
+        "SPLINEKIT_SHARED_BENCH", os.path.join(here, "..", "..", "..", "shared", "bench")))
+
+
+def load_shared_workloads(shared):
+    """The shared harness's workloads.py (its generator: bit-identical inputs), loaded by path
+    as a module of its own, so that it and this file of the same name do not shadow each other."""
+    spec = importlib.util.spec_from_file_location("shared_workloads",
+                                                  os.path.join(shared, "workloads.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
 
 
 def cpu_name():
@@ -66,12 +85,9 @@ def chord_params(p):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--reps", type=int, default=7)
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap.add_argument("--shared", default=os.environ.get(
-        "SPLINEKIT_SHARED_BENCH", os.path.join(here, "..", "..", "..", "shared", "bench")))
+    add_shared_argument(ap)
     a = ap.parse_args()
-    sys.path.insert(0, a.shared)
-    import workloads as W  # the shared harness's generator (bit-identical inputs)
+    W = load_shared_workloads(a.shared)
 
     rows = []
 

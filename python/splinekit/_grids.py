@@ -222,6 +222,7 @@ class _BivariateSplineBase:
         x = _as_float_array(x, "x").reshape(np.shape(x))  # keep 0-d as 0-d
         y = _as_float_array(y, "y").reshape(np.shape(y))
         nu = [_order(dx, "dx"), _order(dy, "dy")]
+        self._check_orders(nu[0], nu[1])
         if grid:
             x, y = x.reshape(-1), y.reshape(-1)
             if x.size == 0 or y.size == 0:
@@ -233,6 +234,17 @@ class _BivariateSplineBase:
             return self._spline.grid(x, y, nu=nu, extrapolate="clamp")
         x, y = np.broadcast_arrays(x, y)
         return self._spline(np.stack([x, y], axis=-1), nu=nu, extrapolate="clamp")
+
+    def _check_orders(self, dx, dy):
+        """As SciPy (FITPACK's parder, pardeu, pardtc): 0 <= dx < kx and 0 <= dy < ky (0 < k),
+        else InvalidInputError (a ValueError) naming the order."""
+        for name, d, k in (("dx", dx, self.degrees[0]), ("dy", dy, self.degrees[1])):
+            if d < 0:
+                raise InvalidInputError(f"{name} = {d}: order of derivative must be positive "
+                                        "or zero")
+            if d > 0 and d >= k:
+                raise InvalidInputError(f"{name} = {d}: order of derivative must be less than "
+                                        f"degree of spline (k{name[1]} = {k})")
 
     def ev(self, xi, yi, dx=0, dy=0):
         """Values at the points (xi[i], yi[i]) (broadcast)."""
@@ -265,14 +277,8 @@ class _BivariateSplineBase:
         dx, dy = _order(dx, "dx"), _order(dy, "dy")
         if dx == 0 and dy == 0:
             return self
+        self._check_orders(dx, dy)
         kx, ky = self.degrees
-        for name, d, k in (("dx", dx, kx), ("dy", dy, ky)):
-            if d < 0:
-                raise InvalidInputError(f"{name} = {d}: order of derivative must be positive "
-                                        "or zero")
-            if d >= k:
-                raise InvalidInputError(f"{name} = {d}: order of derivative must be less than "
-                                        f"degree of spline (k{name[1]} = {k})")
         tx, ty, c = self.tck
         cx = c.reshape(len(tx) - kx - 1, len(ty) - ky - 1)
         if dx:  # differentiate every column (a vector-valued spline in x) by splinekit's 1-D rule

@@ -331,3 +331,37 @@ def test_surface_integral_closed_forms_and_errors():
                                  weights=[[1, 2], [2, 1]])
     with pytest.raises(splinekit.InvalidInputError, match="NURBS"):
         w.integral()
+
+
+def test_call_and_ev_refuse_the_orders_scipy_refuses():
+    """SciPy's __call__ and ev (FITPACK's parder, pardeu) refuse dx >= kx, dy >= ky and negative
+    orders (ier = 10); so do ours, naming the order. The highest orders allowed agree with
+    SciPy's within the derivative tolerance of the header."""
+    rng = np.random.default_rng(6)
+    x, y, a, b = _pair(rng, 3, 2, PLACES[1])
+    for dx, dy, name in [(3, 0, "dx = 3"), (0, 2, "dy = 2"), (4, 1, "dx = 4")]:
+        for grid in (True, False):
+            with pytest.raises(ValueError):
+                b(x[1], y[1], dx=dx, dy=dy, grid=grid)
+            with pytest.raises(splinekit.InvalidInputError, match=name + ": order of derivative "
+                               "must be less than degree of spline"):
+                a(x[1], y[1], dx=dx, dy=dy, grid=grid)
+        with pytest.raises(splinekit.InvalidInputError, match=name):
+            a.ev(x[1], y[1], dx=dx, dy=dy)
+    with pytest.raises(ValueError):
+        b(x[1], y[1], dx=-1)
+    with pytest.raises(splinekit.InvalidInputError, match="dx = -1: order of derivative must be "
+                       "positive or zero"):
+        a(x[1], y[1], dx=-1)
+    d, e = a.partial_derivative(1, 1), b.partial_derivative(1, 1)  # degrees (2, 1)
+    with pytest.raises(ValueError):
+        e(x[1], y[1], dy=1)
+    with pytest.raises(splinekit.InvalidInputError, match="dy = 1"):
+        d(x[1], y[1], dy=1)
+    xs, ys = np.linspace(x[0], x[-1], 11), np.linspace(y[0], y[-1], 9)
+    cmax = np.abs(a.get_coeffs()).max()
+    hx, hy = np.diff(x).min(), np.diff(y).min()
+    for dx, dy in [(2, 1), (2, 0), (0, 1)]:
+        tol = 1e-12 * cmax / (hx ** dx * hy ** dy)
+        assert np.abs(a(xs, ys, dx=dx, dy=dy) - b(xs, ys, dx=dx, dy=dy)).max() <= tol
+        assert np.abs(a.ev(xs[:9], ys, dx=dx, dy=dy) - b.ev(xs[:9], ys, dx=dx, dy=dy)).max() <= tol

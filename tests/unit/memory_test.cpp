@@ -20,27 +20,29 @@ namespace {
 namespace detail = splinekit::detail;
 constexpr std::size_t MiB = std::size_t{1} << 20;
 
-TEST(HugeKeep, AFreedBufferIsHandedToTheNextAllocationThatFits) {
+TEST(HugeKeep, AFreedBufferIsHandedToTheNextAllocationOfItsSize) {
   (void)splinekit::release_buffers();
   void* p = detail::allocate_huge(32 * MiB);
   std::memset(p, 1, 32 * MiB);
   detail::free_huge(p, 32 * MiB);
-  // 17..32 MB fit (at most twice the request); the kept buffer comes back
-  void* q = detail::allocate_huge(20 * MiB);
+  // sizes round to whole huge pages: 31 MB + 1 byte asks for the same 32 MB
+  void* q = detail::allocate_huge(31 * MiB + 1);
   EXPECT_EQ(q, p);
-  detail::free_huge(q, 20 * MiB);  // kept as 20 MB (the size its owner knows)
-  EXPECT_EQ(splinekit::release_buffers(), 20 * MiB);
+  detail::free_huge(q, 31 * MiB + 1);
+  EXPECT_EQ(splinekit::release_buffers(), 32 * MiB);
   EXPECT_EQ(splinekit::release_buffers(), 0u);
 }
 
-TEST(HugeKeep, ABufferMoreThanTwiceTheRequestStaysKept) {
+// Only a buffer of the very size is handed out: its owner frees it with the size it asked
+// for, so a larger one would come back smaller.
+TEST(HugeKeep, ABufferOfAnotherSizeStaysKept) {
   (void)splinekit::release_buffers();
   void* p = detail::allocate_huge(32 * MiB);
   detail::free_huge(p, 32 * MiB);
-  void* q = detail::allocate_huge(4 * MiB);  // 32 MB is more than twice 4: a fresh buffer
+  void* q = detail::allocate_huge(20 * MiB);
   EXPECT_NE(q, p);
-  detail::free_huge(q, 4 * MiB);
-  EXPECT_EQ(splinekit::release_buffers(), 36 * MiB);
+  detail::free_huge(q, 20 * MiB);
+  EXPECT_EQ(splinekit::release_buffers(), 52 * MiB);
 }
 
 TEST(HugeKeep, AtMostFourBuffersAnd128MBTheOldestGivenBackFirst) {

@@ -418,9 +418,16 @@ class cubic_lanes {
                const Real* s, std::size_t ss, bool append, bool to_pend) {
     unsigned nf = 0;
     const Real* const yb = y_.data() + B0 * C;
-    if (append && xcopy_)
-      xcopy_->insert(xcopy_->end(), x_.begin() + static_cast<std::ptrdiff_t>(B0),
-                     x_.begin() + static_cast<std::ptrdiff_t>(B0 + cnt));
+    if (append && xcopy_) {
+      // (reserved for every breakpoint by the caller: the resize does not move it) long
+      // copies with streaming stores, as the coefficients: no read of the lines first
+      const std::size_t at = xcopy_->size();
+      xcopy_->resize(at + cnt);
+      if (stream_)
+        stream_copy(xcopy_->data() + at, x_.data() + B0, cnt);
+      else
+        std::copy_n(x_.data() + B0, cnt, xcopy_->data() + at);
+    }
     if (to_pend) {
       pend_base_ = pend_at_ = B0 * seg;
       pend_end_ = (B0 + cnt) * seg;
@@ -431,20 +438,25 @@ class cubic_lanes {
     // when a chord slope or a_3 is subnormal or the span wider than 2^53 (K8's underflow
     // half, which the serial sweep tests exactly: hermite_underflows; a subnormal part of
     // a_2 beside a normal a_3 costs a_2 no relative precision).
+    // The flags in an integer of Real's width, so that the vectorized loop ors them as its
+    // comparison masks are, without packing 64-bit lanes to 32 bits every step.
+    using flag = std::conditional_t<sizeof(Real) == 8, std::uint64_t, std::uint32_t>;
+    flag f = 0;
     for (std::size_t u = 0; u < cnt; ++u) {
       const Real rh = Real(1) / h[u];
-      nf |= static_cast<unsigned>(rh < Real(1.0 / 9007199254740992.0));
+      f |= static_cast<flag>(rh < Real(1.0 / 9007199254740992.0));
       for (std::size_t c = 0; c < C; ++c) {
         Real* r = a + u * seg;
         hermite_segment_by_products(rh, Real(yb[u * C + c]), Real(sl[c * ls + u]), s[c * ss + u],
                                     s[c * ss + u + 1], r + c, C);
-        nf |= static_cast<unsigned>(!finite_value(r[C + c])) |
-              static_cast<unsigned>(!finite_value(r[2 * C + c])) |
-              static_cast<unsigned>(!finite_value(r[3 * C + c])) |
-              static_cast<unsigned>(subnormal_nonzero(Real(sl[c * ls + u]))) |
-              static_cast<unsigned>(subnormal_nonzero(r[3 * C + c]));
+        f |= static_cast<flag>(!finite_value(r[C + c])) |
+             static_cast<flag>(!finite_value(r[2 * C + c])) |
+             static_cast<flag>(!finite_value(r[3 * C + c])) |
+             static_cast<flag>(subnormal_nonzero(Real(sl[c * ls + u]))) |
+             static_cast<flag>(subnormal_nonzero(r[3 * C + c]));
       }
     }
+    nf |= static_cast<unsigned>(f != 0);
     bad_ |= nf;
   }
 

@@ -84,14 +84,15 @@ class huge_keep {
   static constexpr std::size_t slots = 4;
   static constexpr std::size_t max_bytes = std::size_t{128} << 20;
 
-  /// A kept buffer of at least `bytes` (a multiple of huge_page_bytes) and at most twice
-  /// that, or nullptr.
+  /// A kept buffer of exactly `bytes` (a multiple of huge_page_bytes: requests within the
+  /// same 2 MB match), the newest, or nullptr. Exactly: its owner frees it with the size it
+  /// asked for, so a larger buffer handed out would come back as a smaller one.
   [[nodiscard]] void* take(std::size_t bytes) noexcept {
     const std::lock_guard<std::mutex> lock(m_);
     std::size_t best = slots;
     for (std::size_t i = 0; i < slots; ++i)
-      if (kept_[i].p && kept_[i].bytes >= bytes && kept_[i].bytes / 2 <= bytes &&
-          (best == slots || kept_[i].bytes < kept_[best].bytes))
+      if (kept_[i].p && kept_[i].bytes == bytes &&
+          (best == slots || kept_[i].age > kept_[best].age))
         best = i;
     if (best == slots) return nullptr;
     total_ -= kept_[best].bytes;
