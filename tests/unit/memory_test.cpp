@@ -90,8 +90,13 @@ TEST(HugeKeep, ConstructionIntoAReusedBufferGivesTheFreshBits) {
   const auto fresh = splinekit::natural_cubic_spline(x, y2);
   const std::vector<double> want(fresh.coefficients().begin(), fresh.coefficients().end());
   for (int round = 0; round < 3; ++round) {
-    { const auto other = splinekit::natural_cubic_spline(x, y1); }  // frees into the keep
+    const double* used = nullptr;
+    {
+      const auto other = splinekit::natural_cubic_spline(x, y1);  // freed into the keep
+      used = other.coefficients().data();
+    }
     const auto again = splinekit::natural_cubic_spline(x, y2);
+    EXPECT_EQ(again.coefficients().data(), used) << "round " << round << ": not a reused buffer";
     ASSERT_EQ(again.coefficients().size(), want.size());
     EXPECT_EQ(std::memcmp(again.coefficients().data(), want.data(), want.size() * sizeof(double)),
               0)

@@ -73,7 +73,7 @@ struct cubic_lane_tuning {
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 /// The lanes' vectors: N values of Real (GCC and Clang vector extensions). The 8 lanes of a
-/// block are computed in pieces of the widest register the level has (lane_piece), never as
+/// block are computed in pieces of the widest register the level has (cubic_lanes' NP), never as
 /// one 8-wide value that the level must emulate: GCC 12 keeps such a value (64 bytes of
 /// double at v3, 32 or 64 bytes at the baseline) in memory and moves it element by element
 /// through general registers at every copy, which made W3 build at v3 2.2x slower than at v4.
@@ -326,34 +326,30 @@ class cubic_lanes {
     if constexpr (N >= 4) transpose_round<2>(r, std::make_index_sequence<N>{});
     if constexpr (N >= 8) transpose_round<4>(r, std::make_index_sequence<N>{});
   }
-  /// Lane layout: dst[8 j + p] = src[p K + j], j < cnt (rounded up to 8; src has room), by
-  /// NP x NP blocks in registers.
+  /// dst[k ds + i] = src[i ss + k] for i, k < 8: an 8 x 8 block transposed by NP x NP
+  /// blocks in registers (to the lane layout: src + j0 with stride K, dst + 8 j0 with 8; back
+  /// to the natural one: the strides swapped).
   template <isa L>
-  void to_lanes(const Real* src, Real* dst, std::size_t cnt) const {
+  static void transpose_8x8(const Real* src, std::size_t ss, Real* dst, std::size_t ds) {
     using W = VP<L>;
     constexpr std::size_t N = NP<L>;
-    for (std::size_t j0 = 0; j0 < cnt; j0 += 8)
-      for (std::size_t a = 0; a < P; a += N)
-        for (std::size_t b = 0; b < 8; b += N) {
-          W t[N];
-          for (std::size_t i = 0; i < N; ++i) load(src + (a + i) * K_ + j0 + b, t[i]);
-          transpose(t);
-          for (std::size_t k = 0; k < N; ++k) store(dst + (j0 + b + k) * P + a, t[k]);
-        }
+    for (std::size_t a = 0; a < 8; a += N)
+      for (std::size_t b = 0; b < 8; b += N) {
+        W t[N];
+        for (std::size_t i = 0; i < N; ++i) load(src + (a + i) * ss + b, t[i]);
+        transpose(t);
+        for (std::size_t k = 0; k < N; ++k) store(dst + (b + k) * ds + a, t[k]);
+      }
+  }
+  /// Lane layout: dst[8 j + p] = src[p K + j], j < cnt (rounded up to 8; src has room).
+  template <isa L>
+  void to_lanes(const Real* src, Real* dst, std::size_t cnt) const {
+    for (std::size_t j0 = 0; j0 < cnt; j0 += 8) transpose_8x8<L>(src + j0, K_, dst + j0 * P, P);
   }
   /// Natural layout: dst[p K + u] = src[8 u + p], u < cnt (a multiple of 8).
   template <isa L>
   void from_lanes(const Real* src, Real* dst, std::size_t cnt) const {
-    using W = VP<L>;
-    constexpr std::size_t N = NP<L>;
-    for (std::size_t u0 = 0; u0 < cnt; u0 += 8)
-      for (std::size_t a = 0; a < 8; a += N)
-        for (std::size_t b = 0; b < P; b += N) {
-          W t[N];
-          for (std::size_t i = 0; i < N; ++i) load(src + (u0 + a + i) * P + b, t[i]);
-          transpose(t);
-          for (std::size_t k = 0; k < N; ++k) store(dst + (b + k) * K_ + u0 + a, t[k]);
-        }
+    for (std::size_t u0 = 0; u0 < cnt; u0 += 8) transpose_8x8<L>(src + u0 * P, P, dst + u0, K_);
   }
 
   /// Natural-order inputs of rows B0 - W - 1 .. B0 + PK + WB - 1 (rows before 0: stand-ins).
@@ -416,7 +412,6 @@ class cubic_lanes {
   /// `to_pend`, into `pend` for streaming; with `append`, the breakpoints go to `xcopy`.
   void hermite(std::size_t B0, std::size_t cnt, const Real* h, const Real* sl, std::size_t ls,
                const Real* s, std::size_t ss, bool append, bool to_pend) {
-    unsigned nf = 0;
     const Real* const yb = y_.data() + B0 * C;
     if (append && xcopy_) {
       // (reserved for every breakpoint by the caller: the resize does not move it) long
@@ -456,8 +451,7 @@ class cubic_lanes {
              static_cast<flag>(subnormal_nonzero(r[3 * C + c]));
       }
     }
-    nf |= static_cast<unsigned>(f != 0);
-    bad_ |= nf;
+    bad_ |= static_cast<unsigned>(f != 0);
   }
 
   /// Serial forward rows (broadcast in one piece of level L: the lanes' code) from state

@@ -101,7 +101,7 @@ class huge_keep {
   /// Keeps p (`bytes`, a multiple of huge_page_bytes, from allocate_aligned); frees what no
   /// longer fits, oldest first (p itself when it alone exceeds max_bytes).
   void give(void* p, std::size_t bytes) noexcept {
-    block out[slots + 1];
+    block out[slots];  // p itself, or at most every kept buffer
     std::size_t nout = 0;
     if (bytes > max_bytes) {
       out[nout++] = {p, bytes, 0};
