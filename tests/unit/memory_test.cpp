@@ -105,6 +105,46 @@ TEST(HugeKeep, ConstructionIntoAReusedBufferGivesTheFreshBits) {
   EXPECT_GT(splinekit::release_buffers(), 0u);
 }
 
+// Scratch asked to be kept comes from the keep even below one huge page, and goes back to
+// it; other small scratch stays on the heap.
+TEST(ScratchBuffer, AKeptScratchIsHandedToTheNextOfItsSize) {
+  (void)splinekit::release_buffers();
+  double* first = nullptr;
+  {
+    detail::scratch_buffer<double> s(1000, true);
+    first = s.data();
+    s[999] = 1.0;
+  }
+  {
+    detail::scratch_buffer<double> s(1000, true);
+    EXPECT_EQ(s.data(), first);
+  }
+  {
+    detail::scratch_buffer<double> small(1000);
+    small[0] = 2.0;
+  }
+  EXPECT_EQ(splinekit::release_buffers(), 2 * MiB);
+}
+
+// The cubic lanes' scratch is kept between constructions: while the spline lives (holding
+// its coefficients and breakpoints), what is kept is that one huge page.
+TEST(ScratchBuffer, TheCubicLanesKeepTheirScratch) {
+  const std::size_t n = 300000;
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = 1e6 + static_cast<double>(i) + 0.25 * std::sin(static_cast<double>(i));
+    y[i] = std::cos(1e-2 * static_cast<double>(i));
+  }
+  (void)splinekit::release_buffers();
+  const auto s = splinekit::natural_cubic_spline(x, y);
+  EXPECT_EQ(splinekit::release_buffers(), 2 * MiB);
+  const auto t = splinekit::natural_cubic_spline(x, y);
+  EXPECT_EQ(std::memcmp(s.coefficients().data(), t.coefficients().data(),
+                        s.coefficients().size() * sizeof(double)),
+            0);
+  (void)splinekit::release_buffers();
+}
+
 TEST(HugeKeep, ThreadsAllocatingAndFreeingKeepTheirOwnData) {
   (void)splinekit::release_buffers();
   auto work = [](unsigned char tag, bool& ok) {

@@ -18,6 +18,7 @@
 #include <limits>
 #include <span>
 #include <splinekit/detail/cubic_hermite.hpp>
+#include <splinekit/detail/memory.hpp>
 #include <splinekit/detail/platform.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/stream_store.hpp>
@@ -161,14 +162,17 @@ class cubic_lanes {
         J_(W_ + K_),
         Jp_(up8(J_ + 1)),
         tc_(PK_ + WB_ + 2),
-        nat_(Lp_ * (1 + 2 * C) + (PK_ + 1) * C + (1 + C) * WB_),
-        lane_((Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C) * P + per_line),  // room to align
-        tail_(tc_ * (2 + 3 * C)),
-        blocks_(Q_ * (1 + 3 * C)),
         stream_(can_stream<Real>() && n_ * seg * sizeof(Real) >= kn.stream_bytes),
-        pend_(stream_ ? PK_ * seg : 0),
+        nat_n_(Lp_ * (1 + 2 * C) + (PK_ + 1) * C + (1 + C) * WB_),
+        lane_n_((Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C) * P + per_line),  // room to align
+        tail_n_(tc_ * (2 + 3 * C)),
+        blocks_n_(Q_ * (1 + 3 * C)),
+        buf_(nat_n_ + lane_n_ + tail_n_ + blocks_n_ + (stream_ ? PK_ * seg : 0), true),
         line_off_((reinterpret_cast<std::uintptr_t>(coef_in.data()) / sizeof(Real)) % per_line),
-        drain_step_((PK_ * seg + W_ + K_ - 1) / (W_ + K_)) {}
+        drain_step_((PK_ * seg + W_ + K_ - 1) / (W_ + K_)) {
+    // Zeros, as value-initialized vectors were (the transposes move some unused values).
+    std::fill_n(buf_.data(), nat_n_ + lane_n_ + tail_n_ + blocks_n_, Real(0));
+  }
 
   /// Runs the construction from row 0's state (`ratio0`, `rn0`); `last_row(prev_ratio, rp,
   /// sc, dxp, rn)` runs row n (the end condition) as the serial code does. Returns false,
@@ -403,7 +407,7 @@ class cubic_lanes {
     if (pend_at_ >= pend_end_) return;
     const std::size_t want = (pend_at_ + values + line_off_ + per_line - 1) / per_line * per_line;
     const std::size_t e = std::min(pend_end_, want - line_off_);
-    stream_copy(coef_.data() + pend_at_, pend_.data() + (pend_at_ - pend_base_), e - pend_at_);
+    stream_copy(coef_.data() + pend_at_, pend_ + (pend_at_ - pend_base_), e - pend_at_);
     pend_at_ = e;
   }
 
@@ -427,7 +431,7 @@ class cubic_lanes {
       pend_base_ = pend_at_ = B0 * seg;
       pend_end_ = (B0 + cnt) * seg;
     }
-    Real* const a = to_pend ? pend_.data() : coef_.data() + B0 * seg;
+    Real* const a = to_pend ? pend_ : coef_.data() + B0 * seg;
     // By products with 1 / h only: where that is not normal a coefficient comes out
     // non-finite, and the caller reruns the serial sweep, which divides there. Likewise
     // when a chord slope or a_3 is subnormal or the span wider than 2^53 (K8's underflow
@@ -793,36 +797,36 @@ class cubic_lanes {
   // natural-order inputs (Lp: with room for the transposes' last columns), J steps of a lane
   // (Jp rounded up to 8), tc the tail's capacity (>= its rows + 1, and >= PK).
   const std::size_t n_, K_, W_, WB_, PK_, Q_, L_, Lp_, J_, Jp_, tc_;
-  // Buffers, allocated once: natural-order inputs of a block (column planes), lane layout,
-  // the tail's rows, per block its start state (ratio, rn), its guess g and first slope v.
-  std::vector<Real> nat_;
-  std::vector<Real> lane_;  // rows of 8 lanes, from a 64-byte boundary
-  std::vector<Real> tail_;
-  std::vector<Real> blocks_;
-  Real* const hN_ = nat_.data();      // h of row B0 - W - 1 + t
+  // Streaming: coef[pend_at, pend_end) is still in `pend` (which holds coef[pend_base, ...)).
+  const bool stream_;
+  // Buffers, allocated once, in one kept scratch (memory.hpp: the same pages at every
+  // construction, not fresh ones): natural-order inputs of a block (column planes), lane
+  // layout (rows of 8 lanes, from a 64-byte boundary), the tail's rows, per block its start
+  // state (ratio, rn), its guess g and first slope v; with streaming, `pend`.
+  const std::size_t nat_n_, lane_n_, tail_n_, blocks_n_;
+  scratch_buffer<Real> buf_;
+  Real* const hN_ = buf_.data();      // h of row B0 - W - 1 + t
   Real* const slN_ = hN_ + Lp_;       // [C][Lp]: chord slopes
   Real* const rhN_ = slN_ + Lp_ * C;  // [C][Lp]: right-hand sides
   Real* const sN_ = rhN_ + Lp_ * C;   // [C][PK + 1]: the block's slopes s, and the next's first
   Real* const lookR_ = sN_ + (PK_ + 1) * C;  // forward rows past the block (lane 7's back warmup)
   Real* const lookN_ = lookR_ + WB_;         // [t * C + c]
   Real* const LH_ =
-      aligned_rows(lane_.data());        // [Jp][8]: h of the row before step j, then step j's
-  Real* const LB_ = LH_ + Jp_ * P;       // [C][Jp][8]: step j's right-hand side inputs
-  Real* const LR_ = LB_ + Jp_ * C * P;   // [J + 1][8]: ratio after step j - 1 (row 0: the guess)
-  Real* const LN_ = LR_ + (J_ + 1) * P;  // [C][J + 1][8]: right-hand sides after step j - 1
+      aligned_rows(buf_.data() + nat_n_);  // [Jp][8]: h of the row before step j, then step j's
+  Real* const LB_ = LH_ + Jp_ * P;         // [C][Jp][8]: step j's right-hand side inputs
+  Real* const LR_ = LB_ + Jp_ * C * P;     // [J + 1][8]: ratio after step j - 1 (row 0: the guess)
+  Real* const LN_ = LR_ + (J_ + 1) * P;    // [C][J + 1][8]: right-hand sides after step j - 1
   Real* const LS_ = LN_ + (J_ + 1) * C * P;  // [C][K][8]: slopes of the lanes' rows
-  Real* const tR_ = tail_.data();
+  Real* const tR_ = buf_.data() + nat_n_ + lane_n_;
   Real* const tH_ = tR_ + tc_;
   Real* const tN_ = tH_ + tc_;       // [u * C + c]
   Real* const tSl_ = tN_ + tc_ * C;  // [C][tc]
   Real* const tS_ = tSl_ + tc_ * C;  // [C][tc]
-  Real* const fsR_ = blocks_.data();
+  Real* const fsR_ = tR_ + tail_n_;
   Real* const fsN_ = fsR_ + Q_;
   Real* const gq_ = fsN_ + Q_ * C;
   Real* const vq_ = gq_ + Q_ * C;
-  // Streaming: coef[pend_at, pend_end) is still in `pend` (which holds coef[pend_base, ...)).
-  const bool stream_;
-  std::vector<Real> pend_;
+  Real* const pend_ = fsR_ + blocks_n_;
   std::size_t pend_base_ = 0, pend_at_ = 0, pend_end_ = 0;
   const std::size_t line_off_;    // coef.data() is reserved: it does not move
   const std::size_t drain_step_;  // values streamed per forward step

@@ -6,6 +6,7 @@
 // records, the interpolation scratch) asks wants_huge_pages(), so that all of them switch at
 // the same size. Not API (splinekit/memory.hpp: release_buffers).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -178,48 +179,38 @@ inline void free_huge(void* p, std::size_t bytes) noexcept {
 }
 
 /// Uninitialized scratch of n trivially copyable values, freed on destruction. Large ones
-/// (wants_huge_pages), on Linux, in their own huge-page-aligned mapping advised to use
-/// transparent huge pages (fresh pages, never a reused heap block): a fresh 4 KB page costs
-/// a fault each (about 10 us on the benchmark VM, so 3 MB of 4 KB pages cost more than the
-/// whole solve of interpolate()), a huge page one fault per 2 MB.
+/// (wants_huge_pages), and any with `keep`, come from allocate_huge: huge-page aligned and
+/// advised, and kept for the next scratch of the same size (huge_keep) instead of fresh
+/// pages each time. A fresh 4 KB page costs a fault each (about 6 us on the benchmark VM):
+/// the cubic lanes' 0.6 MB of scratch, fresh from malloc at every construction (glibc maps
+/// blocks above 128 KB afresh), cost a fifth of a 10^6-point construction; 3 MB of fresh
+/// 4 KB pages cost more than the whole solve of interpolate().
 template <class T>
 class scratch_buffer {
  public:
-  explicit scratch_buffer(std::size_t n) {
-    const std::size_t bytes = n * sizeof(T);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::size_t huge = huge_page_bytes;
-    if (wants_huge_pages(bytes)) {
-      map_bytes_ = (bytes + huge - 1) / huge * huge + huge;
-      void* m =
-          mmap(nullptr, map_bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-      if (m != MAP_FAILED) {
-        map_ = m;
-        auto a = reinterpret_cast<std::uintptr_t>(m);
-        a = (a + huge - 1) / huge * huge;
-        p_ = reinterpret_cast<T*>(a);
-        advise_huge_pages(p_, map_bytes_ - huge);
-        return;
-      }
+  explicit scratch_buffer(std::size_t n, bool keep = false) : bytes_(n * sizeof(T)) {
+    if (keep || wants_huge_pages(bytes_)) {
+      bytes_ = std::max(bytes_, huge_page_bytes);
+      p_ = static_cast<T*>(allocate_huge(bytes_));
+      kept_ = true;
+      return;
     }
-#endif
     owned_ = std::make_unique_for_overwrite<T[]>(n);
     p_ = owned_.get();
   }
   scratch_buffer(const scratch_buffer&) = delete;
   scratch_buffer& operator=(const scratch_buffer&) = delete;
   ~scratch_buffer() {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (map_) (void)munmap(map_, map_bytes_);
-#endif
+    if (kept_) free_huge(p_, bytes_);
   }
   [[nodiscard]] T& operator[](std::size_t i) noexcept { return p_[i]; }
+  [[nodiscard]] T* data() noexcept { return p_; }
 
  private:
+  std::size_t bytes_;
   T* p_ = nullptr;
   std::unique_ptr<T[]> owned_;
-  void* map_ = nullptr;
-  std::size_t map_bytes_ = 0;
+  bool kept_ = false;
 };
 
 }  // namespace splinekit::detail
