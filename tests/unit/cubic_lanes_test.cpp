@@ -239,4 +239,43 @@ TEST(CubicLanes, ErrorsAreTheSerialSweepsErrors) {
     }
 }
 
+// Segments the lanes' Hermite step (products with 1 / h) cannot give send the construction
+// to the serial sweep, for every column count and wherever they are (the first segment, a
+// block's pieces, a piece's last lanes, the tail): a subnormal chord slope, a span wider
+// than 2^53, spans whose coefficients overflow. The result (or error) is the serial one.
+TEST(CubicLanes, HermiteChecksSendTheSerialSweep) {
+  for (std::size_t cols : {1U, 2U, 3U}) {
+    const std::size_t points = 20000;
+    const auto base = make_data<double>(points, cols, 17 + cols);
+    const auto nat = cubic_end<double>::natural();
+    std::vector<std::pair<std::string, data<double>>> cases;
+    for (std::size_t at : {0U, 5U, 4098U, 4103U, 9001U, 19990U, 19997U}) {
+      auto d = base;
+      for (std::size_t c = 0; c < cols; ++c) {
+        d.y[at * cols + c] = 0.0;
+        d.y[(at + 1) * cols + c] = 3e-310;  // chord slope ~ 5e-310: subnormal
+      }
+      cases.emplace_back("subnormal slope at " + std::to_string(at), d);
+      d = base;
+      for (std::size_t i = at + 1; i < points; ++i) d.x[i] += 1e17;  // h > 2^53
+      cases.emplace_back("wide span at " + std::to_string(at), d);
+    }
+    {
+      auto d = base;  // every span 1e-300: a_3 ~ dy / h^3 overflows
+      for (std::size_t i = 0; i < points; ++i) d.x[i] = static_cast<double>(i) * 1e-300;
+      cases.emplace_back("overflowing coefficients", d);
+    }
+    const auto t = detail::cubic_lane_tuning{};
+    ASSERT_TRUE(uses_lanes(points, cols, t) || cols > 3);
+    for (const auto& [what, d] : cases) {
+      const auto lanes = [&] { return build(d, cols, nat, nat, t); };
+      const auto ref = [&] { return build(d, cols, nat, nat, reference(points, cols, t)); };
+      const std::string want = error_of(ref);
+      EXPECT_EQ(error_of(lanes), want) << what << ", " << cols << " columns";
+      if (want.empty())
+        expect_same(lanes(), ref(), what + ", " + std::to_string(cols) + " columns");
+    }
+  }
+}
+
 }  // namespace

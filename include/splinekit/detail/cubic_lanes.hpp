@@ -220,7 +220,7 @@ class cubic_lanes {
       rows_past_block<L>();
       back_block<L>(q);
       drain(PK_ * seg);  // the previous block's rest, before `pend` takes this one
-      hermite(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, true, stream_);
+      hermite<L>(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, true, stream_);
     }
     drain(PK_ * seg);
     if (!run_tail<L>(last_row)) return false;
@@ -411,9 +411,57 @@ class cubic_lanes {
     pend_at_ = e;
   }
 
+  /// The Hermite step of one column of double for segments [0, cnt rounded down to a piece's
+  /// lanes), at levels whose register holds NH <= 4 doubles (v3: 4, the baseline: 2): the
+  /// coefficients of NH segments computed as vectors (the same operations as
+  /// hermite_segment_by_products, so the same bits), then interleaved by NH x NH transposes
+  /// (moves only) and stored a segment's 4 values at a time. GCC's own vectorization of the
+  /// scalar loop interleaves with lane-crossing permutes, which made the step at v3 1.7x its
+  /// time at v4 (at v4 its 8-wide loop is as fast as this). Ors the checks of the scalar
+  /// loop into bad_; returns the segments done.
+  template <isa L>
+  std::size_t hermite_pieces(std::size_t cnt, const Real* h, const Real* sl, const Real* s,
+                             const Real* yb, Real* a) {
+    constexpr std::size_t NH = NP<L>;
+    static_assert(NH == 2 || NH == 4);
+    using H = lane_vector_t<Real, NH>;
+    using MH = mask_of<H>;
+    const MH absm = ~(MH)(-H{});  // all bits but the sign
+    H one, lim, big, low, zero{};
+    splat(Real(1), one);
+    splat(Real(1.0 / 9007199254740992.0), lim);
+    splat(std::numeric_limits<Real>::max(), big);
+    splat(std::numeric_limits<Real>::min(), low);
+    MH f{};
+    std::size_t u = 0;
+    for (; u + NH <= cnt; u += NH) {
+      H hv, y0, slv, s0, s1;
+      load(h + u, hv);
+      load(yb + u, y0);
+      load(sl + u, slv);
+      load(s + u, s0);
+      load(s + u + 1, s1);
+      const H rh = one / hv;
+      const H t = (s0 + s1 - slv - slv) * rh;
+      H r[4] = {y0, s0, (slv - s0) * rh - t, t * rh};
+      const H asl = (H)((MH)slv & absm), a3 = (H)((MH)r[3] & absm);
+      // not finite: !(|v| <= max), true for NaN too, as in finite_value
+      f |= (rh < lim) | ~((H)((MH)r[1] & absm) <= big) | ~((H)((MH)r[2] & absm) <= big) |
+           ~(a3 <= big) | ((asl < low) & (slv != zero)) | ((a3 < low) & (r[3] != zero));
+      for (std::size_t b = 0; b < 4; b += NH) transpose(r + b);
+      for (std::size_t k = 0; k < NH; ++k)
+        for (std::size_t b = 0; b < 4; b += NH) store(a + (u + k) * 4 + b, r[b + k]);
+    }
+    bool any = false;
+    for (std::size_t i = 0; i < NH; ++i) any = any || f[i] != 0;
+    bad_ |= static_cast<unsigned>(any);
+    return u;
+  }
+
   /// Hermite coefficients of segments B0 .. B0 + cnt - 1 from h[u], slopes sl[c * ls + u]
   /// and s[c * ss + u] (u <= cnt), into `coef` (sized at the start, not filled), or, with
   /// `to_pend`, into `pend` for streaming; with `append`, the breakpoints go to `xcopy`.
+  template <isa L>
   void hermite(std::size_t B0, std::size_t cnt, const Real* h, const Real* sl, std::size_t ls,
                const Real* s, std::size_t ss, bool append, bool to_pend) {
     const Real* const yb = y_.data() + B0 * C;
@@ -441,7 +489,10 @@ class cubic_lanes {
     // comparison masks are, without packing 64-bit lanes to 32 bits every step.
     using flag = std::conditional_t<sizeof(Real) == 8, std::uint64_t, std::uint32_t>;
     flag f = 0;
-    for (std::size_t u = 0; u < cnt; ++u) {
+    std::size_t u = 0;
+    if constexpr (C == 1 && std::is_same_v<Real, double> && NP<L> <= 4)
+      u = hermite_pieces<L>(cnt, h, sl, s, yb, a);
+    for (; u < cnt; ++u) {
       const Real rh = Real(1) / h[u];
       f |= static_cast<flag>(rh < Real(1.0 / 9007199254740992.0));
       for (std::size_t c = 0; c < C; ++c) {
@@ -732,7 +783,7 @@ class cubic_lanes {
       tS_[c * tc_ + tl] = rn[c];
     }
     serial_back(s, tl, tR_, tN_, tS_, tc_);
-    hermite(BT, tl, tH_, tSl_, tc_, tS_, tc_, true, false);
+    hermite<L>(BT, tl, tH_, tSl_, tc_, tS_, tc_, true, false);
     return true;
   }
 
@@ -759,7 +810,7 @@ class cubic_lanes {
           sN_[c * (PK_ + 1) + PK_] = next_[c];
         }
         serial_back(s, PK_, tR_, tN_, sN_, PK_ + 1);
-        hermite(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, false, false);
+        hermite<L>(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, false, false);
         for (std::size_t c = 0; c < C; ++c) vq_[q * C + c] = sN_[c * (PK_ + 1)];
       }
       for (std::size_t c = 0; c < C; ++c) next_[c] = vq_[q * C + c];
@@ -783,7 +834,7 @@ class cubic_lanes {
       s01[2 * c] = s[0];
       s01[2 * c + 1] = next_[c];
     }
-    hermite(0, 1, &h0, sl0, 1, s01, 2, false, false);
+    hermite<L>(0, 1, &h0, sl0, 1, s01, 2, false, false);
   }
 
   // Inputs and results.
