@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -14,6 +15,10 @@
 #include <splinekit/memory.hpp>
 #include <thread>
 #include <vector>
+#if defined(__unix__)
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
 
 namespace {
 
@@ -144,6 +149,36 @@ TEST(ScratchBuffer, TheCubicLanesKeepTheirScratch) {
             0);
   (void)splinekit::release_buffers();
 }
+
+#if defined(__unix__)
+// A fork while another thread allocates and frees huge buffers leaves the child a keep it
+// can use (the lock is held across fork and released on both sides).
+TEST(HugeKeep, AForkWhileAnotherThreadUsesTheKeepLeavesTheChildsUsable) {
+  (void)splinekit::release_buffers();
+  std::atomic<bool> stop{false};
+  std::thread busy([&] {
+    while (!stop.load()) detail::free_huge(detail::allocate_huge(2 * MiB), 2 * MiB);
+  });
+  for (int i = 0; i < 20; ++i) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      // the child: one thread; the keep must not be locked (a deadlock ends by SIGALRM)
+      alarm(10);
+      void* p = detail::allocate_huge(4 * MiB);
+      detail::free_huge(p, 4 * MiB);
+      (void)splinekit::release_buffers();
+      _exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "fork " << i;
+  }
+  stop = true;
+  busy.join();
+  (void)splinekit::release_buffers();
+}
+#endif
 
 TEST(HugeKeep, ThreadsAllocatingAndFreeingKeepTheirOwnData) {
   (void)splinekit::release_buffers();

@@ -17,6 +17,9 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__unix__) || defined(__APPLE__)
+#include <pthread.h>
+#endif
 #if defined(_MSC_VER)
 #include <malloc.h>
 #endif
@@ -148,7 +151,18 @@ class huge_keep {
   /// The process's one instance (never destroyed: buffers may be freed during static
   /// destruction; what it keeps at exit is reachable, not leaked).
   [[nodiscard]] static huge_keep& instance() {
-    static huge_keep* const k = new huge_keep;
+    static huge_keep* const k = [] {
+      auto* keep = new huge_keep;
+#if defined(__unix__) || defined(__APPLE__)
+      // A fork while another thread is inside take/give/release would leave the child's
+      // keep locked for ever: hold the lock across fork, as malloc does for its arenas.
+      // (The handlers read `forking_`, constant-initialized: no guard of this static.)
+      forking_ = keep;
+      (void)pthread_atfork([] { forking_->m_.lock(); }, [] { forking_->m_.unlock(); },
+                           [] { forking_->m_.unlock(); });
+#endif
+      return keep;
+    }();
     return *k;
   }
 
@@ -158,6 +172,7 @@ class huge_keep {
     std::size_t bytes = 0;
     std::size_t age = 0;
   };
+  static inline huge_keep* forking_ = nullptr;  // the instance, for the fork handlers
   std::mutex m_;
   block kept_[slots];
   std::size_t total_ = 0, clock_ = 0;
