@@ -87,6 +87,7 @@ class huge_keep {
  public:
   static constexpr std::size_t slots = 4;
   static constexpr std::size_t max_bytes = std::size_t{128} << 20;
+  static constexpr std::size_t advise_free_bytes = std::size_t{32} << 20;
 
   /// A kept buffer of exactly `bytes` (a multiple of huge_page_bytes: requests within the
   /// same 2 MB match), the newest, or nullptr. Exactly: its owner frees it with the size it
@@ -122,8 +123,14 @@ class huge_keep {
         if (empty != slots && total_ + bytes <= max_bytes) {
 #if defined(__linux__) && defined(MADV_FREE)
           // The kernel may take the pages back under memory pressure (they then read as
-          // zero: the next owner writes before it reads); otherwise they stay mapped.
-          (void)madvise(p, bytes, MADV_FREE);
+          // zero: the next owner writes before it reads); otherwise they stay mapped. Only
+          // for buffers of advise_free_bytes and more: glibc maps those afresh (its largest
+          // mmap threshold), so they are huge pages, where the advice costs a little per
+          // 2 MB. Smaller ones may lie in the heap on 4 KB pages, and there the next owner's
+          // first write to each advised page cost about 3 us on the benchmark VM (an
+          // interpolation's 2.4 MB scratch: 2.7 -> 4.8 ms); they stay resident, as freed
+          // heap memory does.
+          if (bytes >= advise_free_bytes) (void)madvise(p, bytes, MADV_FREE);
 #endif
           kept_[empty] = {p, bytes, ++clock_};
           total_ += bytes;
