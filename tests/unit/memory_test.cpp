@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -14,6 +15,10 @@
 #include <splinekit/memory.hpp>
 #include <thread>
 #include <vector>
+#if defined(__unix__)
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
 
 namespace {
 
@@ -104,6 +109,76 @@ TEST(HugeKeep, ConstructionIntoAReusedBufferGivesTheFreshBits) {
   }
   EXPECT_GT(splinekit::release_buffers(), 0u);
 }
+
+// Scratch asked to be kept comes from the keep even below one huge page, and goes back to
+// it; other small scratch stays on the heap.
+TEST(ScratchBuffer, AKeptScratchIsHandedToTheNextOfItsSize) {
+  (void)splinekit::release_buffers();
+  double* first = nullptr;
+  {
+    detail::scratch_buffer<double> s(1000, true);
+    first = s.data();
+    s[999] = 1.0;
+  }
+  {
+    detail::scratch_buffer<double> s(1000, true);
+    EXPECT_EQ(s.data(), first);
+  }
+  {
+    detail::scratch_buffer<double> small(1000);
+    small[0] = 2.0;
+  }
+  EXPECT_EQ(splinekit::release_buffers(), 2 * MiB);
+}
+
+// The cubic lanes' scratch is kept between constructions: while the spline lives (holding
+// its coefficients and breakpoints), what is kept is that one huge page.
+TEST(ScratchBuffer, TheCubicLanesKeepTheirScratch) {
+  const std::size_t n = 300000;
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = 1e6 + static_cast<double>(i) + 0.25 * std::sin(static_cast<double>(i));
+    y[i] = std::cos(1e-2 * static_cast<double>(i));
+  }
+  (void)splinekit::release_buffers();
+  const auto s = splinekit::natural_cubic_spline(x, y);
+  EXPECT_EQ(splinekit::release_buffers(), 2 * MiB);
+  const auto t = splinekit::natural_cubic_spline(x, y);
+  EXPECT_EQ(std::memcmp(s.coefficients().data(), t.coefficients().data(),
+                        s.coefficients().size() * sizeof(double)),
+            0);
+  (void)splinekit::release_buffers();
+}
+
+#if defined(__unix__)
+// A fork while another thread allocates and frees huge buffers leaves the child a keep it
+// can use (the lock is held across fork and released on both sides).
+TEST(HugeKeep, AForkWhileAnotherThreadUsesTheKeepLeavesTheChildsUsable) {
+  (void)splinekit::release_buffers();
+  std::atomic<bool> stop{false};
+  std::thread busy([&] {
+    while (!stop.load()) detail::free_huge(detail::allocate_huge(2 * MiB), 2 * MiB);
+  });
+  for (int i = 0; i < 20; ++i) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      // the child: one thread; the keep must not be locked (a deadlock ends by SIGALRM)
+      alarm(10);
+      void* p = detail::allocate_huge(4 * MiB);
+      detail::free_huge(p, 4 * MiB);
+      (void)splinekit::release_buffers();
+      _exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "fork " << i;
+  }
+  stop = true;
+  busy.join();
+  (void)splinekit::release_buffers();
+}
+#endif
 
 TEST(HugeKeep, ThreadsAllocatingAndFreeingKeepTheirOwnData) {
   (void)splinekit::release_buffers();

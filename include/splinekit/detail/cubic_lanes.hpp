@@ -18,6 +18,7 @@
 #include <limits>
 #include <span>
 #include <splinekit/detail/cubic_hermite.hpp>
+#include <splinekit/detail/memory.hpp>
 #include <splinekit/detail/platform.hpp>
 #include <splinekit/detail/storage.hpp>
 #include <splinekit/detail/stream_store.hpp>
@@ -161,14 +162,17 @@ class cubic_lanes {
         J_(W_ + K_),
         Jp_(up8(J_ + 1)),
         tc_(PK_ + WB_ + 2),
-        nat_(Lp_ * (1 + 2 * C) + (PK_ + 1) * C + (1 + C) * WB_),
-        lane_((Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C) * P + per_line),  // room to align
-        tail_(tc_ * (2 + 3 * C)),
-        blocks_(Q_ * (1 + 3 * C)),
         stream_(can_stream<Real>() && n_ * seg * sizeof(Real) >= kn.stream_bytes),
-        pend_(stream_ ? PK_ * seg : 0),
+        nat_n_(Lp_ * (1 + 2 * C) + (PK_ + 1) * C + (1 + C) * WB_),
+        lane_n_((Jp_ * (1 + C) + (J_ + 1) * (1 + C) + K_ * C) * P + per_line),  // room to align
+        tail_n_(tc_ * (2 + 3 * C)),
+        blocks_n_(Q_ * (1 + 3 * C)),
+        buf_(nat_n_ + lane_n_ + tail_n_ + blocks_n_ + (stream_ ? PK_ * seg : 0), true),
         line_off_((reinterpret_cast<std::uintptr_t>(coef_in.data()) / sizeof(Real)) % per_line),
-        drain_step_((PK_ * seg + W_ + K_ - 1) / (W_ + K_)) {}
+        drain_step_((PK_ * seg + W_ + K_ - 1) / (W_ + K_)) {
+    // Zeros, as value-initialized vectors were (the transposes move some unused values).
+    std::fill_n(buf_.data(), nat_n_ + lane_n_ + tail_n_ + blocks_n_, Real(0));
+  }
 
   /// Runs the construction from row 0's state (`ratio0`, `rn0`); `last_row(prev_ratio, rp,
   /// sc, dxp, rn)` runs row n (the end condition) as the serial code does. Returns false,
@@ -216,7 +220,7 @@ class cubic_lanes {
       rows_past_block<L>();
       back_block<L>(q);
       drain(PK_ * seg);  // the previous block's rest, before `pend` takes this one
-      hermite(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, true, stream_);
+      hermite<L>(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, true, stream_);
     }
     drain(PK_ * seg);
     if (!run_tail<L>(last_row)) return false;
@@ -403,13 +407,61 @@ class cubic_lanes {
     if (pend_at_ >= pend_end_) return;
     const std::size_t want = (pend_at_ + values + line_off_ + per_line - 1) / per_line * per_line;
     const std::size_t e = std::min(pend_end_, want - line_off_);
-    stream_copy(coef_.data() + pend_at_, pend_.data() + (pend_at_ - pend_base_), e - pend_at_);
+    stream_copy(coef_.data() + pend_at_, pend_ + (pend_at_ - pend_base_), e - pend_at_);
     pend_at_ = e;
+  }
+
+  /// The Hermite step of one column of double for segments [0, cnt rounded down to a piece's
+  /// lanes), at levels whose register holds NH <= 4 doubles (v3: 4, the baseline: 2): the
+  /// coefficients of NH segments computed as vectors (the same operations as
+  /// hermite_segment_by_products, so the same bits), then interleaved by NH x NH transposes
+  /// (moves only) and stored a segment's 4 values at a time. GCC's own vectorization of the
+  /// scalar loop interleaves with lane-crossing permutes, which made the step at v3 1.7x its
+  /// time at v4 (at v4 its 8-wide loop is as fast as this). Ors the checks of the scalar
+  /// loop into bad_; returns the segments done.
+  template <isa L>
+  std::size_t hermite_pieces(std::size_t cnt, const Real* h, const Real* sl, const Real* s,
+                             const Real* yb, Real* a) {
+    constexpr std::size_t NH = NP<L>;
+    static_assert(NH == 2 || NH == 4);
+    using H = lane_vector_t<Real, NH>;
+    using MH = mask_of<H>;
+    const MH absm = ~(MH)(-H{});  // all bits but the sign
+    H one, lim, big, low, zero{};
+    splat(Real(1), one);
+    splat(Real(1.0 / 9007199254740992.0), lim);
+    splat(std::numeric_limits<Real>::max(), big);
+    splat(std::numeric_limits<Real>::min(), low);
+    MH f{};
+    std::size_t u = 0;
+    for (; u + NH <= cnt; u += NH) {
+      H hv, y0, slv, s0, s1;
+      load(h + u, hv);
+      load(yb + u, y0);
+      load(sl + u, slv);
+      load(s + u, s0);
+      load(s + u + 1, s1);
+      const H rh = one / hv;
+      const H t = (s0 + s1 - slv - slv) * rh;
+      H r[4] = {y0, s0, (slv - s0) * rh - t, t * rh};
+      const H asl = (H)((MH)slv & absm), a3 = (H)((MH)r[3] & absm);
+      // not finite: !(|v| <= max), true for NaN too, as in finite_value
+      f |= (rh < lim) | ~((H)((MH)r[1] & absm) <= big) | ~((H)((MH)r[2] & absm) <= big) |
+           ~(a3 <= big) | ((asl < low) & (slv != zero)) | ((a3 < low) & (r[3] != zero));
+      for (std::size_t b = 0; b < 4; b += NH) transpose(r + b);
+      for (std::size_t k = 0; k < NH; ++k)
+        for (std::size_t b = 0; b < 4; b += NH) store(a + (u + k) * 4 + b, r[b + k]);
+    }
+    bool any = false;
+    for (std::size_t i = 0; i < NH; ++i) any = any || f[i] != 0;
+    bad_ |= static_cast<unsigned>(any);
+    return u;
   }
 
   /// Hermite coefficients of segments B0 .. B0 + cnt - 1 from h[u], slopes sl[c * ls + u]
   /// and s[c * ss + u] (u <= cnt), into `coef` (sized at the start, not filled), or, with
   /// `to_pend`, into `pend` for streaming; with `append`, the breakpoints go to `xcopy`.
+  template <isa L>
   void hermite(std::size_t B0, std::size_t cnt, const Real* h, const Real* sl, std::size_t ls,
                const Real* s, std::size_t ss, bool append, bool to_pend) {
     const Real* const yb = y_.data() + B0 * C;
@@ -427,7 +479,7 @@ class cubic_lanes {
       pend_base_ = pend_at_ = B0 * seg;
       pend_end_ = (B0 + cnt) * seg;
     }
-    Real* const a = to_pend ? pend_.data() : coef_.data() + B0 * seg;
+    Real* const a = to_pend ? pend_ : coef_.data() + B0 * seg;
     // By products with 1 / h only: where that is not normal a coefficient comes out
     // non-finite, and the caller reruns the serial sweep, which divides there. Likewise
     // when a chord slope or a_3 is subnormal or the span wider than 2^53 (K8's underflow
@@ -437,7 +489,10 @@ class cubic_lanes {
     // comparison masks are, without packing 64-bit lanes to 32 bits every step.
     using flag = std::conditional_t<sizeof(Real) == 8, std::uint64_t, std::uint32_t>;
     flag f = 0;
-    for (std::size_t u = 0; u < cnt; ++u) {
+    std::size_t u = 0;
+    if constexpr (C == 1 && std::is_same_v<Real, double> && NP<L> <= 4)
+      u = hermite_pieces<L>(cnt, h, sl, s, yb, a);
+    for (; u < cnt; ++u) {
       const Real rh = Real(1) / h[u];
       f |= static_cast<flag>(rh < Real(1.0 / 9007199254740992.0));
       for (std::size_t c = 0; c < C; ++c) {
@@ -728,7 +783,7 @@ class cubic_lanes {
       tS_[c * tc_ + tl] = rn[c];
     }
     serial_back(s, tl, tR_, tN_, tS_, tc_);
-    hermite(BT, tl, tH_, tSl_, tc_, tS_, tc_, true, false);
+    hermite<L>(BT, tl, tH_, tSl_, tc_, tS_, tc_, true, false);
     return true;
   }
 
@@ -755,7 +810,7 @@ class cubic_lanes {
           sN_[c * (PK_ + 1) + PK_] = next_[c];
         }
         serial_back(s, PK_, tR_, tN_, sN_, PK_ + 1);
-        hermite(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, false, false);
+        hermite<L>(B0, PK_, hN_ + W_ + 1, slN_ + W_ + 1, Lp_, sN_, PK_ + 1, false, false);
         for (std::size_t c = 0; c < C; ++c) vq_[q * C + c] = sN_[c * (PK_ + 1)];
       }
       for (std::size_t c = 0; c < C; ++c) next_[c] = vq_[q * C + c];
@@ -779,7 +834,7 @@ class cubic_lanes {
       s01[2 * c] = s[0];
       s01[2 * c + 1] = next_[c];
     }
-    hermite(0, 1, &h0, sl0, 1, s01, 2, false, false);
+    hermite<L>(0, 1, &h0, sl0, 1, s01, 2, false, false);
   }
 
   // Inputs and results.
@@ -793,36 +848,36 @@ class cubic_lanes {
   // natural-order inputs (Lp: with room for the transposes' last columns), J steps of a lane
   // (Jp rounded up to 8), tc the tail's capacity (>= its rows + 1, and >= PK).
   const std::size_t n_, K_, W_, WB_, PK_, Q_, L_, Lp_, J_, Jp_, tc_;
-  // Buffers, allocated once: natural-order inputs of a block (column planes), lane layout,
-  // the tail's rows, per block its start state (ratio, rn), its guess g and first slope v.
-  std::vector<Real> nat_;
-  std::vector<Real> lane_;  // rows of 8 lanes, from a 64-byte boundary
-  std::vector<Real> tail_;
-  std::vector<Real> blocks_;
-  Real* const hN_ = nat_.data();      // h of row B0 - W - 1 + t
+  // Streaming: coef[pend_at, pend_end) is still in `pend` (which holds coef[pend_base, ...)).
+  const bool stream_;
+  // Buffers, allocated once, in one kept scratch (memory.hpp: the same pages at every
+  // construction, not fresh ones): natural-order inputs of a block (column planes), lane
+  // layout (rows of 8 lanes, from a 64-byte boundary), the tail's rows, per block its start
+  // state (ratio, rn), its guess g and first slope v; with streaming, `pend`.
+  const std::size_t nat_n_, lane_n_, tail_n_, blocks_n_;
+  scratch_buffer<Real> buf_;
+  Real* const hN_ = buf_.data();      // h of row B0 - W - 1 + t
   Real* const slN_ = hN_ + Lp_;       // [C][Lp]: chord slopes
   Real* const rhN_ = slN_ + Lp_ * C;  // [C][Lp]: right-hand sides
   Real* const sN_ = rhN_ + Lp_ * C;   // [C][PK + 1]: the block's slopes s, and the next's first
   Real* const lookR_ = sN_ + (PK_ + 1) * C;  // forward rows past the block (lane 7's back warmup)
   Real* const lookN_ = lookR_ + WB_;         // [t * C + c]
   Real* const LH_ =
-      aligned_rows(lane_.data());        // [Jp][8]: h of the row before step j, then step j's
-  Real* const LB_ = LH_ + Jp_ * P;       // [C][Jp][8]: step j's right-hand side inputs
-  Real* const LR_ = LB_ + Jp_ * C * P;   // [J + 1][8]: ratio after step j - 1 (row 0: the guess)
-  Real* const LN_ = LR_ + (J_ + 1) * P;  // [C][J + 1][8]: right-hand sides after step j - 1
+      aligned_rows(buf_.data() + nat_n_);  // [Jp][8]: h of the row before step j, then step j's
+  Real* const LB_ = LH_ + Jp_ * P;         // [C][Jp][8]: step j's right-hand side inputs
+  Real* const LR_ = LB_ + Jp_ * C * P;     // [J + 1][8]: ratio after step j - 1 (row 0: the guess)
+  Real* const LN_ = LR_ + (J_ + 1) * P;    // [C][J + 1][8]: right-hand sides after step j - 1
   Real* const LS_ = LN_ + (J_ + 1) * C * P;  // [C][K][8]: slopes of the lanes' rows
-  Real* const tR_ = tail_.data();
+  Real* const tR_ = buf_.data() + nat_n_ + lane_n_;
   Real* const tH_ = tR_ + tc_;
   Real* const tN_ = tH_ + tc_;       // [u * C + c]
   Real* const tSl_ = tN_ + tc_ * C;  // [C][tc]
   Real* const tS_ = tSl_ + tc_ * C;  // [C][tc]
-  Real* const fsR_ = blocks_.data();
+  Real* const fsR_ = tR_ + tail_n_;
   Real* const fsN_ = fsR_ + Q_;
   Real* const gq_ = fsN_ + Q_ * C;
   Real* const vq_ = gq_ + Q_ * C;
-  // Streaming: coef[pend_at, pend_end) is still in `pend` (which holds coef[pend_base, ...)).
-  const bool stream_;
-  std::vector<Real> pend_;
+  Real* const pend_ = fsR_ + blocks_n_;
   std::size_t pend_base_ = 0, pend_at_ = 0, pend_end_ = 0;
   const std::size_t line_off_;    // coef.data() is reserved: it does not move
   const std::size_t drain_step_;  // values streamed per forward step
