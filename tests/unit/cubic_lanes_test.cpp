@@ -267,7 +267,9 @@ TEST(CubicLanes, HermiteChecksSendTheSerialSweep) {
     }
     const auto t = detail::cubic_lane_tuning{};
     ASSERT_TRUE(uses_lanes(points, cols, t) || cols > 3);
-    for (const auto& [what, d] : cases) {
+    for (const auto& wc : cases) {
+      const std::string& what = wc.first;
+      const data<double>& d = wc.second;  // (Clang 14: no lambda capture of a structured binding)
       const auto lanes = [&] { return build(d, cols, nat, nat, t); };
       const auto ref = [&] { return build(d, cols, nat, nat, reference(points, cols, t)); };
       const std::string want = error_of(ref);
